@@ -1,0 +1,716 @@
+//! The exact plane elastic curve segment with tension σ.
+//!
+//! An elastic curve is an arc-length parametrised plane curve whose curvature
+//! satisfies (Brunnett–Wendt 1994, eq. 3)
+//!
+//! ```text
+//! κ''(s) + κ³(s)/2 − σ κ(s)/2 = 0 .
+//! ```
+//!
+//! A segment is fixed by its start pose `(x0, y0, θ0)`, `σ`, `κ(0) = κ0`,
+//! `κ'(0) = κ0'` and its length `L`. Everything is evaluated in closed form:
+//!
+//! * `κ_m² − σ = R = sqrt(4κ0'² + (κ0² − σ)²)` (BW Theorem 2 with eq. 8);
+//! * inflectional (`κ_m² > 2σ`): `κ(s) = κ_m cn(α(s − s_m) | k²)`,
+//!   `α = sqrt(R/2)`, `k² = κ_m²/(2R)` (BW eqs. 4–5);
+//! * non-inflectional (`κ_m² ≤ 2σ`): `κ(s) = κ_m dn(κ_m(s − s_m)/2 | 1/k²)`
+//!   (BW eq. 6), which contains the circle `κ_m² = σ` (parameter 0) and the
+//!   borderline `κ_m² = 2σ` (parameter 1, `κ = κ_m sech`);
+//! * the turning angle from BW eqs. 9 and 11 in half-angle form:
+//!   `ψ − φ = 2 atan2(k sn, dn)` (inflectional), `ψ − φ = 2 am` (non-infl.),
+//!   where `φ` is the tangent angle at a curvature maximum, BW eq. 7:
+//!   `cos φ = (κ0² − σ)/R`, `sin φ = 2κ0'/R`;
+//! * the point from the representation theorem, BW eq. 13, written as
+//!   `x(s) − x(0) = I_c e + I_s n` with `e = C(ϑ + φ)`, `n = C'(ϑ + φ)` and
+//!   `I_c = ∫cos(ψ − φ)`, `I_s = ∫sin(ψ − φ)`. BW eqs. 10 and 12 are
+//!   `I_s = −2(κ(s) − κ0)/R` and `E(s) − σs = R·I_c`; we evaluate
+//!   both integrals through `D(am u | m) = ∫sn²` and the addition theorems of
+//!   `sn, cn, dn` and `D` (DLMF 22.8.1–3, 22.16.27) so that no factor `1/R`
+//!   or `1/κ_m` multiplies a difference of nearly equal numbers: the near
+//!   circle, the near straight line and the near borderline stay exact.
+//!
+//! Phases are never computed as `s − s_m`: the Jacobi values at `s = 0` come
+//! algebraically from `κ0, κ0'`, and the values at `s` from the addition
+//! theorem with the argument `u(s) − u(0)`, which is small when `s` is.
+
+use crate::error::{finite, Error};
+use crate::jacobi::{JacobiParam, MAX_HALF_PERIODS};
+use std::f64::consts::{FRAC_PI_2, PI};
+
+/// Bisection steps when locating a point of given tangent angle (bounding
+/// box): 64 halvings of a bracket reach the spacing of doubles.
+const MAX_BISECTION: usize = 64;
+
+/// Most critical points (inflections, extrema, bounding-box touch points)
+/// one query lists; beyond it the query returns an error rather than a
+/// list too long to use.
+pub const MAX_LISTED: usize = 1 << 20;
+
+/// A position and a tangent direction (angle in radians, counter-clockwise
+/// from the x axis).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Pose {
+    /// x coordinate.
+    pub x: f64,
+    /// y coordinate.
+    pub y: f64,
+    /// Tangent angle θ in radians.
+    pub theta: f64,
+}
+
+impl Pose {
+    /// A pose from its coordinates and tangent angle (radians).
+    pub fn new(x: f64, y: f64, theta: f64) -> Self {
+        Pose { x, y, theta }
+    }
+}
+
+/// Euler's classes of elastic curve segments, as in BW Theorem 2.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Regime {
+    /// `κ ≡ 0`.
+    Line,
+    /// `κ ≡ ±sqrt(σ)`, `κ_m² = σ` (σ > 0).
+    Circle,
+    /// `σ < κ_m² < 2σ`: κ keeps its sign, `κ = κ_m dn`.
+    NonInflectional,
+    /// `κ_m² = 2σ`: `κ = κ_m sech(κ_m (s − s_m)/2)`, one loop, infinite period.
+    Borderline,
+    /// `κ_m² > 2σ`: κ changes sign, `κ = κ_m cn`. For σ = 0 this is Horn's
+    /// rectangular elastica (`k² = 1/2`).
+    Inflectional,
+}
+
+impl Regime {
+    /// Stable lower-case name, used by the bindings and JSON output.
+    pub fn name(self) -> &'static str {
+        match self {
+            Regime::Line => "line",
+            Regime::Circle => "circle",
+            Regime::NonInflectional => "non_inflectional",
+            Regime::Borderline => "borderline",
+            Regime::Inflectional => "inflectional",
+        }
+    }
+}
+
+/// Everything about the curve at one arc length `s`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct CurveState {
+    /// Arc length from the start.
+    pub s: f64,
+    /// Point `x(s)`.
+    pub x: f64,
+    /// Point `y(s)`.
+    pub y: f64,
+    /// Tangent angle `θ(s) = θ0 + ψ(s)`, continuous (not wrapped).
+    pub theta: f64,
+    /// Curvature `κ(s)`.
+    pub kappa: f64,
+    /// Curvature derivative `κ'(s)`.
+    pub dkappa: f64,
+    /// Energy function `E(s) = ∫₀ˢ κ²` (BW section 2).
+    pub energy: f64,
+}
+
+/// A curve parametrised by arc length on `[0, length]`: the one capability
+/// that curve output (Bézier fitting, SVG, polylines) needs.
+pub trait ArcLengthCurve {
+    /// Total arc length `L ≥ 0`.
+    fn length(&self) -> f64;
+    /// The state at arc length `s`.
+    fn state_at(&self, s: f64) -> Result<CurveState, Error>;
+}
+
+/// A curve point and data in the start frame (start at the origin, tangent
+/// along +x), in the frame where κ0 ≥ 0 for non-inflectional curves.
+#[derive(Debug, Clone, Copy)]
+struct Local {
+    x: f64,
+    y: f64,
+    psi: f64,
+    kappa: f64,
+    dkappa: f64,
+    energy: f64,
+}
+
+/// The closed-form description of κ and of the integrals, computed once.
+#[derive(Debug, Clone, Copy)]
+struct Shape {
+    regime: Regime,
+    /// Non-inflectional curves are evaluated for |κ0| and reflected back.
+    sign: f64,
+    /// `|κ_m|`.
+    kappa_m: f64,
+    /// `R = κ_m² − σ ≥ 0`.
+    r: f64,
+    /// `du/ds`: `α = sqrt(R/2)` (cn form) or `κ_m/2` (dn form).
+    rate: f64,
+    jac: JacobiParam,
+    /// Jacobi argument and values at s = 0.
+    u0: f64,
+    s0: f64,
+    c0: f64,
+    d0: f64,
+    /// Direction of a curvature maximum relative to the start tangent.
+    cos_phi: f64,
+    sin_phi: f64,
+}
+
+impl Shape {
+    fn new(sigma: f64, kappa0: f64, dkappa0: f64) -> Result<Shape, Error> {
+        let line = |jac| Shape {
+            regime: Regime::Line,
+            sign: 1.0,
+            kappa_m: 0.0,
+            r: 0.0,
+            rate: 0.0,
+            jac,
+            u0: 0.0,
+            s0: 0.0,
+            c0: 1.0,
+            d0: 1.0,
+            cos_phi: 1.0,
+            sin_phi: 0.0,
+        };
+        if kappa0 == 0.0 && dkappa0 == 0.0 {
+            return Ok(line(JacobiParam::new(0.0, 1.0)?));
+        }
+        let k2 = kappa0 * kappa0;
+        let a = k2 - sigma;
+        let r = (2.0 * dkappa0).hypot(a);
+        // N = (R − σ)(R + σ) = 4κ0'² + κ0²(κ0² − 2σ): its sign decides Theorem 2 (iii)/(iv).
+        let n = 4.0 * dkappa0 * dkappa0 + k2 * (k2 - 2.0 * sigma);
+        if !(r.is_finite() && n.is_finite() && (sigma.abs() + r).is_finite()) {
+            return Err(Error::OutOfRange {
+                name: "kappa0",
+                value: kappa0,
+                expected: "curvature data with kappa0^2, dkappa0 and sigma below 1e150 in magnitude",
+            });
+        }
+        let four_dk2 = 4.0 * dkappa0 * dkappa0;
+        // R − a and R + a without cancellation: (R − a)(R + a) = 4κ0'².
+        let (r_minus_a, r_plus_a) = if a >= 0.0 {
+            (four_dk2 / (r + a), r + a)
+        } else {
+            (r - a, four_dk2 / (r - a))
+        };
+        if sigma <= 0.0 || n > 0.0 {
+            // Inflectional, BW eqs. 4–5.
+            let r_minus_sigma = if sigma > 0.0 { n / (r + sigma) } else { r - sigma };
+            let km2 = if sigma >= 0.0 { sigma + r } else { n / r_minus_sigma };
+            let kappa_m = km2.sqrt();
+            if !(kappa_m > 0.0 && r > 0.0) {
+                // κ_m² underflowed: |κ| < 1e-154 everywhere, a line to all digits.
+                return Ok(line(JacobiParam::new(0.0, 1.0)?));
+            }
+            let m = (km2 / (2.0 * r)).min(1.0);
+            let mc = (r_minus_sigma / (2.0 * r)).clamp(0.0, 1.0);
+            let jac = JacobiParam::new(m, mc)?;
+            let c0 = (kappa0 / kappa_m).clamp(-1.0, 1.0);
+            let s0 = ((r_minus_a.sqrt() / kappa_m).min(1.0)).copysign(-dkappa0);
+            let d0 = (mc + m * c0 * c0).sqrt();
+            Ok(Shape {
+                regime: Regime::Inflectional,
+                sign: 1.0,
+                kappa_m,
+                r,
+                rate: (0.5 * r).sqrt(),
+                jac,
+                u0: jac.arg_from(s0, c0),
+                s0,
+                c0,
+                d0,
+                cos_phi: a / r,
+                sin_phi: 2.0 * dkappa0 / r,
+            })
+        } else {
+            // Non-inflectional, BW eq. 6, in the frame where κ0 > 0.
+            let sign = kappa0.signum();
+            let dk = sign * dkappa0;
+            let km2 = sigma + r;
+            let kappa_m = km2.sqrt();
+            if r == 0.0 {
+                let jac = JacobiParam::new(0.0, 1.0)?;
+                return Ok(Shape {
+                    regime: Regime::Circle,
+                    sign,
+                    kappa_m,
+                    r,
+                    rate: 0.5 * kappa_m,
+                    jac,
+                    ..line(jac)
+                });
+            }
+            let m = (2.0 * r / km2).min(1.0);
+            let mc = (-n / (km2 * km2)).clamp(0.0, 1.0);
+            let jac = JacobiParam::new(m, mc)?;
+            let s0 = ((r_minus_a / (2.0 * r)).sqrt().min(1.0)).copysign(-dk);
+            let c0 = (r_plus_a / (2.0 * r)).sqrt().min(1.0);
+            Ok(Shape {
+                regime: if mc == 0.0 { Regime::Borderline } else { Regime::NonInflectional },
+                sign,
+                kappa_m,
+                r,
+                rate: 0.5 * kappa_m,
+                jac,
+                u0: jac.arg_from(s0, c0),
+                s0,
+                c0,
+                d0: (kappa0.abs() / kappa_m).min(1.0),
+                cos_phi: a / r,
+                sin_phi: 2.0 * dk / r,
+            })
+        }
+    }
+
+    fn inflectional(&self) -> bool {
+        self.regime == Regime::Inflectional
+    }
+
+    /// Closed-form evaluation at arc length `s`, start frame.
+    fn local(&self, s: f64) -> Result<Local, Error> {
+        if self.regime == Regime::Line {
+            return Ok(Local { x: s, y: 0.0, psi: 0.0, kappa: 0.0, dkappa: 0.0, energy: 0.0 });
+        }
+        let (m, km) = (self.jac.m(), self.kappa_m);
+        let (s0, c0, d0) = (self.s0, self.c0, self.d0);
+        let v = self.rate * s;
+        let j = self.jac.eval(v)?;
+        let (sn, cn, dn) = (j.sn, j.cn, j.dn);
+        // Addition theorem DLMF 22.8.1–3 for u0 + v; the denominator
+        // 1 − m s0² sn² written as mc + m (c0² + s0² cn²), free of cancellation.
+        let den = self.jac.mc() + m * (c0 * c0 + s0 * s0 * cn * cn);
+        let sn1 = (s0 * cn * dn + sn * c0 * d0) / den;
+        let cn1 = (c0 * cn - s0 * sn * d0 * dn) / den;
+        let dn1 = (d0 * dn - m * s0 * sn * c0 * cn) / den;
+        // D(u0 + v) − D(u0) = D(v) + sn(u0) sn(v) sn(u0 + v), from the
+        // addition theorem of Jacobi's epsilon function (DLMF 22.16.27).
+        let dd = j.d + s0 * sn * sn1;
+        let (i_c, i_s, psi, kappa, dkappa, energy);
+        if self.inflectional() {
+            let alpha = self.rate;
+            // cn(u0 + v) − cn(u0), each term O(v): cn v − 1 = −sn²/(1 + cn).
+            let cm1 = if cn > 0.0 { -sn * sn / (1.0 + cn) } else { cn - 1.0 };
+            let dcn = (c0 * cm1 + m * c0 * s0 * s0 * sn * sn - s0 * d0 * sn * dn) / den;
+            let k = m.sqrt();
+            psi = 2.0 * ((k * sn1).atan2(dn1) - (k * s0).atan2(d0));
+            kappa = km * cn1;
+            dkappa = -km * alpha * sn1 * dn1;
+            i_c = s - 2.0 * m / alpha * dd;
+            i_s = -km / (alpha * alpha) * dcn;
+            energy = km * km / alpha * (v - dd);
+        } else {
+            // (dn(u0 + v) − dn(u0)) / m, each term O(v): (dn v − 1)/m = −sn²/(1 + dn).
+            let ddn_m = (-d0 * sn * sn / (1.0 + dn) + d0 * s0 * s0 * sn * sn - s0 * c0 * sn * cn) / den;
+            let big_k = self.jac.quarter_period();
+            let q = if big_k.is_finite() { ((self.u0 + v) / (2.0 * big_k)).round() } else { 0.0 };
+            let flip = if q.rem_euclid(2.0) == 1.0 { -1.0 } else { 1.0 };
+            let am1 = q * PI + (flip * sn1).atan2(flip * cn1);
+            psi = 2.0 * (am1 - s0.atan2(c0));
+            kappa = km * dn1;
+            dkappa = -self.r * sn1 * cn1;
+            i_c = s - 4.0 / km * dd;
+            i_s = -4.0 / km * ddn_m;
+            energy = km * km * s - 2.0 * km * m * dd;
+        }
+        let (cp, sp) = (self.cos_phi, self.sin_phi);
+        let g = self.sign;
+        Ok(Local {
+            x: i_c * cp - i_s * sp,
+            y: g * (i_c * sp + i_s * cp),
+            psi: g * psi,
+            kappa: g * kappa,
+            dkappa: g * dkappa,
+            energy,
+        })
+    }
+
+    /// Jacobi argument at arc length s (for locating extrema and zeros).
+    fn arg(&self, s: f64) -> f64 {
+        self.u0 + self.rate * s
+    }
+}
+
+/// One plane elastic curve segment with tension σ, in closed form.
+///
+/// Defined by its start pose, σ, κ(0), κ'(0) and length L ≥ 0; satisfies
+/// `κ'' + κ³/2 − σκ/2 = 0` (BW eq. 3) exactly. See the module text for the
+/// formulas. Any real σ is allowed; scaling the curve by λ maps σ to σ/λ².
+#[derive(Debug, Clone, Copy)]
+pub struct Elastica {
+    start: Pose,
+    sigma: f64,
+    kappa0: f64,
+    dkappa0: f64,
+    length: f64,
+    shape: Shape,
+}
+
+impl PartialEq for Elastica {
+    fn eq(&self, o: &Self) -> bool {
+        self.start == o.start
+            && self.sigma == o.sigma
+            && self.kappa0 == o.kappa0
+            && self.dkappa0 == o.dkappa0
+            && self.length == o.length
+    }
+}
+
+/// A curvature extremum inside a segment: `κ'(s) = 0`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Extremum {
+    /// Arc length.
+    pub s: f64,
+    /// `κ(s)`.
+    pub kappa: f64,
+    /// `true` where |κ| is largest (`|κ| = |κ_m|`), `false` at a minimum of |κ|.
+    pub is_max: bool,
+}
+
+/// Axis-aligned bounding box.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BBox {
+    /// Smallest x.
+    pub x_min: f64,
+    /// Smallest y.
+    pub y_min: f64,
+    /// Largest x.
+    pub x_max: f64,
+    /// Largest y.
+    pub y_max: f64,
+}
+
+impl Elastica {
+    /// The segment with start pose `start`, tension `sigma`, `κ(0) = kappa0`,
+    /// `κ'(0) = dkappa0` and length `length`.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for NaN/inf arguments (named), and
+    /// [`Error::OutOfRange`] for `length < 0`, curvature data so large that
+    /// `κ_m²` overflows, or a length of more than 10¹³ half periods.
+    pub fn new(start: Pose, sigma: f64, kappa0: f64, dkappa0: f64, length: f64) -> Result<Self, Error> {
+        finite("x0", start.x)?;
+        finite("y0", start.y)?;
+        finite("theta0", start.theta)?;
+        finite("sigma", sigma)?;
+        finite("kappa0", kappa0)?;
+        finite("dkappa0", dkappa0)?;
+        finite("length", length)?;
+        if length < 0.0 {
+            return Err(Error::OutOfRange { name: "length", value: length, expected: "length >= 0" });
+        }
+        let shape = Shape::new(sigma, kappa0, dkappa0)?;
+        let half_periods = shape.rate * length / (2.0 * shape.jac.quarter_period());
+        if half_periods > MAX_HALF_PERIODS {
+            return Err(Error::OutOfRange {
+                name: "length",
+                value: length,
+                expected: "a length of at most 1e13 half periods of the curvature",
+            });
+        }
+        Ok(Elastica { start, sigma, kappa0, dkappa0, length, shape })
+    }
+
+    /// Start pose.
+    pub fn start(&self) -> Pose {
+        self.start
+    }
+    /// Tension σ.
+    pub fn sigma(&self) -> f64 {
+        self.sigma
+    }
+    /// `κ(0)`.
+    pub fn kappa0(&self) -> f64 {
+        self.kappa0
+    }
+    /// `κ'(0)`.
+    pub fn dkappa0(&self) -> f64 {
+        self.dkappa0
+    }
+    /// Length L.
+    pub fn length(&self) -> f64 {
+        self.length
+    }
+    /// Euler class of the curve (BW Theorem 2).
+    pub fn regime(&self) -> Regime {
+        self.shape.regime
+    }
+    /// Whether κ changes sign on the extended curve: `κ_m² > 2σ` (BW Thm 2 iii).
+    pub fn is_inflectional(&self) -> bool {
+        self.shape.inflectional()
+    }
+
+    /// `κ_m`, the extremal curvature of the extended curve (BW Thm 2 i):
+    /// `κ_m² = σ + sqrt(4κ0'² + (κ0² − σ)²)` (supplement to BW Thm 7).
+    /// Signed like κ for non-inflectional curves, `≥ 0` otherwise; 0 for a line.
+    pub fn kappa_m(&self) -> f64 {
+        self.shape.sign * self.shape.kappa_m
+    }
+
+    /// The Jacobi parameter `m` of the closed form: `k² = κ_m²/(2(κ_m² − σ))`
+    /// for the cn form (BW eq. 5), `1/k²` for the dn form (BW eq. 6); 0 for
+    /// line and circle, 1 on the borderline.
+    pub fn parameter(&self) -> f64 {
+        self.shape.jac.m()
+    }
+
+    /// The elliptic modulus `sqrt(parameter())`.
+    pub fn modulus(&self) -> f64 {
+        self.shape.jac.m().sqrt()
+    }
+
+    /// Period T of κ: `4K(k²)/sqrt((κ_m² − σ)/2)` (inflectional) or
+    /// `4K(1/k²)/|κ_m|` (non-inflectional; the circumference for a circle),
+    /// BW appendix. `+inf` for the borderline and the line.
+    pub fn period(&self) -> f64 {
+        match self.shape.regime {
+            Regime::Line | Regime::Borderline => f64::INFINITY,
+            _ => 4.0 * self.shape.jac.quarter_period() / self.shape.rate,
+        }
+    }
+
+    /// Length measured in periods of κ, `L/T` (0 when T is infinite).
+    pub fn periods(&self) -> f64 {
+        let t = self.period();
+        if t.is_finite() { self.length / t } else { 0.0 }
+    }
+
+    /// State at arc length `s` (any finite `s`; outside `[0, L]` this is the
+    /// analytic extension of the segment).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for NaN/inf `s`, [`Error::OutOfRange`] when `s`
+    /// is more than 10¹³ half periods away.
+    pub fn state(&self, s: f64) -> Result<CurveState, Error> {
+        finite("s", s)?;
+        let l = self.shape.local(s)?;
+        let (sin_t, cos_t) = self.start.theta.sin_cos();
+        Ok(CurveState {
+            s,
+            x: self.start.x + l.x * cos_t - l.y * sin_t,
+            y: self.start.y + l.x * sin_t + l.y * cos_t,
+            theta: self.start.theta + l.psi,
+            kappa: l.kappa,
+            dkappa: l.dkappa,
+            energy: l.energy,
+        })
+    }
+
+    /// State at the end, `s = L`.
+    pub fn end(&self) -> CurveState {
+        // L was checked against the period bound in `new`.
+        self.state(self.length).unwrap_or_default()
+    }
+
+    /// `n ≥ 2` states uniformly spaced in arc length, `s_i = iL/(n − 1)`.
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] for `n < 2`.
+    pub fn sample(&self, n: usize) -> Result<Vec<CurveState>, Error> {
+        if n < 2 {
+            return Err(Error::OutOfRange { name: "n", value: n as f64, expected: "n >= 2 samples" });
+        }
+        let h = self.length / (n - 1) as f64;
+        (0..n).map(|i| self.state(if i + 1 == n { self.length } else { i as f64 * h })).collect()
+    }
+
+    /// Bending energy `∫₀ᴸ κ² ds` (BW eq. 1 without the tension term).
+    pub fn bending_energy(&self) -> f64 {
+        self.end().energy
+    }
+
+    /// Total energy `∫₀ᴸ (κ² + σ) ds` (BW eq. 1).
+    pub fn total_energy(&self) -> f64 {
+        self.bending_energy() + self.sigma * self.length
+    }
+
+    /// Arc lengths in `[0, L]` where κ changes sign: zeros of `cn`, i.e.
+    /// `u(s) = (2j + 1) K`. Empty unless inflectional.
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] when more than [`MAX_LISTED`] would be listed.
+    pub fn inflection_points(&self) -> Result<Vec<f64>, Error> {
+        if !self.is_inflectional() {
+            return Ok(Vec::new());
+        }
+        let k = self.shape.jac.quarter_period();
+        // u = (2j + 1)K  ⇔  j = (u/K − 1)/2.
+        self.lattice(2.0 * k, k).map(|v| v.into_iter().map(|(s, _)| s).collect())
+    }
+
+    /// Curvature extrema (`κ' = 0`) in `[0, L]`: `u(s) = 2jK` for the cn form,
+    /// `u(s) = jK` for the dn form. Empty for line and circle (κ constant).
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] when more than [`MAX_LISTED`] would be listed.
+    pub fn curvature_extrema(&self) -> Result<Vec<Extremum>, Error> {
+        let sh = &self.shape;
+        let k = sh.jac.quarter_period();
+        let points = match sh.regime {
+            Regime::Line | Regime::Circle => return Ok(Vec::new()),
+            Regime::Inflectional => self.lattice(2.0 * k, 0.0)?,
+            Regime::Borderline => self.lattice(f64::INFINITY, 0.0)?,
+            Regime::NonInflectional => self.lattice(k, 0.0)?,
+        };
+        points
+            .into_iter()
+            .map(|(s, j)| {
+                let is_max = sh.inflectional() || j.rem_euclid(2.0) == 0.0;
+                Ok(Extremum { s, kappa: self.state(s)?.kappa, is_max })
+            })
+            .collect()
+    }
+
+    /// Arc lengths in `[0, L]` where `u(s) = offset + j·step`, with j.
+    fn lattice(&self, step: f64, offset: f64) -> Result<Vec<(f64, f64)>, Error> {
+        let sh = &self.shape;
+        let (ua, ub) = (sh.arg(0.0), sh.arg(self.length));
+        if !step.is_finite() {
+            // Only j = 0 exists.
+            return Ok(if ua <= offset && offset <= ub { vec![((offset - sh.u0) / sh.rate, 0.0)] } else { vec![] });
+        }
+        let (ja, jb) = (((ua - offset) / step).ceil(), ((ub - offset) / step).floor());
+        if jb - ja + 1.0 > MAX_LISTED as f64 {
+            return Err(Error::OutOfRange {
+                name: "length",
+                value: self.length,
+                expected: "a segment with at most 2^20 critical points to list",
+            });
+        }
+        let mut out = Vec::new();
+        let mut j = ja;
+        while j <= jb {
+            let s = ((offset + j * step - sh.u0) / sh.rate).clamp(0.0, self.length);
+            out.push((s, j));
+            j += 1.0;
+        }
+        Ok(out)
+    }
+
+    /// Exact axis-aligned bounding box: the end points and every point where
+    /// the tangent is axis-parallel. θ is monotone between inflection points,
+    /// so each `θ = jπ/2` there is bracketed and found by bisection.
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] when the curve turns more than
+    /// [`MAX_LISTED`] quarter turns.
+    pub fn bounding_box(&self) -> Result<BBox, Error> {
+        let mut bb = BBox { x_min: f64::INFINITY, y_min: f64::INFINITY, x_max: f64::NEG_INFINITY, y_max: f64::NEG_INFINITY };
+        let mut add = |st: &CurveState| {
+            bb.x_min = bb.x_min.min(st.x);
+            bb.x_max = bb.x_max.max(st.x);
+            bb.y_min = bb.y_min.min(st.y);
+            bb.y_max = bb.y_max.max(st.y);
+        };
+        let mut knots = vec![0.0];
+        knots.extend(self.inflection_points()?);
+        knots.push(self.length);
+        let mut listed = 0usize;
+        for w in knots.windows(2) {
+            let (a, b) = (self.state(w[0])?, self.state(w[1])?);
+            add(&a);
+            add(&b);
+            let (lo, hi) = (a.theta.min(b.theta), a.theta.max(b.theta));
+            let (ja, jb) = ((lo / FRAC_PI_2).ceil(), (hi / FRAC_PI_2).floor());
+            if ja > jb {
+                continue;
+            }
+            listed += (jb - ja + 1.0) as usize;
+            if listed > MAX_LISTED {
+                return Err(Error::OutOfRange {
+                    name: "length",
+                    value: self.length,
+                    expected: "a curve turning at most 2^20 quarter turns",
+                });
+            }
+            let increasing = b.theta >= a.theta;
+            let mut j = ja;
+            while j <= jb {
+                let target = j * FRAC_PI_2;
+                let (mut lo_s, mut hi_s) = (w[0], w[1]);
+                for _ in 0..MAX_BISECTION {
+                    let mid = 0.5 * (lo_s + hi_s);
+                    if mid <= lo_s || mid >= hi_s {
+                        break;
+                    }
+                    if (self.state(mid)?.theta < target) == increasing {
+                        lo_s = mid;
+                    } else {
+                        hi_s = mid;
+                    }
+                }
+                add(&self.state(0.5 * (lo_s + hi_s))?);
+                j += 1.0;
+            }
+        }
+        Ok(bb)
+    }
+
+    fn with(&self, start: Pose, sigma: f64, kappa0: f64, dkappa0: f64, length: f64) -> Result<Self, Error> {
+        Elastica::new(start, sigma, kappa0, dkappa0, length)
+    }
+
+    /// The same curve moved by `(dx, dy)`.
+    pub fn translated(&self, dx: f64, dy: f64) -> Result<Self, Error> {
+        let p = Pose::new(self.start.x + finite("dx", dx)?, self.start.y + finite("dy", dy)?, self.start.theta);
+        self.with(p, self.sigma, self.kappa0, self.dkappa0, self.length)
+    }
+
+    /// The curve rotated by `angle` (radians, counter-clockwise) about `(cx, cy)`.
+    pub fn rotated(&self, angle: f64, cx: f64, cy: f64) -> Result<Self, Error> {
+        let (sa, ca) = finite("angle", angle)?.sin_cos();
+        let (dx, dy) = (self.start.x - finite("cx", cx)?, self.start.y - finite("cy", cy)?);
+        let p = Pose::new(cx + ca * dx - sa * dy, cy + sa * dx + ca * dy, self.start.theta + angle);
+        self.with(p, self.sigma, self.kappa0, self.dkappa0, self.length)
+    }
+
+    /// The curve scaled by `factor > 0` about the origin: lengths × λ,
+    /// κ / λ, κ' / λ², σ / λ² (BW section 4).
+    pub fn scaled(&self, factor: f64) -> Result<Self, Error> {
+        if !(finite("factor", factor)? > 0.0) {
+            return Err(Error::OutOfRange { name: "factor", value: factor, expected: "factor > 0" });
+        }
+        let l = factor;
+        let p = Pose::new(self.start.x * l, self.start.y * l, self.start.theta);
+        self.with(p, self.sigma / (l * l), self.kappa0 / l, self.dkappa0 / (l * l), self.length * l)
+    }
+
+    /// The mirror image in the x axis: `y → −y`, `θ → −θ`, `κ → −κ`.
+    pub fn mirrored(&self) -> Result<Self, Error> {
+        let p = Pose::new(self.start.x, -self.start.y, -self.start.theta);
+        self.with(p, self.sigma, -self.kappa0, -self.dkappa0, self.length)
+    }
+
+    /// The same point set traversed from the end: start at `x(L)` with
+    /// tangent `θ(L) + π`, `κ̃(t) = −κ(L − t)`, so `κ̃(0) = −κ(L)`,
+    /// `κ̃'(0) = κ'(L)`.
+    pub fn reversed(&self) -> Result<Self, Error> {
+        let e = self.end();
+        self.with(Pose::new(e.x, e.y, e.theta + PI), self.sigma, -e.kappa, e.dkappa, self.length)
+    }
+
+    /// The part on `[a, b]` (`0 ≤ a ≤ b ≤ L`) as its own segment.
+    pub fn subsegment(&self, a: f64, b: f64) -> Result<Self, Error> {
+        if !(finite("a", a)? >= 0.0 && finite("b", b)? >= a && b <= self.length) {
+            return Err(Error::OutOfRange { name: "a", value: a, expected: "0 <= a <= b <= length" });
+        }
+        let st = self.state(a)?;
+        self.with(Pose::new(st.x, st.y, st.theta), self.sigma, st.kappa, st.dkappa, b - a)
+    }
+
+    /// Split at `s ∈ [0, L]` into `[0, s]` and `[s, L]`.
+    pub fn split(&self, s: f64) -> Result<(Self, Self), Error> {
+        Ok((self.subsegment(0.0, s)?, self.subsegment(s, self.length)?))
+    }
+}
+
+impl ArcLengthCurve for Elastica {
+    fn length(&self) -> f64 {
+        self.length
+    }
+    fn state_at(&self, s: f64) -> Result<CurveState, Error> {
+        self.state(s)
+    }
+}

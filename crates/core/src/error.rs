@@ -1,0 +1,57 @@
+//! Typed errors of the core. Every public constructor and evaluator returns
+//! these instead of panicking; the message names the argument and the range
+//! that would have been accepted.
+
+use std::fmt;
+
+/// What went wrong, with the offending argument named.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum Error {
+    /// An argument was NaN or infinite.
+    NonFinite {
+        /// The argument's name.
+        name: &'static str,
+    },
+    /// An argument was finite but outside its domain.
+    OutOfRange {
+        /// The argument's name.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+        /// The accepted range, in words.
+        expected: &'static str,
+    },
+    /// A special-function routine of the `ellip` crate refused its input
+    /// (a defect here, since arguments are checked before the call).
+    Special(&'static str),
+}
+
+impl Error {
+    pub(crate) fn special(msg: &'static str) -> Self {
+        Error::Special(msg)
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::NonFinite { name } => write!(f, "{name} must be a finite number (got NaN or infinity)"),
+            Error::OutOfRange { name, value, expected } => {
+                write!(f, "{name} = {value} is out of range: expected {expected}")
+            }
+            Error::Special(msg) => write!(f, "special function failed: {msg}"),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+/// Check that `value` is finite, naming it in the error.
+pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, Error> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::NonFinite { name })
+    }
+}

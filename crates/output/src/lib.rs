@@ -1,0 +1,13 @@
+//! # truespline-output
+//!
+//! Turning exact curves into what other tools read: cubic Bézier paths that
+//! stay within a stated distance of the curve ([`fit_bezier`]), SVG path data
+//! ([`svg_path_data`]) and polylines ([`polyline`]). Works for any
+//! [`ArcLengthCurve`], not only elastica.
+
+mod bezier;
+mod svg;
+
+pub use bezier::{fit_bezier, BezierPath, CubicBez, MAX_SEGMENTS};
+pub use svg::{polyline, svg_path_data};
+pub use truespline_core::{ArcLengthCurve, Error};

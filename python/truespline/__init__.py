@@ -1,0 +1,38 @@
+"""truespline — exact minimal-energy plane curves.
+
+The core object is :class:`Elastica`, one segment of an elastic curve with
+tension σ, i.e. a curve whose curvature satisfies
+
+    κ'' + κ³/2 − σκ/2 = 0          (Brunnett & Wendt 1994, eq. 3),
+
+evaluated in closed form (Jacobi elliptic functions). Everything numeric is
+computed by the Rust core in ``truespline._core``.
+
+>>> import truespline as ts
+>>> c = ts.Elastica(sigma=0.0, kappa0=0.0, dkappa0=1.0, length=2.0)
+>>> c.regime
+'inflectional'
+"""
+
+from truespline._core import (
+    Elastica,
+    NonFiniteError,
+    OutOfRangeError,
+    Samples,
+    SpecialFunctionError,
+    TruesplineError,
+    complete_integrals,
+    jacobi,
+)
+
+__all__ = [
+    "Elastica",
+    "Samples",
+    "jacobi",
+    "complete_integrals",
+    "TruesplineError",
+    "NonFiniteError",
+    "OutOfRangeError",
+    "SpecialFunctionError",
+]
+__version__ = "0.1.0"
