@@ -467,7 +467,9 @@ impl Elastica {
     pub fn period(&self) -> f64 {
         match self.shape.regime {
             Regime::Line | Regime::Borderline => f64::INFINITY,
-            _ => 4.0 * self.shape.jac.quarter_period() / self.shape.rate,
+            // cn has period 4K in u, dn has period 2K.
+            Regime::Inflectional => 4.0 * self.shape.jac.quarter_period() / self.shape.rate,
+            _ => 2.0 * self.shape.jac.quarter_period() / self.shape.rate,
         }
     }
 

@@ -106,12 +106,13 @@ impl JacobiParam {
             scale: 1.0,
         };
         if mc > 0.0 {
-            // Descending Landen: k_{n} = (1-k'_{n-1})/(1+k'_{n-1}), written as
-            // k_{n-1}²/(1+k'_{n-1})² so that k' ≈ 1 does not cancel.
+            // Descending Landen: k_n = (1 − k'_{n−1})/(1 + k'_{n−1}); where k' is
+            // near 1 written as k_{n−1}²/(1 + k'_{n−1})² so it does not cancel.
+            // Each form uses only the well-determined one of m and mc.
             let (mut k_prev, mut kp_prev) = (m.sqrt(), kp);
-            while k_prev >= LANDEN_STOP && p.levels < MAX_LANDEN {
+            while (kp_prev < 0.5 || k_prev >= LANDEN_STOP) && p.levels < MAX_LANDEN {
                 let one_plus = 1.0 + kp_prev;
-                let kn = (k_prev / one_plus) * (k_prev / one_plus);
+                let kn = if kp_prev < 0.5 { (1.0 - kp_prev) / one_plus } else { (k_prev / one_plus) * (k_prev / one_plus) };
                 p.levels += 1;
                 p.kn[p.levels] = kn;
                 p.one_minus_kn[p.levels] = 2.0 * kp_prev / one_plus;

@@ -1,0 +1,103 @@
+"""Closed form against an independent ODE integration, 10,000 random segments.
+
+Error measures (all dimensionless, "relative to the segment's length"):
+  point     |Δx| / L
+  angle     |Δθ| / max(1, |θ|)                 (θ in radians)
+  curvature |Δκ|·L / max(1, max|κ|·L)
+  energy    |ΔE|·L / max(1, E·L)
+The closed forms must agree to 1e-10 in every family. The reference is a
+fixed-step 8th-order Runge–Kutta integration in extended precision (see
+reference.py); its own error is checked by halving the step. The measured worst
+cases are printed (pytest -s) and recorded in docs/accuracy.md.
+"""
+
+import numpy as np
+import pytest
+
+import truespline as ts
+from reference import frequency, integrate, random_segments
+
+FRACTIONS = (0.25, 0.5, 0.75, 1.0)
+TOL = 1e-10
+FAMILIES = random_segments()
+
+
+def closed_form(rows):
+    out = np.empty((len(rows), len(FRACTIONS), 6))
+    for i, (sig, k0, dk0, length) in enumerate(rows):
+        c = ts.Elastica(sig, k0, dk0, length)
+        out[i] = c.evaluate(np.asarray(FRACTIONS) * length)
+    return out
+
+
+def errors(rows, got, ref):
+    length = rows[:, 3][:, None]
+    pos = np.hypot(got[..., 0] - ref[..., 0], got[..., 1] - ref[..., 1]) / length
+    ang = np.abs(got[..., 2] - ref[..., 2]) / np.maximum(1, np.abs(ref[..., 2]))
+    kmax = np.max(np.abs(ref[..., 3]), axis=1, keepdims=True)
+    kap = np.abs(got[..., 3] - ref[..., 3]) * length / np.maximum(1, kmax * length)
+    en = np.abs(got[..., 5] - ref[..., 5]) * length / np.maximum(1, ref[..., 5] * length)
+    return {"point": pos.max(axis=1), "angle": ang.max(axis=1), "curvature": kap.max(axis=1), "energy": en.max(axis=1)}
+
+
+def reference(rows, refine=2):
+    """The ODE reference, in chunks of similar frequency (the step is set by
+    the fastest row of a chunk)."""
+    order = np.argsort(frequency(rows))
+    ref = np.empty((len(rows), len(FRACTIONS), 6))
+    for chunk in np.array_split(order, max(1, len(rows) // 1000)):
+        ref[chunk] = integrate(rows[chunk], FRACTIONS, refine=refine)
+    return ref
+
+
+def family_errors(name):
+    rows = FAMILIES[name]
+    return rows, errors(rows, closed_form(rows), reference(rows))
+
+
+def test_ten_thousand_segments():
+    assert sum(len(r) for r in FAMILIES.values()) >= 10_000
+
+
+@pytest.mark.parametrize("name", sorted(FAMILIES))
+def test_closed_form_matches_ode(name):
+    rows, err = family_errors(name)
+    worst = {k: float(v.max()) for k, v in err.items()}
+    print(f"\n{name:16s} n={len(rows):5d} " + " ".join(f"{k}={v:.1e}" for k, v in worst.items()))
+    for k, v in err.items():
+        i = int(np.argmax(v))
+        assert v[i] <= TOL, f"{name}: {k} error {v[i]:.2e} for (sigma, kappa0, dkappa0, L) = {tuple(rows[i])}"
+
+
+def test_regimes_are_covered():
+    seen = set()
+    for rows in FAMILIES.values():
+        for sig, k0, dk0, length in rows[:200]:
+            seen.add(ts.Elastica(sig, k0, dk0, length).regime)
+    assert seen == {"line", "circle", "non_inflectional", "borderline", "inflectional"}
+
+
+@pytest.mark.parametrize("name", sorted(FAMILIES))
+def test_reference_self_consistency(name):
+    """The reference's own error: halving its step changes it by far less
+    than the tolerance (8th order: the refined run is ~256x closer still)."""
+    rows = FAMILIES[name][:: max(1, len(FAMILIES[name]) // 50)]
+    err = errors(rows, reference(rows, refine=1), reference(rows, refine=2))
+    assert max(float(v.max()) for v in err.values()) < TOL / 10
+
+
+def test_period_closes_the_curvature():
+    """After one period T the ODE solution has κ, κ' back at κ0, κ0' and has
+    turned by 0 (inflectional) or ±2π (non-inflectional)."""
+    rows = []
+    for sig, k0, dk0, _ in FAMILIES["generic"][:400]:
+        c = ts.Elastica(sig, k0, dk0, 1.0)
+        if np.isfinite(c.period) and c.period < 50:
+            rows.append((sig, k0, dk0, c.period, 0.0 if c.inflectional else 2 * np.pi * np.sign(k0)))
+    rows = np.array(rows)
+    ref = reference(rows[:, :4])[:, -1]
+    k = rows[:, 1]
+    scale = np.maximum(1, np.abs(k) * rows[:, 3])
+    assert np.max(np.abs(ref[:, 3] - k) * rows[:, 3] / scale) < TOL
+    assert np.max(np.abs(ref[:, 4] - rows[:, 2]) * rows[:, 3] ** 2 / scale**2) < TOL
+    assert np.max(np.abs(ref[:, 2] - rows[:, 4])) < TOL
