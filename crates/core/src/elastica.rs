@@ -34,12 +34,18 @@
 //! theorem with the argument `u(s) − u(0)`, which is small when `s` is.
 
 use crate::error::{finite, Error};
-use crate::jacobi::{JacobiParam, MAX_HALF_PERIODS};
+use crate::jacobi::{JacobiParam, JacobiValues, MAX_HALF_PERIODS};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Bisection steps when locating a point of given tangent angle (bounding
 /// box): 64 halvings of a bracket reach the spacing of doubles.
 const MAX_BISECTION: usize = 64;
+
+/// `sample` evaluates the Jacobi functions directly at every this many
+/// points and steps by the addition theorem in between: each step rounds a
+/// few ulp, so 32 steps stay below 1e-14 while costing a fifth of a direct
+/// evaluation.
+const SAMPLE_ANCHOR: usize = 32;
 
 /// Most critical points (inflections, extrema, bounding-box touch points)
 /// one query lists; beyond it the query returns an error rather than a
@@ -274,10 +280,17 @@ impl Shape {
         if self.regime == Regime::Line {
             return Ok(Local { x: s, y: 0.0, psi: 0.0, kappa: 0.0, dkappa: 0.0, energy: 0.0 });
         }
+        Ok(self.local_from(s, &self.jac.eval(self.rate * s)?))
+    }
+
+    /// As [`local`](Self::local), given the Jacobi values at `v = rate·s`.
+    fn local_from(&self, s: f64, j: &JacobiValues) -> Local {
+        if self.regime == Regime::Line {
+            return Local { x: s, y: 0.0, psi: 0.0, kappa: 0.0, dkappa: 0.0, energy: 0.0 };
+        }
         let (m, km) = (self.jac.m(), self.kappa_m);
         let (s0, c0, d0) = (self.s0, self.c0, self.d0);
         let v = self.rate * s;
-        let j = self.jac.eval(v)?;
         let (sn, cn, dn) = (j.sn, j.cn, j.dn);
         // Addition theorem DLMF 22.8.1–3 for u0 + v; the denominator
         // 1 − m s0² sn² written as mc + m (c0² + s0² cn²), free of cancellation.
@@ -317,14 +330,14 @@ impl Shape {
         }
         let (cp, sp) = (self.cos_phi, self.sin_phi);
         let g = self.sign;
-        Ok(Local {
+        Local {
             x: i_c * cp - i_s * sp,
             y: g * (i_c * sp + i_s * cp),
             psi: g * psi,
             kappa: g * kappa,
             dkappa: g * dkappa,
             energy,
-        })
+        }
     }
 
     /// Jacobi argument at arc length s (for locating extrema and zeros).
@@ -341,6 +354,8 @@ impl Shape {
 #[derive(Debug, Clone, Copy)]
 pub struct Elastica {
     start: Pose,
+    /// `(sin θ0, cos θ0)`.
+    start_dir: (f64, f64),
     sigma: f64,
     kappa0: f64,
     dkappa0: f64,
@@ -410,7 +425,7 @@ impl Elastica {
                 expected: "a length of at most 1e13 half periods of the curvature",
             });
         }
-        Ok(Elastica { start, sigma, kappa0, dkappa0, length, shape })
+        Ok(Elastica { start, start_dir: start.theta.sin_cos(), sigma, kappa0, dkappa0, length, shape })
     }
 
     /// Start pose.
@@ -487,9 +502,14 @@ impl Elastica {
     /// is more than 10¹³ half periods away.
     pub fn state(&self, s: f64) -> Result<CurveState, Error> {
         finite("s", s)?;
-        let l = self.shape.local(s)?;
-        let (sin_t, cos_t) = self.start.theta.sin_cos();
-        Ok(CurveState {
+        Ok(self.place(s, &self.shape.local(s)?))
+    }
+
+    /// Start-frame data to the caller's frame.
+    #[inline]
+    fn place(&self, s: f64, l: &Local) -> CurveState {
+        let (sin_t, cos_t) = self.start_dir;
+        CurveState {
             s,
             x: self.start.x + l.x * cos_t - l.y * sin_t,
             y: self.start.y + l.x * sin_t + l.y * cos_t,
@@ -497,7 +517,7 @@ impl Elastica {
             kappa: l.kappa,
             dkappa: l.dkappa,
             energy: l.energy,
-        })
+        }
     }
 
     /// State at the end, `s = L`.
@@ -515,7 +535,19 @@ impl Elastica {
             return Err(Error::OutOfRange { name: "n", value: n as f64, expected: "n >= 2 samples" });
         }
         let h = self.length / (n - 1) as f64;
-        (0..n).map(|i| self.state(if i + 1 == n { self.length } else { i as f64 * h })).collect()
+        let sh = &self.shape;
+        let step = sh.jac.eval(sh.rate * h)?;
+        let mut out = Vec::with_capacity(n);
+        let mut j = step;
+        // Stepping needs a step of at most K (and is pointless for a line).
+        let direct = sh.regime == Regime::Line || !(sh.rate * h <= 0.5 * sh.jac.quarter_period());
+        for i in 0..n {
+            let s = if i + 1 == n { self.length } else { i as f64 * h };
+            // Re-anchor every SAMPLE_ANCHOR points; step by the addition theorem between.
+            j = if direct || i % SAMPLE_ANCHOR == 0 || i + 1 == n { sh.jac.eval(sh.rate * s)? } else { sh.jac.add(&j, &step) };
+            out.push(self.place(s, &sh.local_from(s, &j)));
+        }
+        Ok(out)
     }
 
     /// Bending energy `∫₀ᴸ κ² ds` (BW eq. 1 without the tension term).

@@ -210,6 +210,26 @@ impl JacobiParam {
         })
     }
 
+    /// Values at `u + h` from the values at `u` and at `h` by the addition
+    /// theorems (DLMF 22.8.1–3; for `D`, DLMF 22.16.27 in the form
+    /// `D(u+h) = D(u) + D(h) + sn u sn h sn(u+h)`). Each step rounds a few
+    /// ulp, so a caller re-anchors with [`eval`](Self::eval) every few dozen
+    /// steps. Requires `|h| ≤ K` (the amplitude is unwrapped against
+    /// `am u + am h`, which is then within π/2 of `am(u + h)`).
+    #[inline]
+    pub fn add(&self, a: &JacobiValues, h: &JacobiValues) -> JacobiValues {
+        let m = self.m;
+        // 1 − m sn²a sn²h as mc + m (cn²a + sn²a cn²h): free of cancellation.
+        let den = self.mc + m * (a.cn * a.cn + a.sn * a.sn * h.cn * h.cn);
+        let sn = (a.sn * h.cn * h.dn + h.sn * a.cn * a.dn) / den;
+        let cn = (a.cn * h.cn - a.sn * h.sn * a.dn * h.dn) / den;
+        let dn = (a.dn * h.dn - m * a.sn * h.sn * a.cn * h.cn) / den;
+        let guess = a.am + h.am;
+        let off = sn.atan2(cn) - guess;
+        let am = guess + (off - std::f64::consts::TAU * (off / std::f64::consts::TAU).round());
+        JacobiValues { sn, cn, dn, am, d: a.d + h.d + a.sn * h.sn * sn }
+    }
+
     /// `m = 1`: hyperbolic limit, no period.
     fn eval_m1(&self, u: f64) -> JacobiValues {
         let sn = u.tanh();

@@ -232,3 +232,20 @@ fn bad_input_is_a_typed_error() {
     let msg = Elastica::new(p, 0.0, 0.0, 0.0, -1.0).unwrap_err().to_string();
     assert!(msg.contains("length") && msg.contains(">= 0"), "{msg}");
 }
+
+#[test]
+fn sampling_by_addition_steps_matches_direct_evaluation() {
+    for c in random_curves(100) {
+        let tol = 1e-13 * scale(&c).powi(2) * (1.0 + c.start().x.abs() + c.start().y.abs());
+        for &n in &[2usize, 3, 33, 1000] {
+            let pts = c.sample(n).unwrap();
+            assert_eq!(pts.len(), n);
+            assert_eq!(pts[n - 1].s, c.length());
+            for p in &pts {
+                let q = c.state(p.s).unwrap();
+                assert!((p.x - q.x).abs() < tol && (p.y - q.y).abs() < tol && (p.theta - q.theta).abs() < tol);
+                assert!((p.kappa - q.kappa).abs() < tol * (1.0 + q.kappa.abs()) && (p.energy - q.energy).abs() < tol * (1.0 + q.energy));
+            }
+        }
+    }
+}
