@@ -502,7 +502,16 @@ impl Elastica {
     /// is more than 10¹³ half periods away.
     pub fn state(&self, s: f64) -> Result<CurveState, Error> {
         finite("s", s)?;
+        if s == 0.0 {
+            return Ok(self.start_state());
+        }
         Ok(self.place(s, &self.shape.local(s)?))
+    }
+
+    /// The defining data at s = 0, exactly as given.
+    fn start_state(&self) -> CurveState {
+        let p = self.start;
+        CurveState { s: 0.0, x: p.x, y: p.y, theta: p.theta, kappa: self.kappa0, dkappa: self.dkappa0, energy: 0.0 }
     }
 
     /// Start-frame data to the caller's frame.
@@ -545,7 +554,7 @@ impl Elastica {
             let s = if i + 1 == n { self.length } else { i as f64 * h };
             // Re-anchor every SAMPLE_ANCHOR points; step by the addition theorem between.
             j = if direct || i % SAMPLE_ANCHOR == 0 || i + 1 == n { sh.jac.eval(sh.rate * s)? } else { sh.jac.add(&j, &step) };
-            out.push(self.place(s, &sh.local_from(s, &j)));
+            out.push(if i == 0 { self.start_state() } else { self.place(s, &sh.local_from(s, &j)) });
         }
         Ok(out)
     }

@@ -2,9 +2,8 @@
 //! tolerance.
 //!
 //! Each piece interpolates the curve's end points and end tangent
-//! *directions* (G¹); the two handle lengths are the least-squares fit to
-//! interior samples with Newton re-parametrisation (Schneider, "An algorithm
-//! for automatically fitting digitized curves", Graphics Gems 1990). The
+//! *directions* (G¹); the two handle lengths are the least-squares fit of
+//! the normal distances of interior curve samples (Gauss–Newton). The
 //! pieces are chosen greedily — each as long as the tolerance allows, found
 //! by bisection on its end — which gives the fewest pieces whenever a
 //! sub-piece of a fitting piece also fits. The distance of every piece is
@@ -19,10 +18,12 @@ pub const MAX_SEGMENTS: usize = 100_000;
 const FIT_SAMPLES: usize = 16;
 /// Points per direction used to measure a piece's distance.
 const CHECK_SAMPLES: usize = 48;
-/// Alternations of handle fit and re-parametrisation.
-const FIT_ROUNDS: usize = 4;
+/// Gauss–Newton iterations of the handle fit.
+const FIT_ROUNDS: usize = 8;
 /// Newton steps for a nearest point (each side of the distance check).
 const NEWTON_STEPS: usize = 6;
+/// Golden-section steps refining the largest sampled distance (0.618^20 ≈ 1e-4 of the bracket).
+const GOLDEN_STEPS: usize = 20;
 /// Bisection steps when searching the longest piece that fits.
 const LONGEST_PIECE_STEPS: usize = 40;
 
@@ -84,53 +85,82 @@ fn pt(st: &CurveState) -> [f64; 2] {
     [st.x, st.y]
 }
 
-/// The G¹ cubic on `[a, b]` with handle lengths fitted to the curve.
+/// The G¹ cubic on `[a, b]` with handle lengths fitted to the curve: the
+/// handle lengths minimise the sum of squared normal distances of
+/// [`FIT_SAMPLES`] curve points from the cubic (Gauss–Newton, Jacobian by
+/// differences), starting from the circular-arc handles.
 fn fit_piece<C: ArcLengthCurve>(curve: &C, a: &CurveState, b: &CurveState) -> Result<CubicBez, Error> {
     let (p0, p3) = (pt(a), pt(b));
     let t0 = [a.theta.cos(), a.theta.sin()];
     let t1 = [b.theta.cos(), b.theta.sin()];
-    let chord = dist(p0, p3);
     let h = b.s - a.s;
     let mut samples = [[0.0; 2]; FIT_SAMPLES];
+    let mut normals = [[0.0; 2]; FIT_SAMPLES];
     let mut ts = [0.0; FIT_SAMPLES];
-    for (j, (q, t)) in samples.iter_mut().zip(ts.iter_mut()).enumerate() {
-        *t = (j + 1) as f64 / (FIT_SAMPLES + 1) as f64;
-        *q = pt(&curve.state_at(a.s + *t * h)?);
+    for j in 0..FIT_SAMPLES {
+        ts[j] = (j + 1) as f64 / (FIT_SAMPLES + 1) as f64;
+        let st = curve.state_at(a.s + ts[j] * h)?;
+        samples[j] = pt(&st);
+        normals[j] = [-st.theta.sin(), st.theta.cos()];
     }
-    // Start from the handle length of a circular arc of the same turning,
-    // (4/3)·tan(Δθ/4)·radius, which is exact for circles.
+    // Circular-arc handles (4/3)·tan(Δθ/4)·radius: exact for circles' G¹ data.
     let turn = (b.theta - a.theta).abs();
     let arc_guess = if turn > 1e-6 && turn < 3.0 { 4.0 / 3.0 * (turn / 4.0).tan() * h / turn } else { h / 3.0 };
     let build = |al: f64, be: f64| CubicBez {
         p: [p0, [p0[0] + al * t0[0], p0[1] + al * t0[1]], [p3[0] - be * t1[0], p3[1] - be * t1[1]], p3],
     };
-    let mut bez = build(arc_guess, arc_guess);
+    // Signed normal distances of the samples from the cubic (warm-started t).
+    let residuals = |al: f64, be: f64, ts: &mut [f64; FIT_SAMPLES]| {
+        let bez = build(al, be);
+        let mut r = [0.0; FIT_SAMPLES];
+        for j in 0..FIT_SAMPLES {
+            ts[j] = nearest_t(&bez, samples[j], ts[j]);
+            r[j] = dot(sub(bez.eval(ts[j]), samples[j]), normals[j]);
+        }
+        r
+    };
+    let norm2 = |r: &[f64; FIT_SAMPLES]| r.iter().map(|v| v * v).sum::<f64>();
+    let (mut al, mut be) = (arc_guess, arc_guess);
+    let mut r = residuals(al, be, &mut ts);
+    let ok = |v: f64| v.is_finite() && v > 1e-9 * h && v < 2.0 * h;
     for _ in 0..FIT_ROUNDS {
-        // Least squares for (α, β): B(t) = fixed(t) + α b1 t0 − β b2 t1.
-        let (mut c00, mut c01, mut c11, mut x0, mut x1) = (0.0, 0.0, 0.0, 0.0, 0.0);
-        for (q, &t) in samples.iter().zip(&ts) {
-            let mt = 1.0 - t;
-            let (b0, b1, b2, b3) = (mt * mt * mt, 3.0 * mt * mt * t, 3.0 * mt * t * t, t * t * t);
-            let a1 = [b1 * t0[0], b1 * t0[1]];
-            let a2 = [-b2 * t1[0], -b2 * t1[1]];
-            let fixed = [(b0 + b1) * p0[0] + (b2 + b3) * p3[0], (b0 + b1) * p0[1] + (b2 + b3) * p3[1]];
-            let r = sub(*q, fixed);
-            c00 += dot(a1, a1);
-            c01 += dot(a1, a2);
-            c11 += dot(a2, a2);
-            x0 += dot(a1, r);
-            x1 += dot(a2, r);
+        let d = 1e-7 * h;
+        let (mut ta, mut tb) = (ts, ts);
+        let ra = residuals(al + d, be, &mut ta);
+        let rb = residuals(al, be + d, &mut tb);
+        let (mut c00, mut c01, mut c11, mut g0, mut g1) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        for j in 0..FIT_SAMPLES {
+            let (ja, jb) = ((ra[j] - r[j]) / d, (rb[j] - r[j]) / d);
+            c00 += ja * ja;
+            c01 += ja * jb;
+            c11 += jb * jb;
+            g0 += ja * r[j];
+            g1 += jb * r[j];
         }
         let det = c00 * c11 - c01 * c01;
-        let (al, be) = if det.abs() > 1e-12 * c00 * c11 { ((x0 * c11 - x1 * c01) / det, (c00 * x1 - c01 * x0) / det) } else { (f64::NAN, f64::NAN) };
-        // Handles must point forward and stay shorter than the arc.
-        let ok = |v: f64| v.is_finite() && v > 1e-9 * h && v < h.max(chord);
-        bez = if ok(al) && ok(be) { build(al, be) } else { build(arc_guess, arc_guess) };
-        for (q, t) in samples.iter().zip(ts.iter_mut()) {
-            *t = nearest_t(&bez, *q, *t);
+        if !(det > 0.0) {
+            break;
+        }
+        let (mut da, mut db) = (-(c11 * g0 - c01 * g1) / det, -(c00 * g1 - c01 * g0) / det);
+        let mut improved = false;
+        for _ in 0..4 {
+            let (na, nb) = (al + da, be + db);
+            if ok(na) && ok(nb) {
+                let mut tn = ts;
+                let rn = residuals(na, nb, &mut tn);
+                if norm2(&rn) < norm2(&r) {
+                    (al, be, r, ts, improved) = (na, nb, rn, tn, true);
+                    break;
+                }
+            }
+            da *= 0.5;
+            db *= 0.5;
+        }
+        if !improved {
+            break;
         }
     }
-    Ok(bez)
+    Ok(build(al, be))
 }
 
 /// Parameter of the point of `bez` nearest to `q`, by Newton from `t`.
@@ -167,18 +197,51 @@ fn curve_distance<C: ArcLengthCurve>(curve: &C, q: [f64; 2], mut s: f64, lo: f64
     Ok(dist(pt(&st), q))
 }
 
-/// Largest distance between the curve on `[a, b]` and `bez`, both ways.
+/// Largest distance between the curve on `[a, b]` and `bez`, both ways:
+/// [`CHECK_SAMPLES`] points each way, then the largest sample of each way
+/// refined by golden-section search between its neighbours.
 fn piece_error<C: ArcLengthCurve>(curve: &C, a: f64, b: f64, bez: &CubicBez) -> Result<f64, Error> {
-    let mut worst: f64 = 0.0;
-    for j in 1..CHECK_SAMPLES {
-        let t = j as f64 / CHECK_SAMPLES as f64;
+    // Distance at fraction t: curve point to cubic, and cubic point to curve.
+    let curve_to_bez = |t: f64| -> Result<f64, Error> {
         let q = pt(&curve.state_at(a + t * (b - a))?);
-        let tb = nearest_t(bez, q, t);
-        worst = worst.max(dist(bez.eval(tb), q));
-        let pb = bez.eval(t);
-        worst = worst.max(curve_distance(curve, pb, a + t * (b - a), a, b)?);
+        Ok(dist(bez.eval(nearest_t(bez, q, t)), q))
+    };
+    let bez_to_curve = |t: f64| curve_distance(curve, bez.eval(t), a + t * (b - a), a, b);
+    let mut worst: f64 = 0.0;
+    for f in [&curve_to_bez as &dyn Fn(f64) -> Result<f64, Error>, &bez_to_curve] {
+        let (mut best, mut best_j) = (0.0, 0);
+        for j in 1..CHECK_SAMPLES {
+            let e = f(j as f64 / CHECK_SAMPLES as f64)?;
+            if e > best {
+                (best, best_j) = (e, j);
+            }
+        }
+        let n = CHECK_SAMPLES as f64;
+        let (lo, hi) = (((best_j as f64 - 1.0) / n).max(0.0), ((best_j as f64 + 1.0) / n).min(1.0));
+        worst = worst.max(best).max(golden_max(f, lo, hi)?);
     }
     Ok(worst)
+}
+
+/// Largest value of `f` on `[lo, hi]` by golden-section search (`f` unimodal there).
+fn golden_max(f: &dyn Fn(f64) -> Result<f64, Error>, mut lo: f64, mut hi: f64) -> Result<f64, Error> {
+    const INV_PHI: f64 = 0.618_033_988_749_894_8;
+    let (mut x1, mut x2) = (hi - INV_PHI * (hi - lo), lo + INV_PHI * (hi - lo));
+    let (mut f1, mut f2) = (f(x1)?, f(x2)?);
+    for _ in 0..GOLDEN_STEPS {
+        if f1 > f2 {
+            hi = x2;
+            (x2, f2) = (x1, f1);
+            x1 = hi - INV_PHI * (hi - lo);
+            f1 = f(x1)?;
+        } else {
+            lo = x1;
+            (x1, f1) = (x2, f2);
+            x2 = lo + INV_PHI * (hi - lo);
+            f2 = f(x2)?;
+        }
+    }
+    Ok(f1.max(f2))
 }
 
 /// Fit `curve` by cubic Bézier pieces whose distance from the curve is at

@@ -1,0 +1,48 @@
+# truespline: `make demo` builds everything and writes the report;
+# `make test` builds everything and runs every test (Rust and Python).
+# Needs Rust (cargo), Python >= 3.9 with venv, and a C compiler.
+
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+PIP    := $(VENV)/bin/pip
+STAMP  := $(VENV)/.deps-stamp
+BUILT  := $(VENV)/.built-stamp
+SOURCES := $(shell find crates python -name '*.rs' -o -name '*.py' -o -name 'Cargo.toml' 2>/dev/null) Cargo.toml pyproject.toml
+
+.PHONY: all build demo test test-rust test-python bench clean
+
+all: build
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PIP) install --quiet --upgrade pip
+	$(PIP) install --quiet "maturin>=1.5,<2" numpy matplotlib pytest scipy mpmath
+	touch $@
+
+$(BUILT): $(STAMP) $(SOURCES)
+	$(VENV)/bin/maturin develop --release --quiet
+	touch $@
+
+build: $(BUILT)
+
+demo: build
+	mkdir -p build
+	$(VENV)/bin/truespline curve --sigma 0 --kappa0 0 --dkappa0 1 --length 4 --svg build/demo-curve.svg
+	$(VENV)/bin/truespline reproduce --out build/report
+	@echo "Open build/report/index.html to see the report."
+
+test-rust:
+	cargo test --workspace --exclude truespline-python --release
+
+test-python: build
+	$(PY) -m pytest -q
+
+test: test-rust test-python
+
+bench: build
+	cargo bench -p truespline-core --bench eval
+	$(PY) bench/bench_eval.py
+
+clean:
+	rm -rf $(VENV) build target

@@ -1,0 +1,59 @@
+//! Bézier fit: end conditions, continuity, error bound on a dense check.
+use truespline_core::{ArcLengthCurve, Elastica, Pose};
+use truespline_output::{fit_bezier, polyline, svg_path_data};
+
+fn dist_to_curve_brute(c: &Elastica, q: [f64; 2], n: usize) -> f64 {
+    // Dense sampling plus local refinement by ternary search on |x(s) − q|.
+    let l = c.length();
+    let d = |s: f64| {
+        let st = c.state_at(s).unwrap();
+        (st.x - q[0]).hypot(st.y - q[1])
+    };
+    let (mut best, mut arg) = (f64::INFINITY, 0);
+    for i in 0..=n {
+        let v = d(l * i as f64 / n as f64);
+        if v < best {
+            (best, arg) = (v, i);
+        }
+    }
+    let (mut lo, mut hi) = ((arg as f64 - 1.0).max(0.0) * l / n as f64, ((arg + 1) as f64).min(n as f64) * l / n as f64);
+    for _ in 0..100 {
+        let (m1, m2) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
+        if d(m1) < d(m2) { hi = m2 } else { lo = m1 }
+    }
+    best.min(d(0.5 * (lo + hi)))
+}
+
+#[test]
+fn fit_meets_tolerance_and_end_conditions() {
+    for (sig, k0, dk0, l) in [(0.0, 0.0, 1.0, 4.0), (5.0, 1.0, 3.0, 6.0), (-3.0, 1.0, 2.0, 5.0), (4.0, 2.0, 0.0, 3.0)] {
+        let c = Elastica::new(Pose::new(1.0, -2.0, 0.3), sig, k0, dk0, l).unwrap();
+        for tol in [1e-2, 1e-5] {
+            let p = fit_bezier(&c, tol).unwrap();
+            assert!(p.max_error <= tol);
+            let (a, b) = (c.state_at(0.0).unwrap(), c.end());
+            assert_eq!(p.segments[0].p[0], [a.x, a.y]);
+            assert_eq!(p.segments.last().unwrap().p[3], [b.x, b.y]);
+            for w in p.segments.windows(2) {
+                assert_eq!(w[0].p[3], w[1].p[0]);
+            }
+            for seg in &p.segments {
+                for j in 0..=20 {
+                    let q = seg.eval(j as f64 / 20.0);
+                    assert!(dist_to_curve_brute(&c, q, 4000) <= tol * (1.0 + 1e-9));
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn svg_and_polyline() {
+    let c = Elastica::new(Pose::default(), 1.0, 1.0, 0.0, 1.0).unwrap();
+    let p = fit_bezier(&c, 1e-4).unwrap();
+    let d = svg_path_data(&p);
+    assert!(d.starts_with("M 0 0 C ") && d.matches('C').count() == p.segments.len());
+    let pts = polyline(&c, 5).unwrap();
+    assert_eq!(pts.len(), 5);
+    assert!(fit_bezier(&c, 0.0).is_err() && fit_bezier(&c, f64::NAN).is_err() && polyline(&c, 1).is_err());
+}

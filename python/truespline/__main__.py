@@ -1,0 +1,5 @@
+import sys
+
+from truespline.cli import main
+
+sys.exit(main())

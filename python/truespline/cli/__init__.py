@@ -1,0 +1,83 @@
+"""The ``truespline`` command line.
+
+Subcommands register themselves in :data:`COMMANDS`; each gets its own
+argparse sub-parser. Machine output is JSON (``--json``), angles in radians;
+on the command line angles are degrees. Bad input exits with status 2 and
+one line on stderr.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+
+from truespline import __version__
+from truespline.cli import curve, reproduce
+
+COMMANDS = (curve, reproduce)
+
+
+class UsageError(ValueError):
+    """Bad command-line input: reported in one line, exit status 2."""
+
+
+def parse_pose(text: str) -> tuple[float, float, float]:
+    """``X,Y,DEG`` → (x, y, theta in radians)."""
+    parts = text.split(",")
+    try:
+        x, y, deg = (float(p) for p in parts)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected X,Y,DEG (three numbers separated by commas), got {text!r}") from None
+    if not all(math.isfinite(v) for v in (x, y, deg)):
+        raise argparse.ArgumentTypeError(f"pose values must be finite numbers, got {text!r}")
+    return x, y, math.radians(deg)
+
+
+def finite_float(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not math.isfinite(v):
+        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
+    return v
+
+
+def write_json(obj: dict) -> None:
+    json.dump(obj, sys.stdout, indent=2, allow_nan=False)
+    sys.stdout.write("\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="truespline",
+        description="Exact minimal-energy plane curves (elastica). Angles on the command line are "
+        "degrees, in JSON radians. Negative values for pose options need '=': --start=-1,0,90.",
+    )
+    p.add_argument("--version", action="version", version=f"truespline {__version__}")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+    for mod in COMMANDS:
+        mod.register(sub)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not args.command:
+        parser.print_help()
+        return 2
+    try:
+        return int(args.run(args) or 0)
+    except (ValueError, UsageError) as e:
+        print(f"truespline {args.command}: error: {e}", file=sys.stderr)
+        return 2
+    except OSError as e:
+        print(f"truespline {args.command}: error: {e.strerror or e}: {e.filename or ''}".rstrip(": "), file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,100 @@
+"""Drawing curves for people: standalone SVG documents (exact Bézier paths)
+and PNG images (matplotlib), plus the JSON form of a curve for machines."""
+
+from __future__ import annotations
+
+import math
+from typing import Iterable, Sequence
+
+from truespline._core import Elastica
+
+# Colours for several curves in one drawing (colour-blind safe, Okabe–Ito).
+PALETTE = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442", "#000000")
+
+
+def finite_or_none(v: float) -> float | None:
+    """JSON has no inf/NaN: such values are written as null."""
+    return v if math.isfinite(v) else None
+
+
+def curve_json(c: Elastica, tol: float = 1e-6, samples: int = 0) -> dict:
+    """The machine form of one curve: its defining data and derived numbers,
+    angles in radians. Keys are a contract: add, never rename."""
+    x0, y0, t0 = c.start
+    x1, y1, t1 = c.end
+    out = {
+        "sigma": c.sigma,
+        "kappa0": c.kappa0,
+        "dkappa0": c.dkappa0,
+        "length": c.length,
+        "start": {"x": x0, "y": y0, "theta": t0},
+        "end": {"x": x1, "y": y1, "theta": t1, "kappa": float(c.kappa(c.length)), "dkappa": float(c.dkappa(c.length))},
+        "regime": c.regime,
+        "inflectional": c.inflectional,
+        "kappa_m": c.kappa_m,
+        "parameter": c.parameter,
+        "period": finite_or_none(c.period),
+        "periods": c.periods,
+        "bending_energy": c.bending_energy,
+        "total_energy": c.total_energy,
+        "inflection_points": c.inflection_points(),
+        "curvature_extrema": [{"s": s, "kappa": k, "is_max": m} for s, k, m in c.curvature_extrema()],
+        "bounding_box": list(c.bounding_box()),
+        "svg_path": c.to_svg_path(tol),
+        "svg_tolerance": tol,
+    }
+    if samples:
+        out["points"] = c.to_polyline(samples).tolist()
+    return out
+
+
+def svg_document(curves: Sequence[Elastica], tol: float = 1e-6, width_px: int = 640) -> str:
+    """A standalone SVG drawing the curves as exact-to-`tol` Bézier paths,
+    y axis up, with start (filled) and end (open) points marked."""
+    boxes = [c.bounding_box() for c in curves]
+    xmin = min(b[0] for b in boxes)
+    ymin = min(b[1] for b in boxes)
+    xmax = max(b[2] for b in boxes)
+    ymax = max(b[3] for b in boxes)
+    span = max(xmax - xmin, ymax - ymin, 1e-12)
+    pad = 0.06 * span
+    vx, vy, vw, vh = xmin - pad, -(ymax + pad), (xmax - xmin) + 2 * pad, (ymax - ymin) + 2 * pad
+    stroke = span / 250
+    parts = [
+        f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="{vx} {vy} {vw} {vh}" '
+        f'width="{width_px}" height="{max(1, round(width_px * vh / vw))}">',
+        '<g transform="scale(1,-1)">',
+    ]
+    for i, c in enumerate(curves):
+        col = PALETTE[i % len(PALETTE)]
+        parts.append(f'<path d="{c.to_svg_path(tol)}" fill="none" stroke="{col}" stroke-width="{stroke}"/>')
+        (x0, y0, _), (x1, y1, _) = c.start, c.end
+        parts.append(f'<circle cx="{x0}" cy="{y0}" r="{2.5 * stroke}" fill="{col}"/>')
+        parts.append(f'<circle cx="{x1}" cy="{y1}" r="{2.5 * stroke}" fill="white" stroke="{col}" stroke-width="{stroke}"/>')
+    parts += ["</g>", "</svg>", ""]
+    return "\n".join(parts)
+
+
+def plot_png(curves: Iterable[Elastica], path: str, title: str = "", samples: int = 1000) -> None:
+    """A PNG of the curves (left) and their curvature κ(s) (right)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax, axk) = plt.subplots(1, 2, figsize=(10, 4.2))
+    for i, c in enumerate(curves):
+        col = PALETTE[i % len(PALETTE)]
+        smp = c.sample(samples)
+        ax.plot(smp.x, smp.y, color=col, lw=1.6, label=f"{c.regime}, E={c.bending_energy:.4g}")
+        axk.plot(smp.s, smp.kappa, color=col, lw=1.4)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_title(title or "curve")
+    ax.legend(fontsize=8)
+    axk.axhline(0, color="0.7", lw=0.8)
+    axk.set_xlabel("s")
+    axk.set_ylabel("κ(s)")
+    axk.set_title("curvature")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
