@@ -3,25 +3,29 @@ use truespline_core::{ArcLengthCurve, Elastica, Pose};
 use truespline_output::{fit_bezier, polyline, svg_path_data};
 
 fn dist_to_curve_brute(c: &Elastica, q: [f64; 2], n: usize) -> f64 {
-    // Dense sampling plus local refinement by ternary search on |x(s) − q|.
+    // Dense sampling, then ternary search on |x(s) − q| around every local
+    // minimum of the samples (a point near a self-crossing is near two branches).
     let l = c.length();
     let d = |s: f64| {
         let st = c.state_at(s).unwrap();
         (st.x - q[0]).hypot(st.y - q[1])
     };
-    let (mut best, mut arg) = (f64::INFINITY, 0);
+    let v: Vec<f64> = (0..=n).map(|i| d(l * i as f64 / n as f64)).collect();
+    let mut best = f64::INFINITY;
     for i in 0..=n {
-        let v = d(l * i as f64 / n as f64);
-        if v < best {
-            (best, arg) = (v, i);
+        let left = if i > 0 { v[i - 1] } else { f64::INFINITY };
+        let right = if i < n { v[i + 1] } else { f64::INFINITY };
+        if v[i] > left || v[i] > right {
+            continue;
         }
+        let (mut lo, mut hi) = ((i as f64 - 1.0).max(0.0) * l / n as f64, ((i + 1) as f64).min(n as f64) * l / n as f64);
+        for _ in 0..100 {
+            let (m1, m2) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
+            if d(m1) < d(m2) { hi = m2 } else { lo = m1 }
+        }
+        best = best.min(v[i]).min(d(0.5 * (lo + hi)));
     }
-    let (mut lo, mut hi) = ((arg as f64 - 1.0).max(0.0) * l / n as f64, ((arg + 1) as f64).min(n as f64) * l / n as f64);
-    for _ in 0..100 {
-        let (m1, m2) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
-        if d(m1) < d(m2) { hi = m2 } else { lo = m1 }
-    }
-    best.min(d(0.5 * (lo + hi)))
+    best
 }
 
 #[test]
@@ -40,7 +44,8 @@ fn fit_meets_tolerance_and_end_conditions() {
             for seg in &p.segments {
                 for j in 0..=20 {
                     let q = seg.eval(j as f64 / 20.0);
-                    assert!(dist_to_curve_brute(&c, q, 4000) <= tol * (1.0 + 1e-9));
+                    let e = dist_to_curve_brute(&c, q, 4000);
+                    assert!(e <= tol * (1.0 + 1e-9), "{sig} {k0} {dk0} {l} tol {tol}: {e:e}");
                 }
             }
         }
