@@ -48,6 +48,9 @@ def test_samples(curve):
     assert smp.s[0] == 0.0 and smp.s[-1] == 3.0
     np.testing.assert_allclose(smp.points, curve.point(smp.s), rtol=0, atol=1e-13)
     np.testing.assert_allclose(smp.energy, curve.energy(smp.s), rtol=0, atol=1e-13)
+    big = curve.sample(20_011)  # split across threads in chunks
+    np.testing.assert_array_equal(big.s, np.concatenate([[0.0], np.arange(1, 20_010) * (3.0 / 20_010), [3.0]]))
+    np.testing.assert_allclose(big.points, curve.point(big.s), rtol=0, atol=1e-13)
 
 
 def test_derived_numbers(curve):

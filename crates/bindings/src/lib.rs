@@ -298,7 +298,16 @@ impl PyElastica {
     /// ``n ≥ 2`` samples uniformly spaced in arc length.
     fn sample(&self, py: Python<'_>, n: usize) -> PyResult<PySamples> {
         let c = self.inner;
-        let states = py.allow_threads(|| c.sample(n)).map_err(py_err)?;
+        let states = py
+            .allow_threads(|| -> Result<Vec<CurveState>, Error> {
+                if n < PARALLEL_MIN {
+                    return c.sample(n);
+                }
+                let chunks: Vec<_> = (0..n).step_by(PARALLEL_MIN).map(|a| a..(a + PARALLEL_MIN).min(n)).collect();
+                let parts: Result<Vec<_>, _> = chunks.into_par_iter().map(|r| c.sample_range(n, r)).collect();
+                Ok(parts?.concat())
+            })
+            .map_err(py_err)?;
         Ok(PySamples { states })
     }
     /// Arc lengths of the inflection points in [0, L] (zeros of κ).

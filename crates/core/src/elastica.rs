@@ -540,20 +540,33 @@ impl Elastica {
     /// # Errors
     /// [`Error::OutOfRange`] for `n < 2`.
     pub fn sample(&self, n: usize) -> Result<Vec<CurveState>, Error> {
+        self.sample_range(n, 0..n)
+    }
+
+    /// The samples with indices in `range` of [`sample`](Self::sample)`(n)`,
+    /// identical to those of the full call (for splitting work across threads).
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] for `n < 2` or a range beyond `n`.
+    pub fn sample_range(&self, n: usize, range: std::ops::Range<usize>) -> Result<Vec<CurveState>, Error> {
         if n < 2 {
             return Err(Error::OutOfRange { name: "n", value: n as f64, expected: "n >= 2 samples" });
+        }
+        if range.end > n || range.start > range.end {
+            return Err(Error::OutOfRange { name: "range", value: range.end as f64, expected: "a range within 0..n" });
         }
         let h = self.length / (n - 1) as f64;
         let sh = &self.shape;
         let step = sh.jac.eval(sh.rate * h)?;
-        let mut out = Vec::with_capacity(n);
+        let mut out = Vec::with_capacity(range.len());
         let mut j = step;
         // Stepping needs a step of at most K (and is pointless for a line).
         let direct = sh.regime == Regime::Line || !(sh.rate * h <= 0.5 * sh.jac.quarter_period());
-        for i in 0..n {
+        let first = range.start;
+        for i in range {
             let s = if i + 1 == n { self.length } else { i as f64 * h };
             // Re-anchor every SAMPLE_ANCHOR points; step by the addition theorem between.
-            j = if direct || i % SAMPLE_ANCHOR == 0 || i + 1 == n { sh.jac.eval(sh.rate * s)? } else { sh.jac.add(&j, &step) };
+            j = if direct || i == first || i % SAMPLE_ANCHOR == 0 || i + 1 == n { sh.jac.eval(sh.rate * s)? } else { sh.jac.add(&j, &step) };
             out.push(if i == 0 { self.start_state() } else { self.place(s, &sh.local_from(s, &j)) });
         }
         Ok(out)
