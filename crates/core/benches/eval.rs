@@ -1,4 +1,4 @@
-//! Points per second of closed-form evaluation, single thread.
+//! Points per second of closed-form evaluation, single thread, best of 5.
 //! Run: `cargo bench -p truespline-core --bench eval`.
 
 use std::hint::black_box;
@@ -15,20 +15,20 @@ fn main() {
     ];
     const N: usize = 1_000_000;
     println!("{:<24} {:>14} {:>14}", "curve", "state(s) pts/s", "sample(n) pts/s");
+    // Best of 5 runs: the figure least disturbed by other load on the machine.
+    let best = |f: &dyn Fn()| (0..5).map(|_| { let t = Instant::now(); f(); t.elapsed().as_secs_f64() }).fold(f64::INFINITY, f64::min);
     for (name, sig, k0, dk0, l) in cases {
         let c = Elastica::new(Pose::default(), sig, k0, dk0, l).unwrap();
-        let t = Instant::now();
-        let mut acc = 0.0;
-        for i in 0..N {
-            let st = c.state(black_box(l * i as f64 / N as f64)).unwrap();
-            acc += st.x + st.y;
-        }
-        black_box(acc);
-        let direct = N as f64 / t.elapsed().as_secs_f64();
-        let t = Instant::now();
-        let pts = c.sample(N).unwrap();
-        black_box(&pts);
-        let sampled = N as f64 / t.elapsed().as_secs_f64();
+        let direct = N as f64
+            / best(&|| {
+                let mut acc = 0.0;
+                for i in 0..N {
+                    let st = c.state(black_box(l * i as f64 / N as f64)).unwrap();
+                    acc += st.x + st.y;
+                }
+                black_box(acc);
+            });
+        let sampled = N as f64 / best(&|| { black_box(c.sample(N).unwrap()); });
         println!("{name:<24} {direct:>14.3e} {sampled:>14.3e}");
     }
 }
