@@ -344,6 +344,25 @@ impl Shape {
     fn arg(&self, s: f64) -> f64 {
         self.u0 + self.rate * s
     }
+
+    /// The Jacobi argument, in the range used for `u0`, of the point of the
+    /// curvature orbit with curvature `kappa` and derivative `dkappa` (the
+    /// same algebra as for the start values in [`Shape::new`]).
+    fn arg_of(&self, kappa: f64, dkappa: f64) -> f64 {
+        let km = self.kappa_m;
+        if self.inflectional() {
+            let c = (kappa / km).clamp(-1.0, 1.0);
+            let s = (1.0 - c * c).max(0.0).sqrt().copysign(-dkappa);
+            self.jac.arg_from(s, c)
+        } else {
+            let (k, dk) = (self.sign * kappa, self.sign * dkappa);
+            let a = k * k - (km * km - self.r);
+            let (r_minus_a, r_plus_a) = if a >= 0.0 { (4.0 * dk * dk / (self.r + a), self.r + a) } else { (self.r - a, 4.0 * dk * dk / (self.r - a)) };
+            let s = (r_minus_a / (2.0 * self.r)).sqrt().min(1.0).copysign(-dk);
+            let c = (r_plus_a / (2.0 * self.r)).sqrt().min(1.0);
+            self.jac.arg_from(s, c)
+        }
+    }
 }
 
 /// One plane elastic curve segment with tension σ, in closed form.
@@ -486,6 +505,42 @@ impl Elastica {
             Regime::Inflectional => 4.0 * self.shape.jac.quarter_period() / self.shape.rate,
             _ => 2.0 * self.shape.jac.quarter_period() / self.shape.rate,
         }
+    }
+
+    /// The arc length `L ∈ (0, T]` at which the curvature first takes the
+    /// values `κ(L) = kappa1`, `κ'(L) = dkappa1` (Brunnett–Wendt Theorem 7
+    /// and its supplement), or `None` where Theorem 7 (ii) says there is
+    /// none: the data are off the curvature orbit (eq. 30,
+    /// `4κ1'² = (κ_m² − σ)² − (κ1² − σ)²`, violated by more than `tol`
+    /// relative to `(κ_m² − σ)²`), have the wrong sign for a
+    /// non-inflectional curve, or the curve is a line or circle (κ constant,
+    /// L not unique). On the borderline (T = ∞) the one `L > 0` is returned.
+    ///
+    /// Computed as the difference of Jacobi arguments `u(L) − u(0)` reduced
+    /// modulo the period of κ in `u`, instead of the supplement's case
+    /// table with `int_i = el2(...)`; both are the inverse of (4)/(6).
+    pub fn length_to(&self, kappa1: f64, dkappa1: f64, tol: f64) -> Option<f64> {
+        let sh = &self.shape;
+        if matches!(sh.regime, Regime::Line | Regime::Circle) || !kappa1.is_finite() || !dkappa1.is_finite() {
+            return None;
+        }
+        let r = sh.r;
+        let on_orbit = 4.0 * dkappa1 * dkappa1 - (r * r - (kappa1 * kappa1 - self.sigma).powi(2));
+        if on_orbit.abs() > tol * r * r || (!sh.inflectional() && sh.sign * kappa1 <= 0.0) {
+            return None;
+        }
+        let du = sh.arg_of(kappa1, dkappa1) - sh.u0;
+        let k = sh.jac.quarter_period();
+        let period_u = if sh.inflectional() { 4.0 * k } else { 2.0 * k };
+        let du = if period_u.is_finite() {
+            let w = du - period_u * (du / period_u).floor();
+            if w > 0.0 { w } else { period_u }
+        } else if du > 0.0 {
+            du
+        } else {
+            return None;
+        };
+        Some(du / sh.rate)
     }
 
     /// Length measured in periods of κ, `L/T` (0 when T is infinite).

@@ -249,3 +249,29 @@ fn sampling_by_addition_steps_matches_direct_evaluation() {
         }
     }
 }
+
+#[test]
+fn length_to_inverts_the_curvature_within_one_period() {
+    // Theorem 7: from κ(L), κ'(L) the unique L ∈ (0, T] is recovered.
+    let mut checked = 0;
+    for c in random_curves(300) {
+        let t = c.period();
+        if !matches!(c.regime(), Regime::Inflectional | Regime::NonInflectional | Regime::Borderline) {
+            continue;
+        }
+        for frac in [0.013, 0.25, 0.5, 0.77, 0.999] {
+            let l = if t.is_finite() { frac * t } else { 5.0 * frac };
+            let st = c.state(l).unwrap();
+            let got = c.length_to(st.kappa, st.dkappa, 1e-9).expect("on the orbit");
+            assert!((got - l).abs() <= 1e-12 * scale(&c) * l.max(1.0), "{c:?} L={l} got {got}");
+            checked += 1;
+        }
+        let bad = c.length_to(c.kappa_m() * 2.0, 0.0, 1e-9);
+        assert!(bad.is_none(), "off the orbit");
+    }
+    assert!(checked > 500);
+    let circle = Elastica::new(Pose::default(), 1.0, 1.0, 0.0, 1.0).unwrap();
+    assert_eq!(circle.length_to(1.0, 0.0, 1e-9), None);
+    let dn = Elastica::new(Pose::default(), 1.0, 0.5, 0.0, 1.0).unwrap();
+    assert_eq!(dn.length_to(-0.5, 0.0, 1e-9), None, "Theorem 7 (ii): κ0·κ1 ≤ 0 on a dn curve");
+}
