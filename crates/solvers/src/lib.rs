@@ -1,0 +1,10 @@
+//! # truespline-solvers
+//!
+//! Boundary-value solvers built on the exact elastic curve of
+//! `truespline-core`. So far: the curvature bound of Brunnett & Wendt
+//! (Theorem 9, Corollary 10) that makes their univariate search for *all*
+//! Hermite-interpolating elastica finite.
+
+mod bounds;
+
+pub use bounds::{kappa_m_bound, KappaBound};
