@@ -23,6 +23,7 @@ from truespline._core import (
     TruesplineError,
     complete_integrals,
     jacobi,
+    kappa_m_bound,
 )
 
 __all__ = [
@@ -30,6 +31,7 @@ __all__ = [
     "Samples",
     "jacobi",
     "complete_integrals",
+    "kappa_m_bound",
     "TruesplineError",
     "NonFiniteError",
     "OutOfRangeError",

@@ -435,6 +435,15 @@ fn complete_integrals(m: f64, mc: Option<f64>) -> PyResult<(f64, f64)> {
     Ok((p.quarter_period(), p.complete_d()))
 }
 
+/// Bound on ``|κ_m|`` for elastic curves with tension ``sigma ≥ 0``, chord 1
+/// and length at most one period of κ (Brunnett–Wendt Theorem 9 /
+/// Corollary 10, optimal ε; σ = 0 included). Returns ``(kappa_m, epsilon)``.
+#[pyfunction]
+fn kappa_m_bound(sigma: f64) -> PyResult<(f64, f64)> {
+    let b = truespline_solvers::kappa_m_bound(sigma).map_err(py_err)?;
+    Ok((b.kappa_m, b.epsilon))
+}
+
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
@@ -442,6 +451,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PySamples>()?;
     m.add_function(wrap_pyfunction!(jacobi, m)?)?;
     m.add_function(wrap_pyfunction!(complete_integrals, m)?)?;
+    m.add_function(wrap_pyfunction!(kappa_m_bound, m)?)?;
     m.add("TruesplineError", py.get_type::<TruesplineError>())?;
     m.add("NonFiniteError", py.get_type::<NonFiniteError>())?;
     m.add("OutOfRangeError", py.get_type::<OutOfRangeError>())?;
