@@ -277,9 +277,6 @@ impl Shape {
 
     /// Closed-form evaluation at arc length `s`, start frame.
     fn local(&self, s: f64) -> Result<Local, Error> {
-        if self.regime == Regime::Line {
-            return Ok(Local { x: s, y: 0.0, psi: 0.0, kappa: 0.0, dkappa: 0.0, energy: 0.0 });
-        }
         Ok(self.local_from(s, &self.jac.eval(self.rate * s)?))
     }
 
@@ -759,14 +756,10 @@ impl Elastica {
         Ok(bb)
     }
 
-    fn with(&self, start: Pose, sigma: f64, kappa0: f64, dkappa0: f64, length: f64) -> Result<Self, Error> {
-        Elastica::new(start, sigma, kappa0, dkappa0, length)
-    }
-
     /// The same curve moved by `(dx, dy)`.
     pub fn translated(&self, dx: f64, dy: f64) -> Result<Self, Error> {
         let p = Pose::new(self.start.x + finite("dx", dx)?, self.start.y + finite("dy", dy)?, self.start.theta);
-        self.with(p, self.sigma, self.kappa0, self.dkappa0, self.length)
+        Elastica::new(p, self.sigma, self.kappa0, self.dkappa0, self.length)
     }
 
     /// The curve rotated by `angle` (radians, counter-clockwise) about `(cx, cy)`.
@@ -774,7 +767,7 @@ impl Elastica {
         let (sa, ca) = finite("angle", angle)?.sin_cos();
         let (dx, dy) = (self.start.x - finite("cx", cx)?, self.start.y - finite("cy", cy)?);
         let p = Pose::new(cx + ca * dx - sa * dy, cy + sa * dx + ca * dy, self.start.theta + angle);
-        self.with(p, self.sigma, self.kappa0, self.dkappa0, self.length)
+        Elastica::new(p, self.sigma, self.kappa0, self.dkappa0, self.length)
     }
 
     /// The curve scaled by `factor > 0` about the origin: lengths × λ,
@@ -785,13 +778,13 @@ impl Elastica {
         }
         let l = factor;
         let p = Pose::new(self.start.x * l, self.start.y * l, self.start.theta);
-        self.with(p, self.sigma / (l * l), self.kappa0 / l, self.dkappa0 / (l * l), self.length * l)
+        Elastica::new(p, self.sigma / (l * l), self.kappa0 / l, self.dkappa0 / (l * l), self.length * l)
     }
 
     /// The mirror image in the x axis: `y → −y`, `θ → −θ`, `κ → −κ`.
     pub fn mirrored(&self) -> Result<Self, Error> {
         let p = Pose::new(self.start.x, -self.start.y, -self.start.theta);
-        self.with(p, self.sigma, -self.kappa0, -self.dkappa0, self.length)
+        Elastica::new(p, self.sigma, -self.kappa0, -self.dkappa0, self.length)
     }
 
     /// The same point set traversed from the end: start at `x(L)` with
@@ -799,7 +792,7 @@ impl Elastica {
     /// `κ̃'(0) = κ'(L)`.
     pub fn reversed(&self) -> Result<Self, Error> {
         let e = self.end();
-        self.with(Pose::new(e.x, e.y, e.theta + PI), self.sigma, -e.kappa, e.dkappa, self.length)
+        Elastica::new(Pose::new(e.x, e.y, e.theta + PI), self.sigma, -e.kappa, e.dkappa, self.length)
     }
 
     /// The part on `[a, b]` (`0 ≤ a ≤ b ≤ L`) as its own segment.
@@ -808,7 +801,7 @@ impl Elastica {
             return Err(Error::OutOfRange { name: "a", value: a, expected: "0 <= a <= b <= length" });
         }
         let st = self.state(a)?;
-        self.with(Pose::new(st.x, st.y, st.theta), self.sigma, st.kappa, st.dkappa, b - a)
+        Elastica::new(Pose::new(st.x, st.y, st.theta), self.sigma, st.kappa, st.dkappa, b - a)
     }
 
     /// Split at `s ∈ [0, L]` into `[0, s]` and `[s, L]`.

@@ -19,10 +19,6 @@ from truespline.cli import curve, reproduce
 COMMANDS = (curve, reproduce)
 
 
-class UsageError(ValueError):
-    """Bad command-line input: reported in one line, exit status 2."""
-
-
 def parse_pose(text: str) -> tuple[float, float, float]:
     """``X,Y,DEG`` → (x, y, theta in radians)."""
     parts = text.split(",")
@@ -71,7 +67,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         return int(args.run(args) or 0)
-    except (ValueError, UsageError) as e:
+    except ValueError as e:
         print(f"truespline {args.command}: error: {e}", file=sys.stderr)
         return 2
     except OSError as e:

@@ -15,8 +15,8 @@ import os
 from truespline._core import Elastica
 
 R = 2.0
-# Love's figure-eight elastica: k² with 2E(k) = K(k), k² ≈ 0.826115.
-FIGURE_EIGHT_K2 = 0.8261147083
+# Love's figure-eight elastica: the parameter k² with 2E(k²) = K(k²) (mpmath: 0.826114765984970).
+FIGURE_EIGHT_K2 = 0.8261147659849703
 
 
 def gallery() -> list[tuple[str, Elastica]]:
