@@ -2,6 +2,9 @@
 # `make test` builds everything and runs every test (Rust and Python).
 # Needs Rust (cargo), Python >= 3.9 with venv, and a C compiler.
 
+# rustup installs cargo here; CI's environment may not have it on PATH.
+export PATH := $(HOME)/.cargo/bin:$(PATH)
+
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
