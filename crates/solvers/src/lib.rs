@@ -6,5 +6,7 @@
 //! Hermite-interpolating elastica finite.
 
 mod bounds;
+mod tension;
 
 pub use bounds::{kappa_m_bound, KappaBound};
+pub use tension::{solve_tension, Normalized, Objective, TensionResult, TensionSolution, ACCEPT, MAX_PERIODS};

@@ -1,0 +1,507 @@
+//! Hermite interpolation by elastica with tension σ: every solution of
+//! length at most `n` periods of κ (Brunnett & Wendt 1994, section 4).
+//!
+//! Problem: given start `(x0, y0, θ0)`, end `(x1, y1, θ1)` and `σ ≥ 0`, find
+//! every elastic curve (BW eq. 3) with `x(0), x'(0), x(L), x'(L)` as given
+//! and `L ≤ nT`. Unknowns: `κ(0), κ'(0), L`.
+//!
+//! Method (BW sections 3–4): normalise to `O = 0, U = (0, 1), |P| = 1`
+//! (σ → σd²); for each value of the parameter (κ0, or κ0' in case 3) the
+//! relations (14)–(16) give `κ1, κ0', κ1'` (Theorem 6); Theorem 7 gives the
+//! unique `L ∈ (0, T]` with `κ(L) = κ1, κ'(L) = κ1'` (here
+//! [`Elastica::length_to`], plus `jT` for the j-th further period), and by
+//! Theorem 8 the curve then meets the end tangent, so one scalar equation
+//! remains: `f(κ0) = x¹(L) − P¹ = 0` (35) / (36). Its zeros are searched on
+//! the basic interval of Corollary 10 intersected with inequality (18).
+//!
+//! **Corrected misprint**: (18) as printed has `P²V¹κ0`; the discriminant of
+//! (17) is `P²⟨P,V⟩κ0² + 2P²V¹κ0 + σP²(P² − ⟨P,V⟩) + (V¹)²` (factor 2).
+//!
+//! Bracketing: the paper's observation (at most two zeros per subinterval,
+//! convex when two) is empirical; here every family is sampled on a grid of
+//! [`GRID`] points, sign changes are refined by Brent's method and local
+//! minima of |f| by golden-section search (tangential zeros). Every
+//! candidate is verified by the end conditions in the caller's frame.
+//! Circles and the straight line (where Theorem 7 gives no unique L) are
+//! checked directly.
+
+use crate::bounds::kappa_m_bound;
+use std::f64::consts::{FRAC_PI_2, TAU};
+use truespline_core::{Elastica, Error, Pose, Regime};
+
+/// Samples per objective function on its search interval.
+const GRID: usize = 600;
+/// A candidate is a solution when its end point misses by at most this
+/// (relative to the chord) and its end tangent by at most this (radians).
+pub const ACCEPT: f64 = 1e-9;
+/// Brent's method tolerance in the parameter, relative.
+const ROOT_TOL: f64 = 1e-15;
+/// Golden-section steps when probing a local minimum of |f|.
+const GOLDEN_STEPS: usize = 60;
+/// Relative tolerance on (30) when inverting κ (Theorem 7).
+const ORBIT_TOL: f64 = 1e-9;
+/// At most this many periods may be asked for.
+pub const MAX_PERIODS: u32 = 64;
+
+/// BW's normalised data: start at 0 with tangent (0, 1), end `P`, `|P| = 1`,
+/// end tangent `V`, tension `σd²`; `d` the chord, `rot` the angle that
+/// turns the caller's frame into this one.
+#[derive(Debug, Clone, Copy)]
+pub struct Normalized {
+    /// Chord length d.
+    pub chord: f64,
+    /// `P = (P¹, P²)`.
+    pub p: [f64; 2],
+    /// `V = (V¹, V²)`.
+    pub v: [f64; 2],
+    /// `σ d²`.
+    pub sigma: f64,
+}
+
+/// Which of the objective functions of BW section 4 a solution is a zero of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Objective {
+    /// Case 1 (P² ≠ 0), root `κ1 = (−V¹ + sqrt(·))/P²` of (17).
+    Case1Plus,
+    /// Case 1, root `κ1 = (−V¹ − sqrt(·))/P²` of (17).
+    Case1Minus,
+    /// Case 2 (P² = 0, V¹ ≠ 0): `κ1 = C` (21).
+    Case2,
+    /// Case 3 (P² = V¹ = 0), parameter κ0', with κ0 the given root of (24).
+    Case3(usize),
+    /// A circle `κ ≡ ±sqrt(σ)` or the line, checked directly.
+    Constant,
+}
+
+/// One interpolating elastica.
+#[derive(Debug, Clone, Copy)]
+pub struct TensionSolution {
+    /// The curve in the caller's frame.
+    pub curve: Elastica,
+    /// Objective function it is a zero of.
+    pub objective: Objective,
+    /// Further whole periods added to Theorem 7's L (0 for the first).
+    pub extra_periods: u32,
+    /// max(|x(L) − P|/d, |θ(L) − θ1| wrapped to (−π, π]).
+    pub end_error: f64,
+}
+
+impl TensionSolution {
+    /// Total energy ∫(κ² + σ) ds.
+    pub fn total_energy(&self) -> f64 {
+        self.curve.total_energy()
+    }
+}
+
+/// All solutions, sorted by total energy (the first is the minimiser).
+#[derive(Debug, Clone)]
+pub struct TensionResult {
+    /// The normalised problem.
+    pub normalized: Normalized,
+    /// BW's case: 1, 2 or 3.
+    pub case: u8,
+    /// Solutions, sorted by total energy.
+    pub solutions: Vec<TensionSolution>,
+    /// Objective evaluations used.
+    pub evaluations: usize,
+}
+
+impl Normalized {
+    /// Normalise `start → end` (BW section 4).
+    pub fn new(start: Pose, end: Pose, sigma: f64) -> Result<Self, Error> {
+        for (name, v) in [("start.x", start.x), ("start.y", start.y), ("start.theta", start.theta), ("end.x", end.x), ("end.y", end.y), ("end.theta", end.theta), ("sigma", sigma)] {
+            if !v.is_finite() {
+                return Err(Error::NonFinite { name });
+            }
+        }
+        if sigma < 0.0 {
+            return Err(Error::OutOfRange { name: "sigma", value: sigma, expected: "sigma >= 0 (Brunnett-Wendt's bound on kappa_m needs it)" });
+        }
+        let (dx, dy) = (end.x - start.x, end.y - start.y);
+        let chord = dx.hypot(dy);
+        if !(chord > 0.0) || chord < 1e-300 * (start.x.abs() + start.y.abs()).max(1.0) {
+            return Err(Error::OutOfRange { name: "end", value: chord, expected: "an end point different from the start point" });
+        }
+        // Rotate by π/2 − θ0: the start tangent becomes (0, 1).
+        let (s, c) = (FRAC_PI_2 - start.theta).sin_cos();
+        let p = [(c * dx - s * dy) / chord, (s * dx + c * dy) / chord];
+        let (vs, vc) = (end.theta + FRAC_PI_2 - start.theta).sin_cos();
+        let sigma_n = sigma * chord * chord;
+        if !sigma_n.is_finite() {
+            return Err(Error::OutOfRange { name: "sigma", value: sigma, expected: "sigma * chord^2 finite" });
+        }
+        Ok(Normalized { chord, p, v: [vc, vs], sigma: sigma_n })
+    }
+
+    /// `A, B, C` of BW section 3 at κ0.
+    fn abc(&self, k0: f64) -> (f64, f64, f64) {
+        let (p, v, s) = (self.p, self.v, self.sigma);
+        let w = k0 * k0 - s;
+        (w * v[1] + s, 0.5 * w * v[0], 0.5 * w * p[0] + k0)
+    }
+
+    /// Discriminant of (17) as a quadratic in κ1 (the corrected (18)), /4.
+    fn discriminant(&self, k0: f64) -> f64 {
+        let (p, v, s) = (self.p, self.v, self.sigma);
+        let pv = p[0] * v[0] + p[1] * v[1];
+        p[1] * pv * k0 * k0 + 2.0 * p[1] * v[0] * k0 + s * p[1] * (p[1] - pv) + v[0] * v[0]
+    }
+
+    /// `(κ0, κ0', κ1, κ1')` for parameter `t` of objective `obj`
+    /// (Theorem 6, eqs. 14–26), or `None` where they do not exist.
+    fn curvature_data(&self, obj: Objective, t: f64, case3_k0: &[f64]) -> Option<(f64, f64, f64, f64)> {
+        let (p, v) = (self.p, self.v);
+        match obj {
+            Objective::Case1Plus | Objective::Case1Minus => {
+                let k0 = t;
+                let (a, b, c) = self.abc(k0);
+                let disc = self.discriminant(k0);
+                if disc < 0.0 {
+                    return None;
+                }
+                // (17) is P²κ1² + 2V¹κ1 − Q = 0 with Q as below; its roots
+                // (−V¹ ± √disc)/P², each in the form without cancellation
+                // (the other from the product of the roots, −Q/P²).
+                let q = (k0 * k0 - self.sigma) * (v[0] * p[0] + v[1] * p[1]) + 2.0 * v[0] * k0 + self.sigma * p[1];
+                let sq = disc.sqrt();
+                let plus = obj == Objective::Case1Plus;
+                let k1 = match (v[0] >= 0.0, plus) {
+                    (true, false) => -(v[0] + sq) / p[1],
+                    (true, true) => if v[0] + sq == 0.0 { 0.0 } else { q / (v[0] + sq) },
+                    (false, true) => (sq - v[0]) / p[1],
+                    (false, false) => -q / (sq - v[0]),
+                };
+                // κ0' from (19), or from (15) where P² is small against V¹ (same value on (17)).
+                let dk0 = if v[0].abs() > p[1].abs() { (a - k1 * k1) / (2.0 * v[0]) } else { (k1 - c) / p[1] };
+                Some((k0, dk0, k1, dk0 * v[1] + b))
+            }
+            Objective::Case2 => {
+                let k0 = t;
+                let (a, b, c) = self.abc(k0);
+                let dk0 = (a - c * c) / (2.0 * v[0]);
+                Some((k0, dk0, c, dk0 * v[1] + b))
+            }
+            Objective::Case3(i) => {
+                let k0 = case3_k0[i];
+                let (_, _, c) = self.abc(k0);
+                Some((k0, t, c, t * v[1]))
+            }
+            Objective::Constant => None,
+        }
+    }
+}
+
+struct Search {
+    norm: Normalized,
+    case3_k0: Vec<f64>,
+    evaluations: usize,
+    start: Pose,
+    end: Pose,
+    sigma: f64,
+}
+
+impl Search {
+    /// The normalised curve for parameter t, and f = x¹(L) − P¹.
+    fn eval(&mut self, obj: Objective, j: u32, t: f64) -> Option<(f64, Elastica)> {
+        self.evaluations += 1;
+        let (k0, dk0, k1, dk1) = self.norm.curvature_data(obj, t, &self.case3_k0)?;
+        let probe = Elastica::new(Pose::new(0.0, 0.0, FRAC_PI_2), self.norm.sigma, k0, dk0, 1.0).ok()?;
+        let l0 = probe.length_to(k1, dk1, ORBIT_TOL)?;
+        let t_period = probe.period();
+        let l = if j == 0 { l0 } else if t_period.is_finite() { l0 + j as f64 * t_period } else { return None };
+        let c = Elastica::new(Pose::new(0.0, 0.0, FRAC_PI_2), self.norm.sigma, k0, dk0, l).ok()?;
+        let e = c.end();
+        Some((e.x - self.norm.p[0], c))
+    }
+
+    /// The candidate in the caller's frame, if it meets the end conditions.
+    fn verify(&self, c: &Elastica, obj: Objective, j: u32) -> Option<TensionSolution> {
+        let d = self.norm.chord;
+        let curve = Elastica::new(self.start, self.sigma, c.kappa0() / d, c.dkappa0() / (d * d), c.length() * d).ok()?;
+        let e = curve.end();
+        let dpos = (e.x - self.end.x).hypot(e.y - self.end.y) / d;
+        let dang = e.theta - self.end.theta;
+        let dang = (dang - TAU * (dang / TAU).round()).abs();
+        let err = dpos.max(dang);
+        (err <= ACCEPT).then_some(TensionSolution { curve, objective: obj, extra_periods: j, end_error: err })
+    }
+}
+
+/// `n · bound(σ/n²)`: the κ_m bound when L ≤ nT (T ≥ 1/n), by scaling.
+fn bound_for_periods(sigma: f64, n: u32) -> Result<f64, Error> {
+    let n = n as f64;
+    Ok(n * kappa_m_bound(sigma / (n * n))?.kappa_m)
+}
+
+/// Every elastic curve with tension `sigma ≥ 0` from `start` to `end`
+/// (positions and tangent directions) of length at most `periods` periods
+/// of its curvature, sorted by total energy `∫(κ² + σ)`.
+///
+/// # Errors
+/// [`Error::NonFinite`] / [`Error::OutOfRange`] for NaN/inf data, σ < 0,
+/// coincident end points, `periods` outside `1..=64`.
+pub fn solve_tension(start: Pose, end: Pose, sigma: f64, periods: u32) -> Result<TensionResult, Error> {
+    if !(1..=MAX_PERIODS).contains(&periods) {
+        return Err(Error::OutOfRange { name: "periods", value: periods as f64, expected: "1 <= periods <= 64" });
+    }
+    let norm = Normalized::new(start, end, sigma)?;
+    let (p, v, s) = (norm.p, norm.v, norm.sigma);
+    let bound = bound_for_periods(s, periods)?;
+    // Exact zeros only: after rotation a "zero" coordinate is ~1e-17, and the
+    // case-1 formulas stay valid (and are written to stay accurate) there.
+    let case = if p[1] != 0.0 { 1 } else if v[0] != 0.0 { 2 } else { 3 };
+    let mut search = Search { norm, case3_k0: Vec::new(), evaluations: 0, start, end, sigma };
+    let mut families: Vec<(Objective, Vec<(f64, f64)>)> = Vec::new();
+    match case {
+        1 => {
+            let ivs = allowed_intervals(&norm, bound);
+            families.push((Objective::Case1Plus, ivs.clone()));
+            families.push((Objective::Case1Minus, ivs));
+        }
+        2 => families.push((Objective::Case2, vec![(-bound, bound)])),
+        _ => {
+            // (24): κ0² = σ, or (P¹κ0 + 2)² = σ(P¹)² + 4V².
+            let mut k0s = Vec::new();
+            if s > 0.0 {
+                k0s.extend([s.sqrt(), -s.sqrt()]);
+            } else {
+                k0s.push(0.0);
+            }
+            let rhs = s * p[0] * p[0] + 4.0 * v[1];
+            if rhs >= 0.0 {
+                k0s.extend([(-2.0 + rhs.sqrt()) / p[0], (-2.0 - rhs.sqrt()) / p[0]]);
+            }
+            let dk_max = 0.5 * (bound * bound - s).max(0.0);
+            for i in 0..k0s.len() {
+                if k0s[i].abs() <= bound {
+                    families.push((Objective::Case3(i), vec![(-dk_max, dk_max)]));
+                }
+            }
+            search.case3_k0 = k0s;
+        }
+    }
+    let mut found: Vec<TensionSolution> = Vec::new();
+    for (obj, ivs) in &families {
+        for j in 0..periods {
+            for &(lo, hi) in ivs {
+                for t in find_zeros(&mut search, *obj, j, lo, hi) {
+                    if let Some((_, c)) = search.eval(*obj, j, t) {
+                        if let Some(sol) = search.verify(&c, *obj, j) {
+                            found.push(sol);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    found.extend(constant_curvature_solutions(&search, periods));
+    dedupe_and_sort(&mut found, periods);
+    Ok(TensionResult { normalized: norm, case, solutions: found, evaluations: search.evaluations })
+}
+
+/// Circles κ ≡ ±sqrt(σ) and the line through the data (Theorem 7 leaves
+/// their length undetermined, so they are checked directly).
+fn constant_curvature_solutions(search: &Search, periods: u32) -> Vec<TensionSolution> {
+    let norm = &search.norm;
+    let mut out = Vec::new();
+    let mut try_curve = |k: f64, l: f64| {
+        if let Ok(c) = Elastica::new(Pose::new(0.0, 0.0, FRAC_PI_2), norm.sigma, k, 0.0, l) {
+            if let Some(sol) = search.verify(&c, Objective::Constant, 0) {
+                out.push(sol);
+            }
+        }
+    };
+    // Line: P = (0, 1), V = (0, 1), L = 1.
+    try_curve(0.0, 1.0);
+    if norm.sigma > 0.0 {
+        let k = norm.sigma.sqrt();
+        // Turning from π/2 to the direction of V, counter-clockwise for κ > 0.
+        let turn = (norm.v[1].atan2(norm.v[0]) - FRAC_PI_2).rem_euclid(TAU);
+        for (kk, tt) in [(k, turn), (-k, TAU - turn)] {
+            let tt = if tt == 0.0 { TAU } else { tt };
+            for j in 0..periods {
+                try_curve(kk, (tt + j as f64 * TAU) / k);
+            }
+        }
+    }
+    out
+}
+
+/// The parts of `[-bound, bound]` where (18) (corrected) holds.
+fn allowed_intervals(norm: &Normalized, bound: f64) -> Vec<(f64, f64)> {
+    let (p, v, s) = (norm.p, norm.v, norm.sigma);
+    let pv = p[0] * v[0] + p[1] * v[1];
+    let (a2, a1, a0) = (p[1] * pv, 2.0 * p[1] * v[0], s * p[1] * (p[1] - pv) + v[0] * v[0]);
+    let mut cuts = vec![-bound, bound];
+    if a2 != 0.0 {
+        let d = a1 * a1 - 4.0 * a2 * a0;
+        if d > 0.0 {
+            let q = -0.5 * (a1 + a1.signum() * d.sqrt());
+            cuts.extend([q / a2, a0 / q].into_iter().filter(|r| r.is_finite() && r.abs() < bound));
+        }
+    } else if a1 != 0.0 {
+        let r = -a0 / a1;
+        if r.abs() < bound {
+            cuts.push(r);
+        }
+    }
+    cuts.sort_by(f64::total_cmp);
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    for w in cuts.windows(2) {
+        let mid = 0.5 * (w[0] + w[1]);
+        if w[1] > w[0] && norm.discriminant(mid) >= 0.0 {
+            match out.last_mut() {
+                Some(last) if last.1 == w[0] => last.1 = w[1],
+                _ => out.push((w[0], w[1])),
+            }
+        }
+    }
+    out
+}
+
+/// Zeros of one objective on `[lo, hi]`: sign changes between grid points
+/// refined by Brent's method, and local minima of |f| refined by
+/// golden-section search (a zero there is tangential or a close pair).
+fn find_zeros(search: &mut Search, obj: Objective, j: u32, lo: f64, hi: f64) -> Vec<f64> {
+    let mut out = Vec::new();
+    if !(hi > lo) {
+        return out;
+    }
+    let ts: Vec<f64> = (0..=GRID).map(|i| lo + (hi - lo) * i as f64 / GRID as f64).collect();
+    let fs: Vec<Option<f64>> = ts.iter().map(|&t| search.eval(obj, j, t).map(|r| r.0)).collect();
+    let scale = hi - lo;
+    for i in 0..GRID {
+        if let (Some(fa), Some(fb)) = (fs[i], fs[i + 1]) {
+            if fa == 0.0 {
+                out.push(ts[i]);
+            } else if fa * fb < 0.0 {
+                if let Some(t) = brent(search, obj, j, ts[i], ts[i + 1], fa, fb, scale) {
+                    out.push(t);
+                }
+            }
+        }
+        // Local minimum of |f| without a sign change: probe between neighbours.
+        if i > 0 {
+            if let (Some(fl), Some(fm), Some(fr)) = (fs[i - 1], fs[i], fs[i + 1]) {
+                if fm.abs() < fl.abs() && fm.abs() < fr.abs() && fl * fm > 0.0 && fm * fr > 0.0 {
+                    out.extend(probe_minimum(search, obj, j, ts[i - 1], ts[i + 1], scale));
+                }
+            }
+        }
+    }
+    if let Some(f) = fs[GRID] {
+        if f == 0.0 {
+            out.push(ts[GRID]);
+        }
+    }
+    out
+}
+
+/// Brent's method (bracketed inverse quadratic / secant / bisection) for a
+/// sign change of f on [a, b]; `None` if f is undefined inside.
+#[allow(clippy::too_many_arguments)]
+fn brent(search: &mut Search, obj: Objective, j: u32, a: f64, b: f64, fa: f64, fb: f64, scale: f64) -> Option<f64> {
+    let f = |s: &mut Search, t: f64| s.eval(obj, j, t).map(|r| r.0);
+    let (mut a, mut b, mut fa, mut fb) = (a, b, fa, fb);
+    if fa.abs() < fb.abs() {
+        std::mem::swap(&mut a, &mut b);
+        std::mem::swap(&mut fa, &mut fb);
+    }
+    let (mut c, mut fc, mut d) = (a, fa, b - a);
+    let mut bisected = true;
+    for _ in 0..200 {
+        if fb == 0.0 || (b - a).abs() <= ROOT_TOL * scale {
+            return Some(b);
+        }
+        let mut s = if fa != fc && fb != fc {
+            a * fb * fc / ((fa - fb) * (fa - fc)) + b * fa * fc / ((fb - fa) * (fb - fc)) + c * fa * fb / ((fc - fa) * (fc - fb))
+        } else {
+            b - fb * (b - a) / (fb - fa)
+        };
+        let lo = (3.0 * a + b) / 4.0;
+        let between = if lo < b { s > lo && s < b } else { s > b && s < lo };
+        if !between || (bisected && (s - b).abs() >= (b - c).abs() / 2.0) || (!bisected && (s - b).abs() >= (c - d).abs() / 2.0) {
+            s = 0.5 * (a + b);
+            bisected = true;
+        } else {
+            bisected = false;
+        }
+        let fs = f(search, s)?;
+        d = c;
+        c = b;
+        fc = fb;
+        if fa * fs < 0.0 {
+            b = s;
+            fb = fs;
+        } else {
+            a = s;
+            fa = fs;
+        }
+        if fa.abs() < fb.abs() {
+            std::mem::swap(&mut a, &mut b);
+            std::mem::swap(&mut fa, &mut fb);
+        }
+    }
+    Some(b)
+}
+
+/// Golden-section minimisation of |f| on [a, b]; returns zeros found: a sign
+/// change (refined by Brent) or a minimum with |f| below the acceptance level.
+fn probe_minimum(search: &mut Search, obj: Objective, j: u32, a: f64, b: f64, scale: f64) -> Vec<f64> {
+    const INV_PHI: f64 = 0.618_033_988_749_894_8;
+    let g = |s: &mut Search, t: f64| s.eval(obj, j, t).map(|r| r.0);
+    let (mut lo, mut hi) = (a, b);
+    let (mut x1, mut x2) = (hi - INV_PHI * (hi - lo), lo + INV_PHI * (hi - lo));
+    let (Some(mut f1), Some(mut f2)) = (g(search, x1), g(search, x2)) else { return vec![] };
+    let Some(fa) = g(search, a) else { return vec![] };
+    for _ in 0..GOLDEN_STEPS {
+        for (x, fx) in [(x1, f1), (x2, f2)] {
+            if fx * fa < 0.0 {
+                // A close pair of zeros: one on each side of x.
+                let fb_end = g(search, b).unwrap_or(fa);
+                let mut out: Vec<f64> = brent(search, obj, j, a, x, fa, fx, scale).into_iter().collect();
+                out.extend(brent(search, obj, j, x, b, fx, fb_end, scale));
+                return out;
+            }
+        }
+        if f1.abs() < f2.abs() {
+            hi = x2;
+            (x2, f2) = (x1, f1);
+            x1 = hi - INV_PHI * (hi - lo);
+            let Some(v) = g(search, x1) else { return vec![] };
+            f1 = v;
+        } else {
+            lo = x1;
+            (x1, f1) = (x2, f2);
+            x2 = lo + INV_PHI * (hi - lo);
+            let Some(v) = g(search, x2) else { return vec![] };
+            f2 = v;
+        }
+    }
+    let x = if f1.abs() < f2.abs() { x1 } else { x2 };
+    vec![x]
+}
+
+/// Remove repeats (the same curve found from two objectives or twice), drop
+/// curves longer than `periods` periods, sort by total energy.
+fn dedupe_and_sort(found: &mut Vec<TensionSolution>, periods: u32) {
+    found.retain(|s| {
+        let t = s.curve.period();
+        let limit = if t.is_finite() { periods as f64 * t * (1.0 + 1e-9) } else { f64::INFINITY };
+        s.curve.length() <= limit || matches!(s.curve.regime(), Regime::Circle | Regime::Line)
+    });
+    found.sort_by(|a, b| a.total_energy().total_cmp(&b.total_energy()).then(a.curve.length().total_cmp(&b.curve.length())));
+    let mut out: Vec<TensionSolution> = Vec::new();
+    for s in found.drain(..) {
+        let same = |o: &TensionSolution| {
+            let (c, d) = (&s.curve, &o.curve);
+            (c.kappa0() - d.kappa0()).abs() <= 1e-7 * (1.0 + c.kappa0().abs()) * 1.0_f64.max(1.0 / c.length())
+                && (c.dkappa0() - d.dkappa0()).abs() <= 1e-6 * (1.0 + c.dkappa0().abs() + c.kappa0().powi(2))
+                && (c.length() - d.length()).abs() <= 1e-7 * c.length()
+        };
+        if !out.iter().any(same) {
+            out.push(s);
+        }
+    }
+    *found = out;
+}
