@@ -24,7 +24,9 @@ from truespline._core import (
     complete_integrals,
     jacobi,
     kappa_m_bound,
+    Solution,
 )
+from truespline.solve import SolveResult, solve_tension, solve_tension_many
 
 __all__ = [
     "Elastica",
@@ -32,6 +34,10 @@ __all__ = [
     "jacobi",
     "complete_integrals",
     "kappa_m_bound",
+    "Solution",
+    "SolveResult",
+    "solve_tension",
+    "solve_tension_many",
     "TruesplineError",
     "NonFiniteError",
     "OutOfRangeError",

@@ -435,6 +435,177 @@ fn complete_integrals(m: f64, mc: Option<f64>) -> PyResult<(f64, f64)> {
     Ok((p.quarter_period(), p.complete_d()))
 }
 
+/// One interpolating elastica of a solve: the curve (``.curve``, an
+/// :class:`Elastica` in the caller's coordinates) and how it was found.
+#[pyclass(frozen, name = "Solution", module = "truespline")]
+#[derive(Clone)]
+struct PySolution {
+    inner: truespline_solvers::TensionSolution,
+}
+
+#[pymethods]
+impl PySolution {
+    /// The curve, in the caller's coordinates.
+    #[getter]
+    fn curve(&self) -> PyElastica {
+        PyElastica { inner: self.inner.curve }
+    }
+    #[getter]
+    fn sigma(&self) -> f64 {
+        self.inner.curve.sigma()
+    }
+    #[getter]
+    fn kappa0(&self) -> f64 {
+        self.inner.curve.kappa0()
+    }
+    #[getter]
+    fn dkappa0(&self) -> f64 {
+        self.inner.curve.dkappa0()
+    }
+    #[getter]
+    fn length(&self) -> f64 {
+        self.inner.curve.length()
+    }
+    /// ``∫κ² ds``.
+    #[getter]
+    fn bending_energy(&self) -> f64 {
+        self.inner.curve.bending_energy()
+    }
+    /// ``∫(κ² + σ) ds``; solutions are sorted by it.
+    #[getter]
+    fn total_energy(&self) -> f64 {
+        self.inner.curve.total_energy()
+    }
+    #[getter]
+    fn inflectional(&self) -> bool {
+        self.inner.curve.is_inflectional()
+    }
+    /// Length in periods of κ, L/T.
+    #[getter]
+    fn periods(&self) -> f64 {
+        self.inner.curve.periods()
+    }
+    /// ``max(|x(L) − P|/chord, |θ(L) − θ1|)`` by the closed form.
+    #[getter]
+    fn end_error(&self) -> f64 {
+        self.inner.end_error
+    }
+    /// Which objective function of Brunnett–Wendt section 4 it is a zero of:
+    /// ``"case1_plus"``, ``"case1_minus"``, ``"case2"``, ``"case3_<i>"`` or ``"constant"``.
+    #[getter]
+    fn objective(&self) -> String {
+        use truespline_solvers::Objective as O;
+        match self.inner.objective {
+            O::Case1Plus => "case1_plus".into(),
+            O::Case1Minus => "case1_minus".into(),
+            O::Case2 => "case2".into(),
+            O::Case3(i) => format!("case3_{i}"),
+            O::Constant => "constant".into(),
+        }
+    }
+    fn __repr__(&self) -> String {
+        let c = self.inner.curve;
+        format!(
+            "Solution(kappa0={}, dkappa0={}, length={}, total_energy={}, {}, end_error={:.2e})",
+            c.kappa0(), c.dkappa0(), c.length(), c.total_energy(), c.regime().name(), self.inner.end_error
+        )
+    }
+}
+
+/// Why there is no solution, in words.
+fn no_solution_message(r: &truespline_solvers::TensionResult, sigma: f64, periods: u32) -> String {
+    let n = &r.normalized;
+    format!(
+        "no elastic curve with tension {sigma} and length of at most {periods} period(s) of its curvature joins these poses: \
+         every objective function of Brunnett-Wendt case {} (normalised end point ({:.6}, {:.6}), tension {:.6} at unit chord) \
+         was searched over the whole interval allowed by the kappa_m bound and inequality (18) without a zero that meets the end conditions",
+        r.case, n.p[0], n.p[1], n.sigma
+    )
+}
+
+/// Every elastic curve with tension ``sigma ≥ 0`` from ``start = (x, y, θ)``
+/// to ``end = (x, y, θ)`` (angles in radians) of length at most ``periods``
+/// periods of its curvature (Brunnett & Wendt 1994), sorted by total energy
+/// ``∫(κ² + σ)``; the first is the minimiser. Returns
+/// ``(solutions, status, message, case)``; status ``"ok"`` or ``"no_solution"``.
+#[pyfunction]
+#[pyo3(signature = (start, end, sigma, periods = 1))]
+fn solve_tension_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64), sigma: f64, periods: u32) -> PyResult<(Vec<PySolution>, &'static str, String, u8)> {
+    let (a, b) = (Pose::new(start.0, start.1, start.2), Pose::new(end.0, end.1, end.2));
+    let r = py.allow_threads(|| truespline_solvers::solve_tension(a, b, sigma, periods)).map_err(py_err)?;
+    let sols: Vec<PySolution> = r.solutions.iter().map(|s| PySolution { inner: *s }).collect();
+    if sols.is_empty() {
+        Ok((sols, "no_solution", no_solution_message(&r, sigma, periods), r.case))
+    } else {
+        let msg = format!("{} solution(s); the first is the minimiser of the total energy", sols.len());
+        Ok((sols, "ok", msg, r.case))
+    }
+}
+
+/// Batch version over ``n`` problems, parallel on all cores with the GIL
+/// released. ``starts``, ``ends``: (n, 3) arrays; ``sigma``: (n,) array.
+/// Returns flat arrays (one row per solution) and per-problem counts and
+/// errors (a failing problem does not stop the batch).
+#[pyfunction]
+#[pyo3(signature = (starts, ends, sigma, periods = 1))]
+fn solve_tension_many_raw<'py>(
+    py: Python<'py>,
+    starts: PyReadonlyArrayDyn<'py, f64>,
+    ends: PyReadonlyArrayDyn<'py, f64>,
+    sigma: PyReadonlyArrayDyn<'py, f64>,
+    periods: u32,
+) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+    let (sa, ea, ga) = (starts.as_array(), ends.as_array(), sigma.as_array());
+    let n = ga.len();
+    if sa.shape() != [n, 3] || ea.shape() != [n, 3] {
+        return Err(PyValueError::new_err(format!(
+            "starts and ends must have shape (n, 3) with n = len(sigma) = {n}; got {:?} and {:?}",
+            sa.shape(),
+            ea.shape()
+        )));
+    }
+    let probs: Vec<(Pose, Pose, f64)> = (0..n)
+        .map(|i| (Pose::new(sa[[i, 0]], sa[[i, 1]], sa[[i, 2]]), Pose::new(ea[[i, 0]], ea[[i, 1]], ea[[i, 2]]), ga[[i]]))
+        .collect();
+    let results: Vec<Result<Vec<truespline_solvers::TensionSolution>, String>> = py.allow_threads(|| {
+        probs
+            .par_iter()
+            .map(|(a, b, s)| truespline_solvers::solve_tension(*a, *b, *s, periods).map(|r| r.solutions).map_err(|e| e.to_string()))
+            .collect()
+    });
+    let out = pyo3::types::PyDict::new(py);
+    let mut cols: Vec<Vec<f64>> = vec![Vec::new(); 8];
+    let (mut index, mut infl, mut counts, mut errors) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    for (i, r) in results.iter().enumerate() {
+        match r {
+            Ok(sols) => {
+                counts.push(sols.len() as i64);
+                errors.push(String::new());
+                for s in sols {
+                    let c = s.curve;
+                    index.push(i as i64);
+                    infl.push(c.is_inflectional());
+                    for (col, v) in cols.iter_mut().zip([c.sigma(), c.kappa0(), c.dkappa0(), c.length(), c.bending_energy(), c.total_energy(), c.periods(), s.end_error]) {
+                        col.push(v);
+                    }
+                }
+            }
+            Err(e) => {
+                counts.push(-1);
+                errors.push(e.clone());
+            }
+        }
+    }
+    for (name, col) in ["sigma", "kappa0", "dkappa0", "length", "bending_energy", "total_energy", "periods", "end_error"].iter().zip(cols) {
+        out.set_item(*name, numpy::PyArray1::from_vec(py, col))?;
+    }
+    out.set_item("problem", numpy::PyArray1::from_vec(py, index))?;
+    out.set_item("inflectional", numpy::PyArray1::from_vec(py, infl))?;
+    out.set_item("count", numpy::PyArray1::from_vec(py, counts))?;
+    out.set_item("error", errors)?;
+    Ok(out)
+}
+
 /// Bound on ``|κ_m|`` for elastic curves with tension ``sigma ≥ 0``, chord 1
 /// and length at most one period of κ (Brunnett–Wendt Theorem 9 /
 /// Corollary 10, optimal ε; σ = 0 included). Returns ``(kappa_m, epsilon)``.
@@ -452,6 +623,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(jacobi, m)?)?;
     m.add_function(wrap_pyfunction!(complete_integrals, m)?)?;
     m.add_function(wrap_pyfunction!(kappa_m_bound, m)?)?;
+    m.add_class::<PySolution>()?;
+    m.add_function(wrap_pyfunction!(solve_tension_raw, m)?)?;
+    m.add_function(wrap_pyfunction!(solve_tension_many_raw, m)?)?;
     m.add("TruesplineError", py.get_type::<TruesplineError>())?;
     m.add("NonFiniteError", py.get_type::<NonFiniteError>())?;
     m.add("OutOfRangeError", py.get_type::<OutOfRangeError>())?;

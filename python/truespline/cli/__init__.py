@@ -14,9 +14,9 @@ import math
 import sys
 
 from truespline import __version__
-from truespline.cli import curve, reproduce
+from truespline.cli import curve, reproduce, solve
 
-COMMANDS = (curve, reproduce)
+COMMANDS = (curve, solve, reproduce)
 
 
 def parse_pose(text: str) -> tuple[float, float, float]:

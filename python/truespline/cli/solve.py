@@ -1,0 +1,51 @@
+"""``truespline solve``: every minimal-energy curve between two poses."""
+
+from __future__ import annotations
+
+
+def register(sub) -> None:
+    from truespline.cli import finite_float, parse_pose
+
+    p = sub.add_parser(
+        "solve",
+        help="all elastic curves between two poses (Brunnett-Wendt tension model)",
+        description="Every elastic curve with tension S from --start to --end (positions and tangent "
+        "directions, angles in degrees) of length at most --periods periods of its curvature, sorted by "
+        "total energy; the first is the minimiser. JSON angles are radians.",
+    )
+    p.add_argument("--start", type=parse_pose, required=True, metavar="X,Y,DEG")
+    p.add_argument("--end", type=parse_pose, required=True, metavar="X,Y,DEG")
+    p.add_argument("--tension", type=finite_float, required=True, metavar="S", help="tension sigma >= 0")
+    p.add_argument("--periods", type=int, default=1, metavar="N", help="longest solution in periods of kappa (1..64, default 1)")
+    p.add_argument("--json", action="store_true", help="print JSON (radians)")
+    p.add_argument("--svg", metavar="FILE", help="write an SVG of all solutions")
+    p.add_argument("--png", metavar="FILE", help="write a PNG of all solutions and their curvature")
+    p.add_argument("--tol", type=finite_float, default=1e-6, help="Bezier tolerance for SVG output")
+    p.set_defaults(run=run)
+
+
+def run(args) -> int:
+    from truespline.cli import write_json
+    from truespline.render import plot_png, svg_document
+    from truespline.solve import solve_tension
+
+    res = solve_tension(args.start, args.end, args.tension, periods=args.periods)
+    curves = [s.curve for s in res]
+    if args.svg and curves:
+        with open(args.svg, "w", encoding="utf-8") as f:
+            f.write(svg_document(curves, tol=args.tol))
+    if args.png and curves:
+        plot_png(curves, args.png, title=f"tension {args.tension:g}: {len(curves)} solution(s)")
+    if args.json:
+        write_json(res.to_json())
+        return 0
+    print(f"{res.status}: {res.message}")
+    if curves:
+        print(f"{'#':>2} {'kappa0':>14} {'dkappa0':>14} {'length':>12} {'bending E':>12} {'total E':>12} {'periods':>8}  regime")
+        for i, s in enumerate(res):
+            print(f"{i:>2} {s.kappa0:14.8g} {s.dkappa0:14.8g} {s.length:12.8g} {s.bending_energy:12.8g} "
+                  f"{s.total_energy:12.8g} {s.periods:8.4f}  {s.curve.regime}{'  (minimiser)' if i == 0 else ''}")
+    for name in (args.svg, args.png):
+        if name and curves:
+            print(f"wrote {name}")
+    return 0

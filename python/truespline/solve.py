@@ -1,0 +1,128 @@
+"""Boundary-value solvers: every elastic curve through given end poses.
+
+``solve_tension`` implements Brunnett & Wendt 1994 (Hermite interpolation
+by elastica with tension σ, all solutions of length ≤ n periods of κ); the
+numerics are in the Rust crate ``truespline-solvers``.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from collections.abc import Sequence
+
+import numpy as np
+
+from truespline import _core
+
+
+def _pose(name: str, value) -> tuple[float, float, float]:
+    try:
+        x, y, t = (float(v) for v in value)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be three numbers (x, y, theta in radians), got {value!r}") from None
+    if not all(math.isfinite(v) for v in (x, y, t)):
+        raise ValueError(f"{name} must be finite numbers (x, y, theta in radians), got {value!r}")
+    return x, y, t
+
+
+def _periods(periods) -> int:
+    if isinstance(periods, bool) or not isinstance(periods, numbers.Integral):
+        raise TypeError(f"periods must be an integer from 1 to {_MAX_PERIODS}, got {periods!r}")
+    if not 1 <= periods <= _MAX_PERIODS:
+        raise ValueError(f"periods must be from 1 to {_MAX_PERIODS}, got {periods}")
+    return int(periods)
+
+
+_MAX_PERIODS = 64
+
+
+class SolveResult(Sequence):
+    """The solutions of one problem, sorted by total energy (a sequence of
+    :class:`truespline.Solution`; ``result[0]`` is the minimiser), with
+    ``status`` (``"ok"`` or ``"no_solution"``), a ``message`` saying why,
+    the ``problem`` as given and BW's ``case`` (1, 2 or 3)."""
+
+    def __init__(self, solutions, status, message, problem, case):
+        self.solutions = list(solutions)
+        self.status = status
+        self.message = message
+        self.problem = problem
+        self.case = case
+
+    def __len__(self):
+        return len(self.solutions)
+
+    def __getitem__(self, i):
+        return self.solutions[i]
+
+    @property
+    def minimizer(self):
+        """The solution of least total energy, or None."""
+        return self.solutions[0] if self.solutions else None
+
+    def to_json(self) -> dict:
+        """The JSON form shared by the CLI and the server (radians)."""
+        return {
+            "problem": self.problem,
+            "status": self.status,
+            "message": self.message,
+            "case": self.case,
+            "solutions": [
+                {
+                    "sigma": s.sigma,
+                    "kappa0": s.kappa0,
+                    "dkappa0": s.dkappa0,
+                    "length": s.length,
+                    "bending_energy": s.bending_energy,
+                    "total_energy": s.total_energy,
+                    "inflectional": s.inflectional,
+                    "periods": s.periods,
+                    "end_error": s.end_error,
+                    "objective": s.objective,
+                    "regime": s.curve.regime,
+                    "minimizer": i == 0,
+                }
+                for i, s in enumerate(self.solutions)
+            ],
+        }
+
+    def __repr__(self):
+        return f"SolveResult(status={self.status!r}, solutions={len(self)})"
+
+
+def solve_tension(start, end, sigma: float, periods: int = 1) -> SolveResult:
+    """Every elastic curve with tension ``sigma ≥ 0`` (κ'' + κ³/2 − σκ/2 = 0)
+    from ``start = (x, y, θ)`` to ``end = (x, y, θ)`` (angles in radians)
+    with length at most ``periods`` periods of its curvature
+    (Brunnett & Wendt 1994, section 4), sorted by total energy ∫(κ² + σ).
+
+    Raises ValueError for NaN/inf, σ < 0, coincident points or periods out
+    of 1..64; TypeError for arguments of the wrong kind.
+    """
+    a, b = _pose("start", start), _pose("end", end)
+    if isinstance(sigma, bool) or not isinstance(sigma, numbers.Real):
+        raise TypeError(f"sigma must be a number >= 0, got {sigma!r}")
+    n = _periods(periods)
+    sols, status, message, case = _core.solve_tension_raw(a, b, float(sigma), n)
+    problem = {"start": {"x": a[0], "y": a[1], "theta": a[2]}, "end": {"x": b[0], "y": b[1], "theta": b[2]},
+               "model": "tension", "sigma": float(sigma), "periods": n}
+    return SolveResult(sols, status, message, problem, case)
+
+
+def solve_tension_many(starts, ends, sigma, periods: int = 1) -> dict:
+    """Batch :func:`solve_tension` over n problems, parallel on all cores
+    with the GIL released. ``starts``, ``ends``: (n, 3) arrays (radians);
+    ``sigma``: scalar or (n,) array. Returns flat arrays, one row per
+    solution: ``problem`` (index of its problem), ``sigma, kappa0, dkappa0,
+    length, bending_energy, total_energy, inflectional, periods,
+    end_error``; and per problem ``count`` (solutions, −1 on error) and
+    ``error`` (message, empty if none). Within a problem rows are sorted by
+    total energy.
+    """
+    s = np.ascontiguousarray(np.asarray(starts, dtype=float))
+    e = np.ascontiguousarray(np.asarray(ends, dtype=float))
+    if s.ndim != 2 or s.shape[1:] != (3,) or e.shape != s.shape:
+        raise ValueError(f"starts and ends must both have shape (n, 3); got {s.shape} and {e.shape}")
+    g = np.broadcast_to(np.asarray(sigma, dtype=float), (s.shape[0],)).copy()
+    return _core.solve_tension_many_raw(s, e, g, _periods(periods))
