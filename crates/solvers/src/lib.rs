@@ -9,4 +9,7 @@ mod bounds;
 mod tension;
 
 pub use bounds::{kappa_m_bound, KappaBound};
-pub use tension::{solve_tension, Normalized, Objective, TensionResult, TensionSolution, ACCEPT, MAX_PERIODS};
+pub use tension::{
+    borderline_groups, borderline_polynomial, borderline_roots, search_intervals, solve_tension, special_values, Normalized, Objective, TensionResult,
+    TensionSolution, ACCEPT, MAX_PERIODS,
+};

@@ -251,14 +251,16 @@ pub fn solve_tension(start: Pose, end: Pose, sigma: f64, periods: u32) -> Result
     // case-1 formulas stay valid (and are written to stay accurate) there.
     let case = if p[1] != 0.0 { 1 } else if v[0] != 0.0 { 2 } else { 3 };
     let mut search = Search { norm, case3_k0: Vec::new(), evaluations: 0, start, end, sigma };
-    let mut families: Vec<(Objective, Vec<(f64, f64)>)> = Vec::new();
+    let mut families: Vec<(Objective, Vec<(f64, f64)>, Vec<f64>)> = Vec::new();
+    let specials = special_values(&norm);
     match case {
         1 => {
             let ivs = allowed_intervals(&norm, bound);
-            families.push((Objective::Case1Plus, ivs.clone()));
-            families.push((Objective::Case1Minus, ivs));
+            let (bp, bm) = borderline_groups(&norm);
+            families.push((Objective::Case1Plus, ivs.clone(), [bp, specials.clone()].concat()));
+            families.push((Objective::Case1Minus, ivs, [bm, specials].concat()));
         }
-        2 => families.push((Objective::Case2, vec![(-bound, bound)])),
+        2 => families.push((Objective::Case2, vec![(-bound, bound)], [borderline_roots(&norm), specials].concat())),
         _ => {
             // (24): κ0² = σ, or (P¹κ0 + 2)² = σ(P¹)² + 4V².
             let mut k0s = Vec::new();
@@ -274,17 +276,17 @@ pub fn solve_tension(start: Pose, end: Pose, sigma: f64, periods: u32) -> Result
             let dk_max = 0.5 * (bound * bound - s).max(0.0);
             for i in 0..k0s.len() {
                 if k0s[i].abs() <= bound {
-                    families.push((Objective::Case3(i), vec![(-dk_max, dk_max)]));
+                    families.push((Objective::Case3(i), vec![(-dk_max, dk_max)], Vec::new()));
                 }
             }
             search.case3_k0 = k0s;
         }
     }
     let mut found: Vec<TensionSolution> = Vec::new();
-    for (obj, ivs) in &families {
+    for (obj, ivs, breaks) in &families {
         for j in 0..periods {
             for &(lo, hi) in ivs {
-                for t in find_zeros(&mut search, *obj, j, lo, hi) {
+                for t in find_zeros(&mut search, *obj, j, lo, hi, breaks) {
                     if let Some((_, c)) = search.eval(*obj, j, t) {
                         if let Some(sol) = search.verify(&c, *obj, j) {
                             found.push(sol);
@@ -362,15 +364,20 @@ fn allowed_intervals(norm: &Normalized, bound: f64) -> Vec<(f64, f64)> {
 /// Zeros of one objective on `[lo, hi]`: sign changes between grid points
 /// refined by Brent's method, and local minima of |f| refined by
 /// golden-section search (a zero there is tangential or a close pair).
-fn find_zeros(search: &mut Search, obj: Objective, j: u32, lo: f64, hi: f64) -> Vec<f64> {
+fn find_zeros(search: &mut Search, obj: Objective, j: u32, lo: f64, hi: f64, breaks: &[f64]) -> Vec<f64> {
     let mut out = Vec::new();
     if !(hi > lo) {
         return out;
     }
-    let ts: Vec<f64> = (0..=GRID).map(|i| lo + (hi - lo) * i as f64 / GRID as f64).collect();
+    // Uniform grid plus the subdivision points of BW section 4 (zeros of (40),
+    // special values (45)), so each grid cell lies in one regime.
+    let mut ts: Vec<f64> = (0..=GRID).map(|i| lo + (hi - lo) * i as f64 / GRID as f64).collect();
+    ts.extend(breaks.iter().copied().filter(|b| *b > lo && *b < hi));
+    ts.sort_by(f64::total_cmp);
+    let cells = ts.len() - 1;
     let fs: Vec<Option<f64>> = ts.iter().map(|&t| search.eval(obj, j, t).map(|r| r.0)).collect();
     let scale = hi - lo;
-    for i in 0..GRID {
+    for i in 0..cells {
         if let (Some(fa), Some(fb)) = (fs[i], fs[i + 1]) {
             if fa == 0.0 {
                 out.push(ts[i]);
@@ -389,9 +396,9 @@ fn find_zeros(search: &mut Search, obj: Objective, j: u32, lo: f64, hi: f64) -> 
             }
         }
     }
-    if let Some(f) = fs[GRID] {
+    if let Some(f) = fs[cells] {
         if f == 0.0 {
-            out.push(ts[GRID]);
+            out.push(ts[cells]);
         }
     }
     out
@@ -504,4 +511,105 @@ fn dedupe_and_sort(found: &mut Vec<TensionSolution>, periods: u32) {
         }
     }
     *found = out;
+}
+
+/// Coefficients `[c8, c7, …, c0]` of BW's polynomial (40) in κ0, whose
+/// zeros are the κ0 where a case-1 solution family crosses the borderline
+/// `κ_m² = 2σ` (Theorem 11 (i); with P² = 0 it is case 2, Theorem 11 (ii)).
+/// Checked: it equals the resultant in κ1 of (17) and (43) once |V| = 1
+/// (derived with sympy), and in the tests its zeros are where one of the two
+/// roots κ1 of (17) gives `4κ0'² = σ² − (κ0² − σ)²` (42).
+pub fn borderline_polynomial(norm: &Normalized) -> [f64; 9] {
+    let ([p1, p2], [v1, v2], s) = (norm.p, norm.v, norm.sigma);
+    let (a, b) = (p1 * p1, p2 * p2);
+    let r = a + b;
+    let c8 = r * r;
+    let c7 = 8.0 * p1 * r;
+    let c6 = -4.0 * (-4.0 * v1 * p1 * p2 + 2.0 * v2 * (a - b) + s * r * r - 2.0 * (3.0 * a + b));
+    let c5 = -8.0 * (-4.0 * v1 * p2 + p1 * (4.0 * v2 + 3.0 * s * r - 4.0));
+    let c4 = 2.0 * (-24.0 * v1 * s * p1 * p2 + 4.0 * v2 * (3.0 * s * (a - b) - 4.0) + s * s * r * (3.0 * a + 2.0 * b) - 4.0 * s * (7.0 * a + b) + 16.0);
+    let c3 = 8.0 * s * (-8.0 * v1 * p2 + p1 * (8.0 * v2 + s * (3.0 * a + 2.0 * b) - 8.0));
+    let c2 = -4.0 * s * (-8.0 * v1 * s * p1 * p2 + 2.0 * v2 * (s * (3.0 * a - 2.0 * b) - 8.0) + s * s * a * r - 2.0 * s * (5.0 * a - 2.0 * b) + 16.0);
+    let c1 = -8.0 * s * s * p1 * (4.0 * v2 + s * a - 4.0);
+    let c0 = s * s * (4.0 * v2 + s * a - 4.0).powi(2);
+    [c8, c7, c6, c5, c4, c3, c2, c1, c0]
+}
+
+/// Real zeros of (40): eigenvalues of the companion matrix (Schur
+/// decomposition, `nalgebra`) with imaginary part below 1e-6·(1 + |re|),
+/// polished by Newton steps on the polynomial, sorted, repeats merged.
+pub fn borderline_roots(norm: &Normalized) -> Vec<f64> {
+    let c = borderline_polynomial(norm);
+    if c[0] == 0.0 || !c.iter().all(|v| v.is_finite()) {
+        return Vec::new();
+    }
+    let deg = c.len() - 1;
+    // Companion matrix of the monic polynomial x^8 + (c7/c8) x^7 + … .
+    let mut m = nalgebra::DMatrix::<f64>::zeros(deg, deg);
+    for j in 0..deg {
+        m[(0, j)] = -c[j + 1] / c[0];
+    }
+    for i in 1..deg {
+        m[(i, i - 1)] = 1.0;
+    }
+    let horner = |x: f64| c.iter().fold((0.0, 0.0), |(p, dp), &ci| (p * x + ci, dp * x + p));
+    let mut out: Vec<f64> = m
+        .complex_eigenvalues()
+        .iter()
+        .filter(|z| z.im.abs() <= 1e-6 * (1.0 + z.re.abs()))
+        .map(|z| {
+            let mut x = z.re;
+            for _ in 0..4 {
+                let (p, dp) = horner(x);
+                let step = p / dp;
+                if step.is_finite() && step.abs() < 1e-3 * (1.0 + x.abs()) {
+                    x -= step;
+                }
+            }
+            x
+        })
+        .collect();
+    out.sort_by(f64::total_cmp);
+    out.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * (1.0 + a.abs()));
+    out
+}
+
+/// The zeros of (40) grouped by objective function (BW section 4: "checking
+/// for each zero of (40) which of the two κ1-values … provides κ_m² = 2σ"):
+/// `(case1_plus, case1_minus)`; a zero goes to the branch with the smaller
+/// `|4κ0'² + κ0²(κ0² − 2σ)|` (that quantity is `(κ_m² − 2σ)κ_m²`).
+pub fn borderline_groups(norm: &Normalized) -> (Vec<f64>, Vec<f64>) {
+    let (mut plus, mut minus) = (Vec::new(), Vec::new());
+    let n_of = |obj, k0: f64| {
+        norm.curvature_data(obj, k0, &[]).map_or(f64::INFINITY, |(k0, dk0, _, _)| (4.0 * dk0 * dk0 + k0 * k0 * (k0 * k0 - 2.0 * norm.sigma)).abs())
+    };
+    for r in borderline_roots(norm) {
+        if n_of(Objective::Case1Plus, r) <= n_of(Objective::Case1Minus, r) {
+            plus.push(r);
+        } else {
+            minus.push(r);
+        }
+    }
+    (plus, minus)
+}
+
+/// The special values (45) of κ0 where κ0' = 0 or κ0² = σ (Theorem 8's
+/// exceptions): ±sqrt(σ) and the roots of (P¹κ0 + 2)² = σ(P¹)² + 4V².
+pub fn special_values(norm: &Normalized) -> Vec<f64> {
+    let (p, v, s) = (norm.p, norm.v, norm.sigma);
+    let mut out = Vec::new();
+    if s > 0.0 {
+        out.extend([-s.sqrt(), s.sqrt()]);
+    }
+    let rhs = s * p[0] * p[0] + 4.0 * v[1];
+    if rhs >= 0.0 && p[0] != 0.0 {
+        out.extend([(-2.0 + rhs.sqrt()) / p[0], (-2.0 - rhs.sqrt()) / p[0]]);
+    }
+    out
+}
+
+/// The basic interval of Corollary 10 intersected with (18) (corrected):
+/// the κ0 where case-1 solutions can exist, for a given bound on |κ_m|.
+pub fn search_intervals(norm: &Normalized, bound: f64) -> Vec<(f64, f64)> {
+    allowed_intervals(norm, bound)
 }

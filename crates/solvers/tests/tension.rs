@@ -23,3 +23,39 @@ fn worked_example() {
     assert!(r.solutions.iter().any(|s| s.objective == Objective::Case1Minus || s.objective == Objective::Case1Plus));
     assert!(r.solutions.iter().any(|s| (s.curve.kappa0() * d + 4.852).abs() < 5e-3), "kappa0 = -4.852 found");
 }
+
+/// The paper's normalised data as printed (3 digits: |P| = 1.00022), with V
+/// scaled to unit length as the derivation of (40) assumes (printed |V| = 0.99965).
+fn normalized_paper() -> truespline_solvers::Normalized {
+    let h = (-0.917f64).hypot(-0.398);
+    truespline_solvers::Normalized { chord: 1.0, p: [0.868, -0.497], v: [-0.917 / h, -0.398 / h], sigma: 10.99 }
+}
+
+#[test]
+fn worked_example_intermediate_numbers() {
+    let n = normalized_paper();
+    // Î with the paper's bound 11.5: [−11.5, −2.71] ∪ [−0.356, 11.5] (BW prints
+    // 3 digits; the corrected (18) reproduces them, the printed one gives no cut).
+    let iv = truespline_solvers::search_intervals(&n, 11.5);
+    println!("intervals {iv:?}");
+    assert_eq!(iv.len(), 2);
+    assert!((iv[0].1 + 2.71).abs() < 3e-3 && (iv[1].0 + 0.356).abs() < 3e-3, "{iv:?}");
+    // Special values (45): −3.315, 3.315, 0.675, −5.283.
+    let mut sv = truespline_solvers::special_values(&n);
+    sv.sort_by(f64::total_cmp);
+    println!("special {sv:?}");
+    for (got, want) in sv.iter().zip([-5.283, -3.315, 0.675, 3.315]) {
+        assert!((got - want).abs() < 1.5e-3, "{sv:?}");
+    }
+    // Roots of (40), R1 (f1) = {−4.006, 0.478, 1.079}, R2 (f2) = {−4.375,
+    // −3.777, −2.718, 2.299, 4.076}. The paper's data are rounded to 3 digits,
+    // which moves these roots by up to 2.3e-3 (−2.7157 here).
+    let r = truespline_solvers::borderline_roots(&n);
+    println!("roots {r:?}");
+    assert_eq!(r.len(), 8);
+    let (r1, r2) = truespline_solvers::borderline_groups(&n);
+    assert_eq!((r1.len(), r2.len()), (3, 5), "{r1:?} {r2:?}");
+    for (got, want) in r1.iter().chain(&r2).zip([-4.006, 0.478, 1.079, -4.375, -3.777, -2.718, 2.299, 4.076]) {
+        assert!((got - want).abs() < 3e-3, "{r1:?} {r2:?}");
+    }
+}
