@@ -31,6 +31,8 @@ use truespline_core::{Elastica, Error, Pose, Regime};
 
 /// Samples per objective function on its search interval.
 const GRID: usize = 600;
+/// Geometric refinement towards break points: cell·0.3^k, k < 30 (down to 2e-16 of a cell).
+const GEOMETRIC_LEVELS: usize = 30;
 /// A candidate is a solution when its end point misses by at most this
 /// (relative to the chord) and its end tangent by at most this (radians).
 pub const ACCEPT: f64 = 1e-9;
@@ -155,10 +157,15 @@ impl Normalized {
             Objective::Case1Plus | Objective::Case1Minus => {
                 let k0 = t;
                 let (a, b, c) = self.abc(k0);
+                // At the ends of the intervals from (18) the discriminant is 0 up to
+                // rounding of its terms: clamp there instead of losing the end cell.
+                let (p1, v1, s1) = (self.p[1], self.v[0], self.sigma);
+                let size = (p1 * k0 * k0).abs() + (2.0 * p1 * v1 * k0).abs() + (s1 * p1).abs() + v1 * v1;
                 let disc = self.discriminant(k0);
-                if disc < 0.0 {
+                if disc < -1e-13 * size {
                     return None;
                 }
+                let disc = disc.max(0.0);
                 // (17) is P²κ1² + 2V¹κ1 − Q = 0 with Q as below; its roots
                 // (−V¹ ± √disc)/P², each in the form without cancellation
                 // (the other from the product of the roots, −Q/P²).
@@ -372,8 +379,19 @@ fn find_zeros(search: &mut Search, obj: Objective, j: u32, lo: f64, hi: f64, bre
     // Uniform grid plus the subdivision points of BW section 4 (zeros of (40),
     // special values (45)), so each grid cell lies in one regime.
     let mut ts: Vec<f64> = (0..=GRID).map(|i| lo + (hi - lo) * i as f64 / GRID as f64).collect();
-    ts.extend(breaks.iter().copied().filter(|b| *b > lo && *b < hi));
+    // Near a borderline crossing the period grows like a logarithm of the
+    // distance, and f with it: sample geometrically towards each break point
+    // and towards the ends (where (18) holds with equality).
+    let cell = (hi - lo) / GRID as f64;
+    for &b in breaks.iter().filter(|b| **b > lo && **b < hi).chain([lo, hi].iter()) {
+        ts.push(b);
+        for k in 0..GEOMETRIC_LEVELS {
+            let d = cell * 0.3f64.powi(k as i32);
+            ts.extend([b - d, b + d].into_iter().filter(|t| *t > lo && *t < hi));
+        }
+    }
     ts.sort_by(f64::total_cmp);
+    ts.dedup();
     let cells = ts.len() - 1;
     let fs: Vec<Option<f64>> = ts.iter().map(|&t| search.eval(obj, j, t).map(|r| r.0)).collect();
     let scale = hi - lo;

@@ -1,0 +1,189 @@
+//! Completeness of the tension solver against an independent brute force:
+//! multi-start Newton shooting on (κ0, κ0', L) with a fixed-step RK4
+//! integration of the elastica ODE and its variational equations. On 200
+//! random problems (σ from 0 to 100, all end directions, end points all
+//! around the start) every shooting solution of length ≤ one period must be
+//! among the solver's solutions.
+
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use truespline_core::{Elastica, Pose};
+use truespline_solvers::{kappa_m_bound, solve_tension};
+
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545F4914F6CDD1D) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// State y = (x, y, θ, κ, κ') and its derivatives w.r.t. (κ0, κ0', L):
+/// 5 + 15 numbers. The ODE is integrated on τ ∈ [0, 1] with s = Lτ.
+fn shoot(sigma: f64, k0: f64, dk0: f64, l: f64, steps: usize) -> ([f64; 5], [[f64; 3]; 5]) {
+    // z[0..5] state, z[5..20] sensitivities J[i][j] = ∂y_i/∂p_j at index 5 + 3i + j.
+    let rhs = |z: &[f64; 20]| -> [f64; 20] {
+        let (th, k, dk) = (z[2], z[3], z[4]);
+        let f = [th.cos(), th.sin(), k, dk, -0.5 * k * k * k + 0.5 * sigma * k];
+        let mut out = [0.0; 20];
+        for i in 0..5 {
+            out[i] = l * f[i];
+        }
+        // d/dτ J = L·(∂f/∂y)·J + (∂f/∂L)·e_L, with ∂(L f)/∂L = f.
+        for j in 0..3 {
+            let jt = z[5 + 6 + j];
+            let jk = z[5 + 9 + j];
+            let jdk = z[5 + 12 + j];
+            let d = [-th.sin() * jt, th.cos() * jt, jk, jdk, (-1.5 * k * k + 0.5 * sigma) * jk];
+            for i in 0..5 {
+                out[5 + 3 * i + j] = l * d[i] + if j == 2 { f[i] } else { 0.0 };
+            }
+        }
+        out
+    };
+    let mut z = [0.0; 20];
+    z[2] = FRAC_PI_2;
+    z[3] = k0;
+    z[4] = dk0;
+    z[5 + 9] = 1.0; // ∂κ/∂κ0
+    z[5 + 12 + 1] = 1.0; // ∂κ'/∂κ0'
+    let h = 1.0 / steps as f64;
+    for _ in 0..steps {
+        let a = rhs(&z);
+        let mut t = z;
+        for i in 0..20 {
+            t[i] = z[i] + 0.5 * h * a[i];
+        }
+        let b = rhs(&t);
+        for i in 0..20 {
+            t[i] = z[i] + 0.5 * h * b[i];
+        }
+        let c = rhs(&t);
+        for i in 0..20 {
+            t[i] = z[i] + h * c[i];
+        }
+        let d = rhs(&t);
+        for i in 0..20 {
+            z[i] += h / 6.0 * (a[i] + 2.0 * b[i] + 2.0 * c[i] + d[i]);
+        }
+    }
+    let mut jac = [[0.0; 3]; 5];
+    for i in 0..5 {
+        for j in 0..3 {
+            jac[i][j] = z[5 + 3 * i + j];
+        }
+    }
+    ([z[0], z[1], z[2], z[3], z[4]], jac)
+}
+
+fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
+    let det = |m: [[f64; 3]; 3]| {
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    };
+    let d = det(a);
+    if d.abs() < 1e-300 || !d.is_finite() {
+        return None;
+    }
+    let mut x = [0.0; 3];
+    for k in 0..3 {
+        let mut m = a;
+        for i in 0..3 {
+            m[i][k] = b[i];
+        }
+        x[k] = det(m) / d;
+    }
+    Some(x)
+}
+
+/// Newton on F(κ0, κ0', L) = (x − P¹, y − P², θ − θ1 mod 2π) from one start.
+fn newton(sigma: f64, p: [f64; 2], theta1: f64, mut u: [f64; 3], bound: f64) -> Option<[f64; 3]> {
+    for _ in 0..40 {
+        let omega = u[0].abs() + u[1].abs().sqrt() + sigma.sqrt() + 1.0;
+        let steps = ((40.0 * omega * u[2]) as usize).clamp(200, 4000);
+        let (y, j) = shoot(sigma, u[0], u[1], u[2], steps);
+        let dth = y[2] - theta1;
+        let f = [y[0] - p[0], y[1] - p[1], dth - TAU * (dth / TAU).round()];
+        let norm = f.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        if norm < 1e-11 {
+            return Some(u);
+        }
+        let a = [j[0], j[1], j[2]];
+        let step = solve3(a, [-f[0], -f[1], -f[2]])?;
+        // Damped: limit the step to keep the iteration inside the search box.
+        let scale = step.iter().zip([bound, bound * bound, 1.0]).map(|(s, b)| s.abs() / b).fold(0.0, f64::max);
+        let damp = if scale > 0.5 { 0.5 / scale } else { 1.0 };
+        for k in 0..3 {
+            u[k] += damp * step[k];
+        }
+        if !(u[2] > 0.0) || u[2] > 40.0 || u[0].abs() > 3.0 * bound || !u.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+    }
+    None
+}
+
+/// One random problem: (σ, P, θ1); every 10th has σ = 0.
+fn problem(i: u64) -> (f64, [f64; 2], f64) {
+    let mut rng = Rng(0xC0FFEE1234567 ^ (i.wrapping_mul(0x9E3779B97F4A7C15)));
+    let sigma = if i % 10 == 0 { 0.0 } else { 100.0 * rng.next() };
+    let phi = TAU * rng.next();
+    (sigma, [phi.cos(), phi.sin()], TAU * rng.next() - PI)
+}
+
+/// Shooting solutions of length ≤ one period that the solver does not list,
+/// and the number of shooting solutions checked.
+fn check(i: u64) -> (Vec<String>, usize) {
+    let (sigma, p, theta1) = problem(i);
+    let start = Pose::new(0.0, 0.0, FRAC_PI_2);
+    let end = Pose::new(p[0], p[1], theta1);
+    let res = solve_tension(start, end, sigma, 1).unwrap();
+    let bound = kappa_m_bound(sigma).unwrap().kappa_m;
+    let dk_max = 0.5 * (bound * bound - sigma).max(1.0);
+    let mut shot: Vec<[f64; 3]> = Vec::new();
+    for a in 0..7 {
+        for b in 0..5 {
+            for &l in &[1.2, 2.2, 3.8] {
+                let k0 = bound * (a as f64 / 3.0 - 1.0) * 0.9;
+                let dk0 = dk_max * (b as f64 / 2.0 - 1.0) * 0.5;
+                if let Some(u) = newton(sigma, p, theta1, [k0, dk0, l], bound) {
+                    if !shot.iter().any(|v| (v[0] - u[0]).abs() < 1e-6 * (1.0 + u[0].abs()) && (v[2] - u[2]).abs() < 1e-6 * u[2]) {
+                        shot.push(u);
+                    }
+                }
+            }
+        }
+    }
+    let (mut missed, mut checked) = (Vec::new(), 0);
+    for u in shot {
+        let c = Elastica::new(start, sigma, u[0], u[1], u[2]).unwrap();
+        let t = c.period();
+        if t.is_finite() && u[2] > t * (1.0 + 1e-6) {
+            continue; // longer than one period: outside the problem
+        }
+        checked += 1;
+        let hit = res.solutions.iter().any(|s| (s.curve.kappa0() - u[0]).abs() < 1e-5 * (1.0 + u[0].abs()) && (s.curve.length() - u[2]).abs() < 1e-5 * u[2]);
+        if !hit {
+            missed.push(format!(
+                "problem {i}: sigma={sigma}, P={p:?}, theta1={theta1}: shooting found kappa0={}, dkappa0={}, L={} (T={t}); solver has {:?}",
+                u[0],
+                u[1],
+                u[2],
+                res.solutions.iter().map(|s| (s.curve.kappa0(), s.curve.length())).collect::<Vec<_>>()
+            ));
+        }
+    }
+    (missed, checked)
+}
+
+#[test]
+fn no_solution_of_at_most_one_period_is_missed() {
+    use rayon::prelude::*;
+    let results: Vec<(Vec<String>, usize)> = (0..200u64).into_par_iter().map(check).collect();
+    let missed: Vec<&String> = results.iter().flat_map(|r| &r.0).collect();
+    let checked: usize = results.iter().map(|r| r.1).sum();
+    assert!(missed.is_empty(), "{} missed:\n{}", missed.len(), missed.iter().map(|s| s.as_str()).collect::<Vec<_>>().join("\n"));
+    assert!(checked > 200, "shooting found only {checked} solutions of at most one period");
+    println!("{checked} shooting solutions on 200 problems, all found by the solver");
+}
