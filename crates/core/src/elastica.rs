@@ -47,6 +47,11 @@ const MAX_BISECTION: usize = 64;
 /// evaluation.
 const SAMPLE_ANCHOR: usize = 32;
 
+/// `length_to` returns a whole period T when the end data match the start
+/// data to within this fraction of the period (Theorem 7: L ∈ (0, T], and
+/// L = T when κ1 = κ0, κ1' = κ0'; rounding must not turn that into 0+).
+const WHOLE_PERIOD_TOL: f64 = 1e-12;
+
 /// Most critical points (inflections, extrema, bounding-box touch points)
 /// one query lists; beyond it the query returns an error rather than a
 /// list too long to use.
@@ -531,7 +536,9 @@ impl Elastica {
         let period_u = if sh.inflectional() { 4.0 * k } else { 2.0 * k };
         let du = if period_u.is_finite() {
             let w = du - period_u * (du / period_u).floor();
-            if w > 0.0 { w } else { period_u }
+            // κ1, κ1' equal to κ0, κ0' up to rounding: a whole period, not 0+.
+            let whole = WHOLE_PERIOD_TOL * period_u;
+            if w > whole && w < period_u - whole { w } else { period_u }
         } else if du > 0.0 {
             du
         } else {

@@ -42,6 +42,8 @@ const ROOT_TOL: f64 = 1e-15;
 const GOLDEN_STEPS: usize = 60;
 /// Relative tolerance on (30) when inverting κ (Theorem 7).
 const ORBIT_TOL: f64 = 1e-9;
+/// Normalised coordinates below this count as 0 for BW's case split.
+const SNAP: f64 = 1e-12;
 /// At most this many periods may be asked for.
 pub const MAX_PERIODS: u32 = 64;
 
@@ -200,6 +202,10 @@ impl Normalized {
 
 struct Search {
     norm: Normalized,
+    /// Which end coordinate the objective compares: 0 for BW's x¹ − P¹ (35),
+    /// 1 for x² − P², needed where κ0' ≡ 0 makes (35) vanish identically
+    /// (Theorem 8's exception, e.g. straight-line data).
+    coord: usize,
     case3_k0: Vec<f64>,
     evaluations: usize,
     start: Pose,
@@ -218,7 +224,7 @@ impl Search {
         let l = if j == 0 { l0 } else if t_period.is_finite() { l0 + j as f64 * t_period } else { return None };
         let c = Elastica::new(Pose::new(0.0, 0.0, FRAC_PI_2), self.norm.sigma, k0, dk0, l).ok()?;
         let e = c.end();
-        Some((e.x - self.norm.p[0], c))
+        Some((if self.coord == 0 { e.x - self.norm.p[0] } else { e.y - self.norm.p[1] }, c))
     }
 
     /// The candidate in the caller's frame, if it meets the end conditions.
@@ -251,13 +257,20 @@ pub fn solve_tension(start: Pose, end: Pose, sigma: f64, periods: u32) -> Result
     if !(1..=MAX_PERIODS).contains(&periods) {
         return Err(Error::OutOfRange { name: "periods", value: periods as f64, expected: "1 <= periods <= 64" });
     }
-    let norm = Normalized::new(start, end, sigma)?;
+    let mut norm = Normalized::new(start, end, sigma)?;
+    // Cases 2 and 3 (P² = 0, V¹ = 0) are exact conditions that rounding of the
+    // rotation never meets: data within SNAP of them are solved in that case
+    // (the end conditions are then checked against the data as given).
+    if norm.p[1].abs() <= SNAP {
+        norm.p = [norm.p[0].signum(), 0.0];
+        if norm.v[0].abs() <= SNAP {
+            norm.v = [0.0, norm.v[1].signum()];
+        }
+    }
     let (p, v, s) = (norm.p, norm.v, norm.sigma);
     let bound = bound_for_periods(s, periods)?;
-    // Exact zeros only: after rotation a "zero" coordinate is ~1e-17, and the
-    // case-1 formulas stay valid (and are written to stay accurate) there.
     let case = if p[1] != 0.0 { 1 } else if v[0] != 0.0 { 2 } else { 3 };
-    let mut search = Search { norm, case3_k0: Vec::new(), evaluations: 0, start, end, sigma };
+    let mut search = Search { norm, coord: 0, case3_k0: Vec::new(), evaluations: 0, start, end, sigma };
     let mut families: Vec<(Objective, Vec<(f64, f64)>, Vec<f64>)> = Vec::new();
     let specials = special_values(&norm);
     match case {
@@ -290,13 +303,28 @@ pub fn solve_tension(start: Pose, end: Pose, sigma: f64, periods: u32) -> Result
         }
     }
     let mut found: Vec<TensionSolution> = Vec::new();
-    for (obj, ivs, breaks) in &families {
+    for ((obj, ivs, breaks), coord) in families.iter().flat_map(|f| [(f, 0usize), (f, 1)]) {
+        search.coord = coord;
         for j in 0..periods {
             for &(lo, hi) in ivs {
                 for t in find_zeros(&mut search, *obj, j, lo, hi, breaks) {
                     if let Some((_, c)) = search.eval(*obj, j, t) {
-                        if let Some(sol) = search.verify(&c, *obj, j) {
-                            found.push(sol);
+                        // Where Theorem 7's L wraps (κ1 = κ0, κ1' = κ0': L = T, not 0+)
+                        // f jumps, and a zero sits at the jump: also try the nearest
+                        // whole number of periods.
+                        let t_per = c.period();
+                        let mut lengths = vec![c.length()];
+                        if t_per.is_finite() {
+                            let n = (c.length() / t_per).round().max(1.0);
+                            if (c.length() - n * t_per).abs() < 1e-6 * t_per {
+                                lengths.push(n * t_per);
+                            }
+                        }
+                        for l in lengths {
+                            let Ok(c) = Elastica::new(c.start(), c.sigma(), c.kappa0(), c.dkappa0(), l) else { continue };
+                            if let Some(sol) = search.verify(&c, *obj, j) {
+                                found.push(sol);
+                            }
                         }
                     }
                 }

@@ -97,11 +97,19 @@ fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
     Some(x)
 }
 
-/// Newton on F(κ0, κ0', L) = (x − P¹, y − P², θ − θ1 mod 2π) from one start.
-fn newton(sigma: f64, p: [f64; 2], theta1: f64, mut u: [f64; 3], bound: f64) -> Option<[f64; 3]> {
-    for _ in 0..40 {
+/// Newton on F(κ0, κ0', L) = (x − P¹, y − P², θ − θ1 mod 2π) from one
+/// start, then again with 16 times the integration steps: near-singular
+/// problems let a coarse integration "converge" to points that are not
+/// solutions, and the fine pass either moves them onto one or drops them.
+fn newton(sigma: f64, p: [f64; 2], theta1: f64, u: [f64; 3], bound: f64) -> Option<[f64; 3]> {
+    let u = newton_at(sigma, p, theta1, u, bound, 40.0, 4000, 40)?;
+    newton_at(sigma, p, theta1, u, bound, 640.0, 64000, 12)
+}
+
+fn newton_at(sigma: f64, p: [f64; 2], theta1: f64, mut u: [f64; 3], bound: f64, per: f64, max_steps: usize, iters: usize) -> Option<[f64; 3]> {
+    for _ in 0..iters {
         let omega = u[0].abs() + u[1].abs().sqrt() + sigma.sqrt() + 1.0;
-        let steps = ((40.0 * omega * u[2]) as usize).clamp(200, 4000);
+        let steps = ((per * omega * u[2]) as usize).clamp(200, max_steps);
         let (y, j) = shoot(sigma, u[0], u[1], u[2], steps);
         let dth = y[2] - theta1;
         let f = [y[0] - p[0], y[1] - p[1], dth - TAU * (dth / TAU).round()];
@@ -136,6 +144,10 @@ fn problem(i: u64) -> (f64, [f64; 2], f64) {
 /// and the number of shooting solutions checked.
 fn check(i: u64) -> (Vec<String>, usize) {
     let (sigma, p, theta1) = problem(i);
+    check_problem(sigma, p, theta1, &format!("problem {i}"))
+}
+
+fn check_problem(sigma: f64, p: [f64; 2], theta1: f64, label: &str) -> (Vec<String>, usize) {
     let start = Pose::new(0.0, 0.0, FRAC_PI_2);
     let end = Pose::new(p[0], p[1], theta1);
     let res = solve_tension(start, end, sigma, 1).unwrap();
@@ -163,10 +175,19 @@ fn check(i: u64) -> (Vec<String>, usize) {
             continue; // longer than one period: outside the problem
         }
         checked += 1;
-        let hit = res.solutions.iter().any(|s| (s.curve.kappa0() - u[0]).abs() < 1e-5 * (1.0 + u[0].abs()) && (s.curve.length() - u[2]).abs() < 1e-5 * u[2]);
+        // Same solution: L and κ0' to 1e-6, κ0 to 1e-3. At a tangential (double)
+        // solution the end residual grows only quadratically in κ0 (met in case 3
+        // with σ = 0), so shooting to a residual of 1e-11 fixes κ0 to ~1e-4 only,
+        // while L and κ0' stay sharp; distinct solutions never share those.
+        let hit = res.solutions.iter().any(|s| {
+            let c = &s.curve;
+            (c.length() - u[2]).abs() < 1e-6 * u[2]
+                && (c.dkappa0() - u[1]).abs() < 1e-6 * (1.0 + u[1].abs())
+                && (c.kappa0() - u[0]).abs() < 1e-3 * (1.0 + u[0].abs())
+        });
         if !hit {
             missed.push(format!(
-                "problem {i}: sigma={sigma}, P={p:?}, theta1={theta1}: shooting found kappa0={}, dkappa0={}, L={} (T={t}); solver has {:?}",
+                "{label}: sigma={sigma}, P={p:?}, theta1={theta1}: shooting found kappa0={}, dkappa0={}, L={} (T={t}); solver has {:?}",
                 u[0],
                 u[1],
                 u[2],
@@ -186,4 +207,26 @@ fn no_solution_of_at_most_one_period_is_missed() {
     assert!(missed.is_empty(), "{} missed:\n{}", missed.len(), missed.iter().map(|s| s.as_str()).collect::<Vec<_>>().join("\n"));
     assert!(checked > 200, "shooting found only {checked} solutions of at most one period");
     println!("{checked} shooting solutions on 200 problems, all found by the solver");
+}
+
+#[test]
+fn degenerate_data_lose_no_solution() {
+    use rayon::prelude::*;
+    let h = FRAC_PI_2;
+    let cases: Vec<(&str, f64, [f64; 2], f64)> = vec![
+        ("case 2: end on the start normal", 3.0, [1.0, 0.0], 0.7),
+        ("case 2, sigma 0", 0.0, [-1.0, 0.0], -2.0),
+        ("case 3: parallel tangents, S", 2.0, [1.0, 0.0], h),
+        ("case 3: anti-parallel tangents, U-turn", 5.0, [1.0, 0.0], -h),
+        ("case 3, sigma 0", 0.0, [-1.0, 0.0], h),
+        ("end on the start tangent line", 4.0, [0.0, 1.0], 0.3),
+        ("straight-line data", 10.0, [0.0, 1.0], h),
+        ("straight-line data, sigma 0", 0.0, [0.0, 1.0], h),
+        ("symmetric data", 8.0, [0.6, 0.8], h + 2.0 * (0.8f64.atan2(0.6) - h)),
+        ("large tension", 1e3, [0.3, -0.953939201416945], 1.0),
+    ];
+    let results: Vec<(Vec<String>, usize)> = cases.par_iter().map(|(l, s, p, t)| check_problem(*s, *p, *t, l)).collect();
+    let missed: Vec<&String> = results.iter().flat_map(|r| &r.0).collect();
+    assert!(missed.is_empty(), "{}", missed.iter().map(|s| s.as_str()).collect::<Vec<_>>().join("\n"));
+    assert!(results.iter().all(|r| r.1 > 0) || results.iter().filter(|r| r.1 > 0).count() >= 8);
 }
