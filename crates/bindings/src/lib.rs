@@ -515,6 +515,15 @@ impl PySolution {
 /// Why there is no solution, in words.
 fn no_solution_message(r: &truespline_solvers::TensionResult, sigma: f64, periods: u32) -> String {
     let n = &r.normalized;
+    if n.sigma > truespline_solvers::RESOLVABLE_TENSION {
+        return format!(
+            "no solution found, and none can be represented: at tension*chord^2 = {} (above {}) an interpolating \
+             elastica runs so close to the borderline kappa_m^2 = 2*sigma that its curvature data differ from it by less than \
+             double-precision rounding (the curvature decays like exp(-sqrt(sigma/2)*s)); solutions may exist but cannot be resolved",
+            n.sigma,
+            truespline_solvers::RESOLVABLE_TENSION
+        );
+    }
     format!(
         "no elastic curve with tension {sigma} and length of at most {periods} period(s) of its curvature joins these poses: \
          every objective function of Brunnett-Wendt case {} (normalised end point ({:.6}, {:.6}), tension {:.6} at unit chord) \

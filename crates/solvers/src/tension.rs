@@ -42,6 +42,13 @@ const ROOT_TOL: f64 = 1e-15;
 const GOLDEN_STEPS: usize = 60;
 /// Relative tolerance on (30) when inverting κ (Theorem 7).
 const ORBIT_TOL: f64 = 1e-9;
+/// Above this normalised tension σd² a solution whose middle runs along the
+/// saddle κ ≈ 0 has κ decaying like exp(−sqrt(σ/2)·s), so its start data lie
+/// within e^(−sqrt(σ/2)) of the borderline κ_m² = 2σ: beyond double precision
+/// once sqrt(σ/2) exceeds ~ln(1e16) ≈ 37. Callers should say so when nothing
+/// is found.
+pub const RESOLVABLE_TENSION: f64 = 2000.0;
+
 /// Normalised coordinates below this count as 0 for BW's case split.
 const SNAP: f64 = 1e-12;
 /// At most this many periods may be asked for.
