@@ -615,6 +615,46 @@ fn solve_tension_many_raw<'py>(
     Ok(out)
 }
 
+/// Brunnett–Wendt's analysis of one problem in its normalised frame, for
+/// plots and reports: ``(case, P, V, sigma_n, intervals(bound), roots of (40)
+/// grouped (plus, minus), special values (45))``.
+#[pyfunction]
+fn tension_analysis(
+    start: (f64, f64, f64),
+    end: (f64, f64, f64),
+    sigma: f64,
+    bound: Option<f64>,
+) -> PyResult<((f64, f64), (f64, f64), f64, f64, Vec<(f64, f64)>, (Vec<f64>, Vec<f64>), Vec<f64>)> {
+    let n = truespline_solvers::Normalized::new(Pose::new(start.0, start.1, start.2), Pose::new(end.0, end.1, end.2), sigma).map_err(py_err)?;
+    let b = match bound {
+        Some(b) => b,
+        None => truespline_solvers::kappa_m_bound(n.sigma).map_err(py_err)?.kappa_m,
+    };
+    Ok((
+        (n.p[0], n.p[1]),
+        (n.v[0], n.v[1]),
+        n.sigma,
+        b,
+        truespline_solvers::search_intervals(&n, b),
+        truespline_solvers::borderline_groups(&n),
+        truespline_solvers::special_values(&n),
+    ))
+}
+
+/// BW's objective (35) ``x¹(L) − P¹`` in the normalised frame for case 1,
+/// ``branch`` ``"plus"`` or ``"minus"`` (the two roots κ1 of (17)), at the κ0
+/// values ``t``; NaN where undefined.
+#[pyfunction]
+fn tension_objective(start: (f64, f64, f64), end: (f64, f64, f64), sigma: f64, branch: &str, t: Vec<f64>) -> PyResult<Vec<f64>> {
+    let n = truespline_solvers::Normalized::new(Pose::new(start.0, start.1, start.2), Pose::new(end.0, end.1, end.2), sigma).map_err(py_err)?;
+    let obj = match branch {
+        "plus" => truespline_solvers::Objective::Case1Plus,
+        "minus" => truespline_solvers::Objective::Case1Minus,
+        other => return Err(PyValueError::new_err(format!("branch must be 'plus' or 'minus', got {other:?}"))),
+    };
+    Ok(t.iter().map(|&k| truespline_solvers::objective_value(&n, obj, 0, k).unwrap_or(f64::NAN)).collect())
+}
+
 /// Bound on ``|κ_m|`` for elastic curves with tension ``sigma ≥ 0``, chord 1
 /// and length at most one period of κ (Brunnett–Wendt Theorem 9 /
 /// Corollary 10, optimal ε; σ = 0 included). Returns ``(kappa_m, epsilon)``.
@@ -635,6 +675,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PySolution>()?;
     m.add_function(wrap_pyfunction!(solve_tension_raw, m)?)?;
     m.add_function(wrap_pyfunction!(solve_tension_many_raw, m)?)?;
+    m.add_function(wrap_pyfunction!(tension_analysis, m)?)?;
+    m.add_function(wrap_pyfunction!(tension_objective, m)?)?;
     m.add("TruesplineError", py.get_type::<TruesplineError>())?;
     m.add("NonFiniteError", py.get_type::<NonFiniteError>())?;
     m.add("OutOfRangeError", py.get_type::<OutOfRangeError>())?;

@@ -666,3 +666,20 @@ pub fn special_values(norm: &Normalized) -> Vec<f64> {
 pub fn search_intervals(norm: &Normalized, bound: f64) -> Vec<(f64, f64)> {
     allowed_intervals(norm, bound)
 }
+
+/// BW's objective function (35) for case 1/2 (or (36) in case 3), for
+/// plotting: `f(t) = x¹(L) − P¹` in the normalised frame at parameter `t`
+/// (κ0, or κ0' in case 3), or `None` where it is undefined. `j` adds whole
+/// periods to L.
+pub fn objective_value(norm: &Normalized, obj: Objective, j: u32, t: f64) -> Option<f64> {
+    let mut search = Search {
+        norm: *norm,
+        coord: 0,
+        case3_k0: Vec::new(),
+        evaluations: 0,
+        start: Pose::new(0.0, 0.0, FRAC_PI_2),
+        end: Pose::new(norm.p[0], norm.p[1], norm.v[1].atan2(norm.v[0])),
+        sigma: norm.sigma,
+    };
+    search.eval(obj, j, t).map(|r| r.0)
+}

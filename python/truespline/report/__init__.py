@@ -10,9 +10,9 @@ import html
 import os
 
 from truespline import __version__
-from truespline.report import bw_bounds, regimes
+from truespline.report import bw_bounds, bw_example, regimes
 
-SECTIONS = (regimes, bw_bounds)
+SECTIONS = (regimes, bw_bounds, bw_example)
 
 STYLE = """
 body { font-family: system-ui, sans-serif; max-width: 1100px; margin: 2em auto; padding: 0 1em; color: #222; }
