@@ -30,7 +30,7 @@ use std::f64::consts::{FRAC_PI_2, TAU};
 use truespline_core::{Elastica, Error, Pose, Regime};
 
 /// Samples per objective function on its search interval.
-const GRID: usize = 600;
+const GRID: usize = 200;
 /// Geometric refinement towards break points: cell·0.3^k, k < 30 (down to 2e-16 of a cell).
 const GEOMETRIC_LEVELS: usize = 30;
 /// A candidate is a solution when its end point misses by at most this
@@ -221,8 +221,15 @@ struct Search {
 }
 
 impl Search {
-    /// The normalised curve for parameter t, and f = x¹(L) − P¹.
+    /// The normalised curve for parameter t, and f = x^c(L) − P^c for the
+    /// coordinate `self.coord`.
     fn eval(&mut self, obj: Objective, j: u32, t: f64) -> Option<(f64, Elastica)> {
+        let (f, c) = self.eval_both(obj, j, t)?;
+        Some((f[self.coord], c))
+    }
+
+    /// Both end-coordinate residuals `(x¹(L) − P¹, x²(L) − P²)` and the curve.
+    fn eval_both(&mut self, obj: Objective, j: u32, t: f64) -> Option<([f64; 2], Elastica)> {
         self.evaluations += 1;
         let (k0, dk0, k1, dk1) = self.norm.curvature_data(obj, t, &self.case3_k0)?;
         let probe = Elastica::new(Pose::new(0.0, 0.0, FRAC_PI_2), self.norm.sigma, k0, dk0, 1.0).ok()?;
@@ -231,7 +238,7 @@ impl Search {
         let l = if j == 0 { l0 } else if t_period.is_finite() { l0 + j as f64 * t_period } else { return None };
         let c = Elastica::new(Pose::new(0.0, 0.0, FRAC_PI_2), self.norm.sigma, k0, dk0, l).ok()?;
         let e = c.end();
-        Some((if self.coord == 0 { e.x - self.norm.p[0] } else { e.y - self.norm.p[1] }, c))
+        Some(([e.x - self.norm.p[0], e.y - self.norm.p[1]], c))
     }
 
     /// The candidate in the caller's frame, if it meets the end conditions.
@@ -310,8 +317,7 @@ pub fn solve_tension(start: Pose, end: Pose, sigma: f64, periods: u32) -> Result
         }
     }
     let mut found: Vec<TensionSolution> = Vec::new();
-    for ((obj, ivs, breaks), coord) in families.iter().flat_map(|f| [(f, 0usize), (f, 1)]) {
-        search.coord = coord;
+    for (obj, ivs, breaks) in &families {
         for j in 0..periods {
             for &(lo, hi) in ivs {
                 for t in find_zeros(&mut search, *obj, j, lo, hi, breaks) {
@@ -428,32 +434,40 @@ fn find_zeros(search: &mut Search, obj: Objective, j: u32, lo: f64, hi: f64, bre
     ts.sort_by(f64::total_cmp);
     ts.dedup();
     let cells = ts.len() - 1;
-    let fs: Vec<Option<f64>> = ts.iter().map(|&t| search.eval(obj, j, t).map(|r| r.0)).collect();
+    let both: Vec<Option<[f64; 2]>> = ts.iter().map(|&t| search.eval_both(obj, j, t).map(|r| r.0)).collect();
     let scale = hi - lo;
-    for i in 0..cells {
-        if let (Some(fa), Some(fb)) = (fs[i], fs[i + 1]) {
-            if fa == 0.0 {
-                out.push(ts[i]);
-            } else if fa * fb < 0.0 {
-                if let Some(t) = brent(search, obj, j, ts[i], ts[i + 1], fa, fb, scale) {
-                    out.push(t);
+    // BW's objective (35) is coordinate 0; coordinate 1 (x² − P²) has the same
+    // zeros by Theorem 8 except where κ0' ≡ 0 makes (35) vanish identically.
+    // Both come from the same samples.
+    for coord in 0..2 {
+        search.coord = coord;
+        let fs: Vec<Option<f64>> = both.iter().map(|v| v.map(|v| v[coord])).collect();
+        for i in 0..cells {
+            if let (Some(fa), Some(fb)) = (fs[i], fs[i + 1]) {
+                if fa == 0.0 {
+                    out.push(ts[i]);
+                } else if fa * fb < 0.0 {
+                    if let Some(t) = brent(search, obj, j, ts[i], ts[i + 1], fa, fb, scale) {
+                        out.push(t);
+                    }
+                }
+            }
+            // Local minimum of |f| without a sign change: probe between neighbours.
+            if i > 0 {
+                if let (Some(fl), Some(fm), Some(fr)) = (fs[i - 1], fs[i], fs[i + 1]) {
+                    if fm.abs() < fl.abs() && fm.abs() < fr.abs() && fl * fm > 0.0 && fm * fr > 0.0 {
+                        out.extend(probe_minimum(search, obj, j, ts[i - 1], ts[i + 1], scale));
+                    }
                 }
             }
         }
-        // Local minimum of |f| without a sign change: probe between neighbours.
-        if i > 0 {
-            if let (Some(fl), Some(fm), Some(fr)) = (fs[i - 1], fs[i], fs[i + 1]) {
-                if fm.abs() < fl.abs() && fm.abs() < fr.abs() && fl * fm > 0.0 && fm * fr > 0.0 {
-                    out.extend(probe_minimum(search, obj, j, ts[i - 1], ts[i + 1], scale));
-                }
+        if let Some(f) = fs[cells] {
+            if f == 0.0 {
+                out.push(ts[cells]);
             }
         }
     }
-    if let Some(f) = fs[cells] {
-        if f == 0.0 {
-            out.push(ts[cells]);
-        }
-    }
+    search.coord = 0;
     out
 }
 
