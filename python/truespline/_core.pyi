@@ -66,3 +66,25 @@ class Elastica:
 def jacobi(u: ArrayLike, m: float, mc: Optional[float] = None) -> Tuple[FloatOrArray, ...]: ...
 def complete_integrals(m: float, mc: Optional[float] = None) -> Tuple[float, float]: ...
 def kappa_m_bound(sigma: float) -> Tuple[float, float]: ...
+
+class Solution:
+    curve: Elastica
+    sigma: float
+    kappa0: float
+    dkappa0: float
+    length: float
+    bending_energy: float
+    total_energy: float
+    inflectional: bool
+    periods: float
+    end_error: float
+    objective: str
+
+def solve_tension_raw(start: Tuple[float, float, float], end: Tuple[float, float, float], sigma: float,
+                      periods: int = 1) -> Tuple[list[Solution], str, str, int]: ...
+def solve_tension_many_raw(starts: NDArray[np.float64], ends: NDArray[np.float64], sigma: NDArray[np.float64],
+                           periods: int = 1) -> dict: ...
+def tension_analysis(start: Tuple[float, float, float], end: Tuple[float, float, float], sigma: float,
+                     bound: Optional[float] = None) -> tuple: ...
+def tension_objective(start: Tuple[float, float, float], end: Tuple[float, float, float], sigma: float,
+                      branch: str, t: list[float]) -> list[float]: ...
