@@ -6,9 +6,11 @@
 //! Hermite-interpolating elastica finite.
 
 mod bounds;
+mod supplement;
 mod tension;
 
 pub use bounds::{kappa_m_bound, KappaBound};
+pub use supplement::supplement_length;
 pub use tension::{
     borderline_groups, borderline_polynomial, borderline_roots, objective_value, search_intervals, solve_tension, special_values, Normalized, Objective, TensionResult,
     TensionSolution, ACCEPT, MAX_PERIODS, RESOLVABLE_TENSION,
