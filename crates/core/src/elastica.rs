@@ -519,8 +519,9 @@ impl Elastica {
     /// L not unique). On the borderline (T = ∞) the one `L > 0` is returned.
     ///
     /// Computed as the difference of Jacobi arguments `u(L) − u(0)` reduced
-    /// modulo the period of κ in `u`, instead of the supplement's case
-    /// table with `int_i = el2(...)`; both are the inverse of (4)/(6).
+    /// modulo the period of κ in `u`. The supplement's own case table with
+    /// `int_i = el2(...)` is `truespline_solvers::supplement_length`; the
+    /// tests check that both agree.
     pub fn length_to(&self, kappa1: f64, dkappa1: f64, tol: f64) -> Option<f64> {
         let sh = &self.shape;
         if matches!(sh.regime, Regime::Line | Regime::Circle) || !kappa1.is_finite() || !dkappa1.is_finite() {
