@@ -449,6 +449,22 @@ impl Elastica {
         Ok(Elastica { start, start_dir: start.theta.sin_cos(), sigma, kappa0, dkappa0, length, shape })
     }
 
+    /// The same curve (start, σ, κ0, κ0') with another length; reuses the
+    /// closed-form set-up, so it costs far less than [`new`](Self::new).
+    ///
+    /// # Errors
+    /// As [`new`](Self::new) for the length.
+    pub fn with_length(&self, length: f64) -> Result<Self, Error> {
+        finite("length", length)?;
+        if length < 0.0 {
+            return Err(Error::OutOfRange { name: "length", value: length, expected: "length >= 0" });
+        }
+        if self.shape.rate * length / (2.0 * self.shape.jac.quarter_period()) > MAX_HALF_PERIODS {
+            return Err(Error::OutOfRange { name: "length", value: length, expected: "a length of at most 1e13 half periods of the curvature" });
+        }
+        Ok(Elastica { length, ..*self })
+    }
+
     /// Start pose.
     pub fn start(&self) -> Pose {
         self.start

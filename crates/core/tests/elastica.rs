@@ -275,3 +275,14 @@ fn length_to_inverts_the_curvature_within_one_period() {
     let dn = Elastica::new(Pose::default(), 1.0, 0.5, 0.0, 1.0).unwrap();
     assert_eq!(dn.length_to(-0.5, 0.0, 1e-9), None, "Theorem 7 (ii): κ0·κ1 ≤ 0 on a dn curve");
 }
+
+#[test]
+fn with_length_is_new_with_that_length() {
+    for c in random_curves(50) {
+        let d = c.with_length(2.5 * c.length()).unwrap();
+        let e = Elastica::new(c.start(), c.sigma(), c.kappa0(), c.dkappa0(), 2.5 * c.length()).unwrap();
+        assert_eq!(d, e);
+        assert_eq!(d.end(), e.end());
+    }
+    assert!(random_curves(1)[0].with_length(-1.0).is_err());
+}

@@ -31,8 +31,8 @@ use truespline_core::{Elastica, Error, Pose, Regime};
 
 /// Samples per objective function on its search interval.
 const GRID: usize = 200;
-/// Geometric refinement towards break points: cell·0.3^k, k < 30 (down to 2e-16 of a cell).
-const GEOMETRIC_LEVELS: usize = 30;
+/// Geometric refinement towards break points: cell·0.1^k, k < 16 (down to 1e-15 of a cell).
+const GEOMETRIC_LEVELS: usize = 16;
 /// A candidate is a solution when its end point misses by at most this
 /// (relative to the chord) and its end tangent by at most this (radians).
 pub const ACCEPT: f64 = 1e-9;
@@ -236,7 +236,7 @@ impl Search {
         let l0 = probe.length_to(k1, dk1, ORBIT_TOL)?;
         let t_period = probe.period();
         let l = if j == 0 { l0 } else if t_period.is_finite() { l0 + j as f64 * t_period } else { return None };
-        let c = Elastica::new(Pose::new(0.0, 0.0, FRAC_PI_2), self.norm.sigma, k0, dk0, l).ok()?;
+        let c = probe.with_length(l).ok()?;
         let e = c.end();
         Some(([e.x - self.norm.p[0], e.y - self.norm.p[1]], c))
     }
@@ -334,7 +334,7 @@ pub fn solve_tension(start: Pose, end: Pose, sigma: f64, periods: u32) -> Result
                             }
                         }
                         for l in lengths {
-                            let Ok(c) = Elastica::new(c.start(), c.sigma(), c.kappa0(), c.dkappa0(), l) else { continue };
+                            let Ok(c) = c.with_length(l) else { continue };
                             if let Some(sol) = search.verify(&c, *obj, j) {
                                 found.push(sol);
                             }
@@ -427,7 +427,7 @@ fn find_zeros(search: &mut Search, obj: Objective, j: u32, lo: f64, hi: f64, bre
     for &b in breaks.iter().filter(|b| **b > lo && **b < hi).chain([lo, hi].iter()) {
         ts.push(b);
         for k in 0..GEOMETRIC_LEVELS {
-            let d = cell * 0.3f64.powi(k as i32);
+            let d = cell * 0.1f64.powi(k as i32);
             ts.extend([b - d, b + d].into_iter().filter(|t| *t > lo && *t < hi));
         }
     }
