@@ -569,8 +569,9 @@ fn dedupe_and_sort(found: &mut Vec<TensionSolution>, periods: u32) {
     for s in found.drain(..) {
         let same = |o: &TensionSolution| {
             let (c, d) = (&s.curve, &o.curve);
-            (c.kappa0() - d.kappa0()).abs() <= 1e-7 * (1.0 + c.kappa0().abs()) * 1.0_f64.max(1.0 / c.length())
-                && (c.dkappa0() - d.dkappa0()).abs() <= 1e-6 * (1.0 + c.dkappa0().abs() + c.kappa0().powi(2))
+            // Solutions are verified to 1e-9; two within 1e-7 are one curve found twice.
+            (c.kappa0() - d.kappa0()).abs() <= 1e-7 * (1.0 + c.kappa0().abs())
+                && (c.dkappa0() - d.dkappa0()).abs() <= 1e-7 * (1.0 + c.dkappa0().abs() + c.kappa0().powi(2))
                 && (c.length() - d.length()).abs() <= 1e-7 * c.length()
         };
         if !out.iter().any(same) {
