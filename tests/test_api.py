@@ -122,6 +122,10 @@ def test_bad_calls(curve):
         curve.sample(1)
     with pytest.raises(OverflowError):
         curve.sample(-1)
+    with pytest.raises(ValueError, match="at most 5e7"):
+        curve.sample(10**12)
+    with pytest.raises(ValueError, match="at most 5e7"):
+        curve.to_polyline(10**12)
     with pytest.raises(ValueError, match="factor > 0"):
         curve.scaled(-2.0)
     with pytest.raises(ValueError, match="tol"):

@@ -52,6 +52,10 @@ const SAMPLE_ANCHOR: usize = 32;
 /// L = T when κ1 = κ0, κ1' = κ0'; rounding must not turn that into 0+).
 const WHOLE_PERIOD_TOL: f64 = 1e-12;
 
+/// Most samples one call may ask for (56 bytes each): beyond it the memory
+/// would run out, so the call is refused instead.
+pub const MAX_SAMPLES: usize = 50_000_000;
+
 /// Most critical points (inflections, extrema, bounding-box touch points)
 /// one query lists; beyond it the query returns an error rather than a
 /// list too long to use.
@@ -625,8 +629,8 @@ impl Elastica {
     /// # Errors
     /// [`Error::OutOfRange`] for `n < 2` or a range beyond `n`.
     pub fn sample_range(&self, n: usize, range: std::ops::Range<usize>) -> Result<Vec<CurveState>, Error> {
-        if n < 2 {
-            return Err(Error::OutOfRange { name: "n", value: n as f64, expected: "n >= 2 samples" });
+        if !(2..=MAX_SAMPLES).contains(&n) {
+            return Err(Error::OutOfRange { name: "n", value: n as f64, expected: "n >= 2 samples and at most 5e7" });
         }
         if range.end > n || range.start > range.end {
             return Err(Error::OutOfRange { name: "range", value: range.end as f64, expected: "a range within 0..n" });

@@ -23,6 +23,6 @@ mod elastica;
 mod error;
 mod jacobi;
 
-pub use elastica::{ArcLengthCurve, BBox, CurveState, Elastica, Extremum, Pose, Regime, MAX_LISTED};
+pub use elastica::{ArcLengthCurve, BBox, CurveState, Elastica, Extremum, Pose, Regime, MAX_LISTED, MAX_SAMPLES};
 pub use error::Error;
 pub use jacobi::{JacobiParam, JacobiValues, MAX_HALF_PERIODS};

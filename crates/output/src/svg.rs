@@ -28,8 +28,8 @@ pub fn svg_path_data(path: &BezierPath) -> String {
 /// # Errors
 /// [`Error::OutOfRange`] for `n < 2`; evaluation errors of the curve.
 pub fn polyline<C: ArcLengthCurve>(curve: &C, n: usize) -> Result<Vec<[f64; 2]>, Error> {
-    if n < 2 {
-        return Err(Error::OutOfRange { name: "n", value: n as f64, expected: "n >= 2 points" });
+    if !(2..=truespline_core::MAX_SAMPLES).contains(&n) {
+        return Err(Error::OutOfRange { name: "n", value: n as f64, expected: "n >= 2 points and at most 5e7" });
     }
     let l = curve.length();
     (0..n)
