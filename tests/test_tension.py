@@ -159,3 +159,16 @@ def test_cli_solve_json_contract(capsys):
 def test_cli_solve_bad_input(capsys):
     assert main(["solve", "--start", "0,0,0", "--end", "0,0,0", "--tension", "1"]) == 2
     assert "different from the start" in capsys.readouterr().err
+
+
+def test_cli_solve_files_and_text(capsys, tmp_path):
+    import xml.etree.ElementTree as ET
+
+    svg, png = tmp_path / "s.svg", tmp_path / "s.png"
+    code = main(["solve", "--start", "0,0,0", "--end", "1,0.3,57.3", "--tension", "2", "--svg", str(svg), "--png", str(png)])
+    out = capsys.readouterr().out
+    assert code == 0 and "minimiser" in out
+    root = ET.parse(svg).getroot()
+    n = len(ts.solve_tension((0, 0, 0), (1, 0.3, math.radians(57.3)), 2.0))
+    assert sum(1 for e in root.iter() if e.tag.endswith("path")) == n
+    assert png.read_bytes()[:4] == b"\x89PNG"
