@@ -19,11 +19,16 @@
 //!
 //! Bracketing: the paper's observation (at most two zeros per subinterval,
 //! convex when two) is empirical; here every family is sampled on a grid of
-//! [`GRID`] points, sign changes are refined by Brent's method and local
-//! minima of |f| by golden-section search (tangential zeros). Every
-//! candidate is verified by the end conditions in the caller's frame.
+//! [`GRID`] points plus points approaching, by decades, the zeros of (40)
+//! (borderline crossings, where f has logarithmic cusps), the special values
+//! (45) and the interval ends; sign changes are refined by Brent's method and
+//! local minima of |f| by golden-section search (tangential zeros). The same
+//! samples also give `x²(L) − P²`, searched too because (35) vanishes
+//! identically where κ0' ≡ 0 (Theorem 8's exception; e.g. straight-line
+//! data). Where Theorem 7's L wraps from T to 0+, whole periods are tried.
+//! Every candidate is verified by the end conditions in the caller's frame.
 //! Circles and the straight line (where Theorem 7 gives no unique L) are
-//! checked directly.
+//! checked directly. Completeness is tested against multi-start shooting.
 
 use crate::bounds::kappa_m_bound;
 use std::f64::consts::{FRAC_PI_2, TAU};
