@@ -15,8 +15,9 @@
 //! let c = Elastica::new(Pose::new(0.0, 0.0, 0.0), 0.0, 0.0, 1.0, 2.0).unwrap();
 //! let end = c.end();
 //! assert!(c.is_inflectional() && (c.parameter() - 0.5).abs() < 1e-15);
-//! // BW eq. 10: κ(s) − κ(0) = −½(κ_m² − σ)⟨C'(φ+ϑ), x(s) − x(0)⟩ holds at the end.
-//! assert!(end.kappa.is_finite() && end.energy > 0.0);
+//! // BW eq. 10, κ(s) − κ(0) = −½(κ_m² − σ)⟨C'(φ+ϑ), x(s) − x(0)⟩, here with
+//! // κ_m² − σ = 2 and φ = π/2, says κ(s) = x(s); eq. 12 says E(s) = 2 y(s).
+//! assert!((end.kappa - end.x).abs() < 1e-14 && (end.energy - 2.0 * end.y).abs() < 1e-14);
 //! ```
 
 mod elastica;
