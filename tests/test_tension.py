@@ -132,18 +132,15 @@ def test_bad_input(args, exc, match):
         ts.solve_tension((0, 0, 0), (1, 0, 0), 1.0, periods=0)
 
 
-def test_no_solution_has_status_and_reason():
-    # Small tension cannot bend a strip around a full loop in less than a period here?
-    # Search a few data sets for an empty result; every empty result explains itself.
-    empty = 0
+def test_status_agrees_with_the_solutions():
+    # Every result's status matches its list, and an empty one explains itself.
     for start, end, sigma in random_problems(200, seed=5):
         res = ts.solve_tension(start, end, sigma)
-        if not len(res):
-            empty += 1
-            assert res.status == "no_solution" and "no elastic curve" in res.message
+        if len(res):
+            assert res.status == "ok" and res.minimizer is res[0]
         else:
-            assert res.status == "ok"
-    assert empty >= 0
+            assert res.status == "no_solution" and res.minimizer is None
+            assert "no elastic curve" in res.message or "cannot be resolved" in res.message
 
 
 def test_cli_solve_json_contract(capsys):
