@@ -46,12 +46,12 @@ def scipy_shooting(end, sigma, starts=12):
 
 
 def main():
-    n = 2000
+    n = 10_000
     starts, ends, sig = problems(n)
     t = time.perf_counter()
-    for i in range(300):
+    for i in range(n):  # one call per problem, Python overhead included
         ts.solve_tension(starts[i], ends[i], sig[i])
-    one = 300 / (time.perf_counter() - t)
+    one = n / (time.perf_counter() - t)
     t = time.perf_counter()
     out = ts.solve_tension_many(starts, ends, sig)
     allc = n / (time.perf_counter() - t)

@@ -12,6 +12,6 @@ mod tension;
 pub use bounds::{kappa_m_bound, KappaBound};
 pub use supplement::supplement_length;
 pub use tension::{
-    borderline_groups, borderline_polynomial, borderline_roots, objective_value, search_intervals, solve_tension, special_values, Normalized, Objective, TensionResult,
+    borderline_groups, borderline_polynomial, borderline_roots, objective_value, search_intervals, solve_tension, solve_tension_sampled, special_values, CELLS, Normalized, Objective, TensionResult,
     TensionSolution, ACCEPT, MAX_PERIODS, RESOLVABLE_TENSION,
 };

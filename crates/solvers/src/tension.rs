@@ -17,15 +17,18 @@
 //! **Corrected misprint**: (18) as printed has `P²V¹κ0`; the discriminant of
 //! (17) is `P²⟨P,V⟩κ0² + 2P²V¹κ0 + σP²(P² − ⟨P,V⟩) + (V¹)²` (factor 2).
 //!
-//! Bracketing: the paper's observation (at most two zeros per subinterval,
-//! convex when two) is empirical; here every family is sampled on a grid of
-//! [`GRID`] points plus points approaching, by decades, the zeros of (40)
-//! (borderline crossings, where f has logarithmic cusps), the special values
-//! (45) and the interval ends; sign changes are refined by Brent's method and
-//! local minima of |f| by golden-section search (tangential zeros). The same
-//! samples also give `x²(L) − P²`, searched too because (35) vanishes
-//! identically where κ0' ≡ 0 (Theorem 8's exception; e.g. straight-line
-//! data). Where Theorem 7's L wraps from T to 0+, whole periods are tried.
+//! Bracketing: the paper's observations (at most two zeros per subinterval,
+//! convex when two) are empirical, so they are not relied on. Each
+//! subinterval between zeros of (40) (borderline crossings, where f has
+//! logarithmic cusps) is sampled on a tanh-sinh grid, which crowds points
+//! doubly exponentially towards its ends; cells that a slope test cannot
+//! certify zero-free are bisected, sign changes are refined by Brent's
+//! method and cells still uncertain by golden-section search for a minimum
+//! of |f| (tangential zeros). Special values (45) split a subinterval only
+//! where f vanishes there, as the paper prescribes. Where (35) vanishes
+//! identically (κ0' ≡ 0, Theorem 8's exception; e.g. straight-line data)
+//! `x²(L) − P²` is searched instead. Where Theorem 7's L wraps from T to 0+,
+//! whole periods are tried.
 //! Every candidate is verified by the end conditions in the caller's frame.
 //! Circles and the straight line (where Theorem 7 gives no unique L) are
 //! checked directly. Completeness is tested against multi-start shooting.
@@ -34,17 +37,20 @@ use crate::bounds::kappa_m_bound;
 use std::f64::consts::{FRAC_PI_2, TAU};
 use truespline_core::{Elastica, Error, Pose, Regime};
 
-/// Samples per objective function on its search interval.
-const GRID: usize = 200;
-/// Geometric refinement towards break points: cell·0.1^k, k < 16 (down to 1e-15 of a cell).
-const GEOMETRIC_LEVELS: usize = 16;
+/// Sampling density: the tanh-sinh points of each subinterval are spaced in
+/// its middle as `CELLS` uniform cells would be across the whole search
+/// range (see `zeros_between`). In the cross-check against 8 times as many
+/// (tests/completeness.rs) a third of this density already lost nothing.
+pub const CELLS: usize = 25;
+/// At least this many tanh-sinh cells per subinterval.
+const MIN_CELLS: usize = 8;
 /// A candidate is a solution when its end point misses by at most this
 /// (relative to the chord) and its end tangent by at most this (radians).
 pub const ACCEPT: f64 = 1e-9;
 /// Brent's method tolerance in the parameter, relative.
 const ROOT_TOL: f64 = 1e-15;
 /// Golden-section steps when probing a local minimum of |f|.
-const GOLDEN_STEPS: usize = 60;
+const GOLDEN_STEPS: usize = 40;
 /// Relative tolerance on (30) when inverting κ (Theorem 7).
 const ORBIT_TOL: f64 = 1e-9;
 /// Above this normalised tension σd² a solution whose middle runs along the
@@ -273,6 +279,18 @@ fn bound_for_periods(sigma: f64, n: u32) -> Result<f64, Error> {
 /// [`Error::NonFinite`] / [`Error::OutOfRange`] for NaN/inf data, σ < 0,
 /// coincident end points, `periods` outside `1..=64`.
 pub fn solve_tension(start: Pose, end: Pose, sigma: f64, periods: u32) -> Result<TensionResult, Error> {
+    solve_tension_sampled(start, end, sigma, periods, CELLS)
+}
+
+/// [`solve_tension`] with sampling density `cells` instead of [`CELLS`]: a
+/// denser search for cross-checking the default one.
+///
+/// # Errors
+/// As [`solve_tension`]; `cells` outside `4..=4096` is [`Error::OutOfRange`].
+pub fn solve_tension_sampled(start: Pose, end: Pose, sigma: f64, periods: u32, cells: usize) -> Result<TensionResult, Error> {
+    if !(4..=4096).contains(&cells) {
+        return Err(Error::OutOfRange { name: "cells", value: cells as f64, expected: "4 <= cells <= 4096" });
+    }
     if !(1..=MAX_PERIODS).contains(&periods) {
         return Err(Error::OutOfRange { name: "periods", value: periods as f64, expected: "1 <= periods <= 64" });
     }
@@ -290,16 +308,17 @@ pub fn solve_tension(start: Pose, end: Pose, sigma: f64, periods: u32) -> Result
     let bound = bound_for_periods(s, periods)?;
     let case = if p[1] != 0.0 { 1 } else if v[0] != 0.0 { 2 } else { 3 };
     let mut search = Search { norm, coord: 0, case3_k0: Vec::new(), evaluations: 0, start, end, sigma };
-    let mut families: Vec<(Objective, Vec<(f64, f64)>, Vec<f64>)> = Vec::new();
+    // (objective, intervals, zeros of (40), special values (45), width of the whole search range)
+    let mut families: Vec<(Objective, Vec<(f64, f64)>, Vec<f64>, Vec<f64>, f64)> = Vec::new();
     let specials = special_values(&norm);
     match case {
         1 => {
             let ivs = allowed_intervals(&norm, bound);
             let (bp, bm) = borderline_groups(&norm);
-            families.push((Objective::Case1Plus, ivs.clone(), [bp, specials.clone()].concat()));
-            families.push((Objective::Case1Minus, ivs, [bm, specials].concat()));
+            families.push((Objective::Case1Plus, ivs.clone(), bp, specials.clone(), 2.0 * bound));
+            families.push((Objective::Case1Minus, ivs, bm, specials, 2.0 * bound));
         }
-        2 => families.push((Objective::Case2, vec![(-bound, bound)], [borderline_roots(&norm), specials].concat())),
+        2 => families.push((Objective::Case2, vec![(-bound, bound)], borderline_roots(&norm), specials, 2.0 * bound)),
         _ => {
             // (24): κ0² = σ, or (P¹κ0 + 2)² = σ(P¹)² + 4V².
             let mut k0s = Vec::new();
@@ -315,17 +334,19 @@ pub fn solve_tension(start: Pose, end: Pose, sigma: f64, periods: u32) -> Result
             let dk_max = 0.5 * (bound * bound - s).max(0.0);
             for i in 0..k0s.len() {
                 if k0s[i].abs() <= bound {
-                    families.push((Objective::Case3(i), vec![(-dk_max, dk_max)], Vec::new()));
+                    // κ0' ranges over ±(bound² − σ)/2, far wider than where solutions
+                    // lie: sample 8 times as densely (case 3 data are exceptional).
+                    families.push((Objective::Case3(i), vec![(-dk_max, dk_max)], Vec::new(), Vec::new(), 2.0 * dk_max / 8.0));
                 }
             }
             search.case3_k0 = k0s;
         }
     }
     let mut found: Vec<TensionSolution> = Vec::new();
-    for (obj, ivs, breaks) in &families {
+    for (obj, ivs, breaks, specials, width) in &families {
         for j in 0..periods {
             for &(lo, hi) in ivs {
-                for t in find_zeros(&mut search, *obj, j, lo, hi, breaks) {
+                for t in find_zeros(&mut search, *obj, j, lo, hi, breaks, specials, cells, *width) {
                     if let Some((_, c)) = search.eval(*obj, j, t) {
                         // Where Theorem 7's L wraps (κ1 = κ0, κ1' = κ0': L = T, not 0+)
                         // f jumps, and a zero sits at the jump: also try the nearest
@@ -414,66 +435,209 @@ fn allowed_intervals(norm: &Normalized, bound: f64) -> Vec<(f64, f64)> {
     out
 }
 
-/// Zeros of one objective on `[lo, hi]`: sign changes between grid points
-/// refined by Brent's method, and local minima of |f| refined by
-/// golden-section search (a zero there is tangential or a close pair).
-fn find_zeros(search: &mut Search, obj: Objective, j: u32, lo: f64, hi: f64, breaks: &[f64]) -> Vec<f64> {
-    let mut out = Vec::new();
+/// Zeros of one objective on `[lo, hi]`, split at `breaks` (the zeros of
+/// (40), where f has logarithmic cusps) and, as BW section 4 prescribes, at
+/// those special values (45) where f vanishes without a solution (or is
+/// undefined). See [`zeros_between`].
+#[allow(clippy::too_many_arguments)]
+fn find_zeros(search: &mut Search, obj: Objective, j: u32, lo: f64, hi: f64, breaks: &[f64], specials: &[f64], cells: usize, width: f64) -> Vec<f64> {
     if !(hi > lo) {
-        return out;
+        return Vec::new();
     }
-    // Uniform grid plus the subdivision points of BW section 4 (zeros of (40),
-    // special values (45)), so each grid cell lies in one regime.
-    let mut ts: Vec<f64> = (0..=GRID).map(|i| lo + (hi - lo) * i as f64 / GRID as f64).collect();
-    // Near a borderline crossing the period grows like a logarithm of the
-    // distance, and f with it: sample geometrically towards each break point
-    // and towards the ends (where (18) holds with equality).
-    let cell = (hi - lo) / GRID as f64;
-    for &b in breaks.iter().filter(|b| **b > lo && **b < hi).chain([lo, hi].iter()) {
-        ts.push(b);
-        for k in 0..GEOMETRIC_LEVELS {
-            let d = cell * 0.1f64.powi(k as i32);
-            ts.extend([b - d, b + d].into_iter().filter(|t| *t > lo && *t < hi));
+    let mut cuts: Vec<f64> = breaks.iter().copied().filter(|b| *b > lo && *b < hi).collect();
+    for &s in specials.iter().filter(|s| **s > lo && **s < hi) {
+        if search.eval(obj, j, s).map_or(true, |(f, _)| f.abs() <= FLAT) {
+            cuts.push(s);
         }
     }
-    ts.sort_by(f64::total_cmp);
-    ts.dedup();
-    let cells = ts.len() - 1;
-    let both: Vec<Option<[f64; 2]>> = ts.iter().map(|&t| search.eval_both(obj, j, t).map(|r| r.0)).collect();
-    let scale = hi - lo;
-    // BW's objective (35) is coordinate 0; coordinate 1 (x² − P²) has the same
-    // zeros by Theorem 8 except where κ0' ≡ 0 makes (35) vanish identically.
-    // Both come from the same samples.
-    for coord in 0..2 {
-        search.coord = coord;
-        let fs: Vec<Option<f64>> = both.iter().map(|v| v.map(|v| v[coord])).collect();
-        for i in 0..cells {
-            if let (Some(fa), Some(fb)) = (fs[i], fs[i + 1]) {
-                if fa == 0.0 {
-                    out.push(ts[i]);
-                } else if fa * fb < 0.0 {
-                    if let Some(t) = brent(search, obj, j, ts[i], ts[i + 1], fa, fb, scale) {
-                        out.push(t);
-                    }
-                }
-            }
-            // Local minimum of |f| without a sign change: probe between neighbours.
-            if i > 0 {
-                if let (Some(fl), Some(fm), Some(fr)) = (fs[i - 1], fs[i], fs[i + 1]) {
-                    if fm.abs() < fl.abs() && fm.abs() < fr.abs() && fl * fm > 0.0 && fm * fr > 0.0 {
-                        out.extend(probe_minimum(search, obj, j, ts[i - 1], ts[i + 1], scale));
-                    }
-                }
+    cuts.extend([lo, hi]);
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup();
+    let mut out = Vec::new();
+    for w in cuts.windows(2) {
+        // The middle spacing of n tanh-sinh cells on [a, b] is about
+        // 4.85·(b − a)/n: as fine as `cells` uniform cells across `width`.
+        let n = ((4.85 * cells as f64 * (w[1] - w[0]) / width).ceil() as usize).max(MIN_CELLS);
+        out.extend(zeros_between(search, obj, j, w[0], w[1], n));
+    }
+    out
+}
+
+/// Point `t(v)` of the double-exponential map of `[a, b]` (tanh-sinh):
+/// `t = a + (b − a)(1 + tanh(π/2·sinh v))/2`, written from the nearer end so
+/// that distances down to `1e-15·(b − a)` from either end are exact.
+fn tanh_sinh(a: f64, b: f64, v: f64) -> f64 {
+    let x = FRAC_PI_2 * v.sinh();
+    if x < 0.0 {
+        a + (b - a) / (1.0 + (-2.0 * x).exp())
+    } else {
+        b - (b - a) / (1.0 + (2.0 * x).exp())
+    }
+}
+
+/// `|v|` where the tanh-sinh points come within 1e-15 of the ends:
+/// `π/2·sinh V = 17.3`, i.e. `(1 + e^{2x})⁻¹ = 1e-15`.
+const TANH_SINH_EDGE: f64 = 3.09;
+/// A cell is bisected at most this many times (a factor 2^-12 in v).
+const MAX_DEPTH: u32 = 12;
+/// Safety factor on the local slope estimate when certifying a cell zero-free.
+const SLOPE_SAFETY: f64 = 4.0;
+/// Below this |f| (chord units) the objective is at its rounding level: no
+/// further bisection, one golden-section probe per run of such cells.
+const FLAT: f64 = 1e-9;
+/// Rounding level of an objective value (chord units): Brent stops there.
+const NOISE: f64 = 1e-14;
+
+/// Zeros of one objective on `[a, b]`, an interval where it is continuous
+/// except where Theorem 7's L wraps (handled by the caller) and possibly
+/// singular at the ends (borderline cusps). The parameter is sampled at
+/// `cells + 1` points uniform in `v` of the tanh-sinh map [`tanh_sinh`], which
+/// crowds them doubly exponentially towards the ends where f varies like
+/// log(t − a) (BW section 4: the paper's "few evaluations per interval",
+/// but without relying on its empirical observations (a), (b)). A cell
+/// `[v_i, v_{i+1}]` without a sign change is certified free of zeros when
+/// `|f_i| + |f_{i+1}| > S·M·h`, M the largest slope of it and its
+/// neighbours (a zero inside would need a steeper slope); otherwise it is
+/// bisected, up to [`MAX_DEPTH`] times, and a cell still not certified is
+/// probed by golden-section search for a minimum of |f| (a tangential zero
+/// or a close pair). Sign changes are refined by Brent's method.
+fn zeros_between(search: &mut Search, obj: Objective, j: u32, a: f64, b: f64, cells: usize) -> Vec<f64> {
+    let h0 = 2.0 * TANH_SINH_EDGE / cells as f64;
+    // Samples (v, t, depth of the cell to the right, f for both coordinates).
+    let mut pts: Vec<Sample> = Vec::with_capacity(2 * cells + 4);
+    let sample = |s: &mut Search, v: f64, t: f64, depth: u32| -> Sample { (v, t, depth, s.eval_both(obj, j, t).map(|r| r.0)) };
+    pts.push(sample(search, -TANH_SINH_EDGE - h0, a, 0));
+    for i in 0..=cells {
+        let v = -TANH_SINH_EDGE + h0 * i as f64;
+        pts.push(sample(search, v, tanh_sinh(a, b, v), 0));
+    }
+    pts.push(sample(search, TANH_SINH_EDGE + h0, b, 0));
+    pts.dedup_by(|x, y| x.1 == y.1);
+    // Bound on bisections per subinterval (cells left open are probed).
+    let mut budget = 8 * cells + 64;
+    // Refine until every cell is certified, bracketed or at full depth.
+    let mut i = 0;
+    while i + 1 < pts.len() && budget > 0 {
+        if !open_cell(&pts, i, cell_coord(&pts, i)) || pts[i].2 >= MAX_DEPTH {
+            i += 1;
+            continue;
+        }
+        let depth = pts[i].2;
+        let v = 0.5 * (pts[i].0 + pts[i + 1].0);
+        // The exact end points sit outside the map's range: bisect in t there.
+        let t = if pts[i].0 < -TANH_SINH_EDGE || pts[i + 1].0 > TANH_SINH_EDGE { 0.5 * (pts[i].1 + pts[i + 1].1) } else { tanh_sinh(a, b, v) };
+        if !(t > pts[i].1 && t < pts[i + 1].1) {
+            pts[i].2 = MAX_DEPTH;
+            continue;
+        }
+        budget -= 1;
+        let mid = sample(search, v, t, depth + 1);
+        pts[i].2 = depth + 1;
+        pts.insert(i + 1, mid);
+        // Re-examine the cell before too: its slope estimate may have grown.
+        i = i.saturating_sub(1);
+    }
+    let scale = b - a;
+    let mut out = Vec::new();
+    for i in 0..pts.len() {
+        let coord = cell_coord(&pts, i);
+        let f = |p: &Sample| p.3.map(|v| v[coord]);
+        let Some(fa) = f(&pts[i]) else { continue };
+        if fa == 0.0 {
+            out.push(pts[i].1);
+        } else if let Some(fb) = pts.get(i + 1).and_then(f) {
+            if fa * fb < 0.0 {
+                search.coord = coord;
+                out.extend(brent(search, obj, j, pts[i].1, pts[i + 1].1, fa, fb, scale));
             }
         }
-        if let Some(f) = fs[cells] {
-            if f == 0.0 {
-                out.push(ts[cells]);
-            }
+    }
+    // Probe each run of cells still open or flat, between its outer points.
+    let suspect = |i: usize| {
+        let c = cell_coord(&pts, i);
+        open_cell(&pts, i, c) || flat_cell(&pts, i, c)
+    };
+    let mut i = 0;
+    while i + 1 < pts.len() {
+        if !suspect(i) {
+            i += 1;
+            continue;
         }
+        let first = i;
+        while i + 2 < pts.len() && suspect(i + 1) {
+            i += 1;
+        }
+        search.coord = cell_coord(&pts, first);
+        out.extend(probe_minimum(search, obj, j, pts[first].1, pts[i + 1].1, scale));
+        i += 1;
     }
     search.coord = 0;
     out
+}
+
+/// The end coordinate searched on cell `i`: 0 (BW's (35), `x¹ − P¹`), or 1
+/// (`x² − P²`) where (35) vanishes at both samples up to rounding: it does so
+/// identically where κ0' ≡ 0 (Theorem 8's exception, e.g. straight-line
+/// data), and elsewhere every solution is a zero of (35).
+fn cell_coord(pts: &[Sample], i: usize) -> usize {
+    let zero = |k: usize| pts.get(k).and_then(|p| p.3).is_some_and(|f| f[0].abs() <= 1e-12 * (1.0 + f[1].abs()));
+    usize::from(zero(i) && zero(i + 1))
+}
+
+/// One sample of [`zeros_between`]: `(v, t, depth of the cell to its right, f for both coordinates)`.
+type Sample = (f64, f64, u32, Option<[f64; 2]>);
+
+/// Whether cell `i` (between samples i and i+1) may hide zeros that its
+/// samples do not show: both ends defined, no sign change, above the noise
+/// floor [`FLAT`], and not certified by the slope test
+/// `|f_i| + |f_{i+1}| > S·M·Δv`, with M the largest slope of the cell and its
+/// neighbours. A cell whose own slope exceeds 8 times its neighbours' holds a
+/// jump of f (where Theorem 7's L wraps from T to 0+) and is suspect only
+/// where a side continued by the neighbours' slope reaches zero in it.
+fn open_cell(pts: &[Sample], i: usize, coord: usize) -> bool {
+    let f = |k: usize| pts.get(k).and_then(|p| p.3).map(|v| v[coord]);
+    let (Some(fa), Some(fb)) = (f(i), f(i + 1)) else { return false };
+    if fa * fb <= 0.0 || fa.abs().max(fb.abs()) <= FLAT {
+        return false;
+    }
+    let slope = |k: usize| match (f(k), f(k + 1)) {
+        (Some(x), Some(y)) => (y - x).abs() / (pts[k + 1].0 - pts[k].0),
+        _ => 0.0,
+    };
+    // Next to a simple zero (a sign change in a neighbouring cell) with f
+    // monotone over the four samples around in steps of similar size, the
+    // cell is only the zero's flank.
+    let monotone = i > 0 && match (f(i - 1), f(i + 2)) {
+        (Some(f0), Some(f3)) => {
+            let (d0, d1, d2) = (fa - f0, fb - fa, f3 - fb);
+            let flank = f0 * fa <= 0.0 || fb * f3 <= 0.0;
+            // Steps within a factor 4 of each other: a smooth crossing, not a jump.
+            let (lo, hi) = (d0.abs().min(d1.abs()).min(d2.abs()), d0.abs().max(d1.abs()).max(d2.abs()));
+            flank && d0 * d1 > 0.0 && d1 * d2 > 0.0 && hi <= 4.0 * lo
+        }
+        _ => false,
+    };
+    if monotone {
+        return false;
+    }
+    let near = slope(i + 1).max(if i > 0 { slope(i - 1) } else { 0.0 });
+    let dv = pts[i + 1].0 - pts[i].0;
+    if slope(i) > 8.0 * near {
+        // A jump: suspect only where one side, continued, reaches 0 in the
+        // cell (a zero at the wrap, L = T, approached from that side).
+        return fa.abs().min(fb.abs()) <= SLOPE_SAFETY * near * dv;
+    }
+    fa.abs() + fb.abs() <= SLOPE_SAFETY * slope(i).max(near) * dv
+}
+
+/// Whether cell `i` lies in the noise floor: both |f| ≤ [`FLAT`], no sign change.
+fn flat_cell(pts: &[Sample], i: usize, coord: usize) -> bool {
+    let f = |k: usize| pts.get(k).and_then(|p| p.3).map(|v| v[coord]);
+    // Flat cells beside a sign change are the flanks of that simple zero.
+    let beside_zero = |k: Option<usize>| k.and_then(|k| Some(f(k)? * f(k + 1)? <= 0.0)).unwrap_or(false);
+    matches!((f(i), f(i + 1)), (Some(fa), Some(fb)) if fa * fb > 0.0 && fa.abs().max(fb.abs()) <= FLAT)
+        && !beside_zero(i.checked_sub(1))
+        && !beside_zero(Some(i + 1))
 }
 
 /// Brent's method (bracketed inverse quadratic / secant / bisection) for a
@@ -489,7 +653,8 @@ fn brent(search: &mut Search, obj: Objective, j: u32, a: f64, b: f64, fa: f64, f
     let (mut c, mut fc, mut d) = (a, fa, b - a);
     let mut bisected = true;
     for _ in 0..200 {
-        if fb == 0.0 || (b - a).abs() <= ROOT_TOL * scale {
+        // Stop at the bracket's last bits, or where f is at its rounding level.
+        if fb == 0.0 || fb.abs() <= NOISE || (b - a).abs() <= ROOT_TOL * scale + 4.0 * f64::EPSILON * b.abs() {
             return Some(b);
         }
         let mut s = if fa != fc && fb != fc {

@@ -7,7 +7,7 @@
 
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 use truespline_core::{Elastica, Pose};
-use truespline_solvers::{kappa_m_bound, solve_tension};
+use truespline_solvers::{kappa_m_bound, solve_tension, solve_tension_sampled, CELLS};
 
 struct Rng(u64);
 impl Rng {
@@ -229,4 +229,27 @@ fn degenerate_data_lose_no_solution() {
     let missed: Vec<&String> = results.iter().flat_map(|r| &r.0).collect();
     assert!(missed.is_empty(), "{}", missed.iter().map(|s| s.as_str()).collect::<Vec<_>>().join("\n"));
     assert!(results.iter().all(|r| r.1 > 0) || results.iter().filter(|r| r.1 > 0).count() >= 8);
+}
+
+/// The default sampling density against 8 times as dense a search on 2,000
+/// random problems: the same solutions (κ0, κ0', L to 1e-7), none missed.
+#[test]
+fn default_density_finds_what_eight_times_denser_sampling_finds() {
+    use rayon::prelude::*;
+    let start = Pose::new(0.0, 0.0, FRAC_PI_2);
+    let key = |s: &truespline_solvers::TensionSolution| [s.curve.kappa0(), s.curve.dkappa0(), s.curve.length()];
+    let same = |a: [f64; 3], b: [f64; 3]| a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-7 * (1.0 + x.abs()));
+    let diffs: Vec<String> = (1000..3000u64)
+        .into_par_iter()
+        .flat_map_iter(|i| {
+            let (sigma, p, theta1) = problem(i);
+            let end = Pose::new(p[0], p[1], theta1);
+            let fast: Vec<[f64; 3]> = solve_tension(start, end, sigma, 1).unwrap().solutions.iter().map(key).collect();
+            let dense: Vec<[f64; 3]> = solve_tension_sampled(start, end, sigma, 1, 8 * CELLS).unwrap().solutions.iter().map(key).collect();
+            let missed = dense.iter().filter(|d| !fast.iter().any(|f| same(**d, *f))).map(|d| format!("problem {i}: missed {d:?}")).collect::<Vec<_>>();
+            let extra = fast.iter().filter(|f| !dense.iter().any(|d| same(**f, *d))).map(|f| format!("problem {i}: only in default {f:?}")).collect::<Vec<_>>();
+            missed.into_iter().chain(extra)
+        })
+        .collect();
+    assert!(diffs.is_empty(), "{}", diffs.join("\n"));
 }
