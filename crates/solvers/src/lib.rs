@@ -1,15 +1,19 @@
 //! # truespline-solvers
 //!
 //! Boundary-value solvers built on the exact elastic curve of
-//! `truespline-core`. So far: the curvature bound of Brunnett & Wendt
-//! (Theorem 9, Corollary 10) that makes their univariate search for *all*
-//! Hermite-interpolating elastica finite.
+//! `truespline-core`: Brunnett & Wendt's Hermite interpolation by elastica
+//! with tension, every solution (`tension`, with the κ_m bound of Theorem 9
+//! in `bounds` and the length formula of their supplement in `supplement`),
+//! and Bruckstein & Netravali's discrete minimal-energy trajectories
+//! (`discrete`).
 
 mod bounds;
+mod discrete;
 mod supplement;
 mod tension;
 
 pub use bounds::{kappa_m_bound, KappaBound};
+pub use discrete::{shoot, trajectories, trajectory_cost, Cost, Trajectory, MAX_LINKS, TRAJECTORY_TOL};
 pub use supplement::supplement_length;
 pub use tension::{
     borderline_groups, borderline_polynomial, borderline_roots, objective_value, search_intervals, solve_tension, solve_tension_sampled, special_values, CELLS, Normalized, Objective, TensionResult,

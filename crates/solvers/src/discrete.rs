@@ -1,0 +1,419 @@
+//! Discrete minimal-energy trajectories (Bruckstein & Netravali 1990,
+//! sections 3 and 4).
+//!
+//! A polygon of `N + 1` equal links with directions `Ψ0 … ΨN`, the first and
+//! last given, runs from `(0, 0)` to the positive x-axis: `ΔY = Σ sin Ψi = 0`
+//! (3.2 / 4.8) and `ΔX = Σ cos Ψi > 0`; it is scaled afterwards to `ΔX = 1`.
+//! Costs, with `Δi = Ψi − Ψi−1`:
+//! - [`Cost::ScaleInvariant`]: `C*_D = Σ Δi²` (3.3);
+//! - [`Cost::Length`]: `C_D = Σ Δi²/l` (3.1; the printed `1/i` is `1/l`, the
+//!   discrete `∫κ² ds`) with both constraints (3.2) at `ΔX = 1`, so
+//!   `l = 1/Σ cos Ψi` and `C_D = (Σ Δi²)(Σ cos Ψi)`: Horn's free length,
+//!   discretised;
+//! - [`Cost::Weighted`]: `Σ Wi Δi²` (4.2);
+//! - [`Cost::Barrier`]: `Σ ρ(Δi)`, `ρ(k) = |k/K|^m` (4.6, 4.7; the absolute
+//!   value makes odd m a penalty too).
+//!
+//! Stationary points of `cost + λ Σ sin Ψi` solve the recursions of the
+//! paper. Derived here from the Lagrangian, `∂/∂Ψi`:
+//! `φ'_i(Δi) − φ'_{i+1}(Δi+1) + λ cos Ψi = 0`, with `φ_i` the cost of one turn.
+//! For `φ = Δ²` this is (3.5) and for `φ = WiΔ²` (4.3) as printed. For the
+//! barrier it gives `s(Δi+1) = s(Δi) + (λK^m/m) cos Ψi` with
+//! `s(x) = sgn(x)|x|^(m−1)`; **the printed barrier recursion** (second "4.3")
+//! has exponent `2m − 1` and `λK^{2m}/(2m)`, which is this recursion for
+//! `ρ = (k/K)^{2m}`, not for (4.6) as printed: corrected here (tests check the
+//! corrected one against direct minimisation).
+//!
+//! Two solvers: [`shoot`] runs the recursion from `(Ψ1, λ)` as the paper
+//! does (its sweeps, figures 3–8), and Newton's method on the KKT system
+//! (tridiagonal Hessian with a border, O(N) per step, N up to 10,000) finds
+//! the stationary trajectories from several starts, including every
+//! shooting solution; each is classified as a local minimum or not by the
+//! inertia of the KKT matrix.
+
+use nalgebra::{DMatrix, DVector};
+use truespline_core::Error;
+
+/// Most links accepted.
+pub const MAX_LINKS: usize = 100_001;
+/// Newton iterations per start.
+const NEWTON_STEPS: usize = 100;
+/// A stationary point: KKT residual (gradient and constraint) below this.
+pub const TRAJECTORY_TOL: f64 = 1e-10;
+/// Shooting sweeps (the paper's method) are run up to this many links.
+const SWEEP_MAX_LINKS: usize = 201;
+
+/// The cost of a discrete trajectory (see the module doc).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Cost {
+    /// `Σ Δi²` (3.3).
+    ScaleInvariant,
+    /// `(Σ Δi²)(Σ cos Ψi)` = `Σ Δi²/l` at `ΔX = 1` (3.1, 3.2).
+    Length,
+    /// `Σ Wi Δi²` (4.2), one weight per turn `i = 1 … N`.
+    Weighted(Vec<f64>),
+    /// `Σ |Δi/K|^m` (4.6, 4.7).
+    Barrier {
+        /// The curvature scale K > 0.
+        k: f64,
+        /// The exponent m ≥ 2.
+        m: f64,
+    },
+}
+
+/// One stationary trajectory.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trajectory {
+    /// Link directions `Ψ0 … ΨN`.
+    pub psi: Vec<f64>,
+    /// The Lagrange multiplier of `ΔY = 0`.
+    pub lambda: f64,
+    /// The cost (for [`Cost::Length`] at `ΔX = 1`).
+    pub cost: f64,
+    /// KKT residual: max of `|∂(cost + λΔY)/∂Ψi|` and `|ΔY|` (unit links).
+    pub residual: f64,
+    /// Whether it is a strict local minimum under `ΔY = 0` (reduced Hessian
+    /// positive definite).
+    pub stable: bool,
+    /// `ΔX = Σ cos Ψi` with unit links, before scaling.
+    pub delta_x: f64,
+}
+
+impl Trajectory {
+    /// The polygon scaled to `ΔX = 1`: `N + 2` points from `(0, 0)` to `(1, 0)`.
+    pub fn points(&self) -> Vec<[f64; 2]> {
+        let l = 1.0 / self.delta_x;
+        let mut p = [0.0, 0.0];
+        let mut out = vec![p];
+        for &a in &self.psi {
+            p = [p[0] + l * a.cos(), p[1] + l * a.sin()];
+            out.push(p);
+        }
+        out
+    }
+}
+
+fn check(links: usize, psi0: f64, psi_n: f64, cost: &Cost) -> Result<(), Error> {
+    if !(2..=MAX_LINKS).contains(&links) {
+        return Err(Error::OutOfRange { name: "links", value: links as f64, expected: "2 <= links <= 100001" });
+    }
+    for (name, v) in [("psi0", psi0), ("psiN", psi_n)] {
+        if !v.is_finite() {
+            return Err(Error::NonFinite { name });
+        }
+    }
+    match cost {
+        Cost::Weighted(w) => {
+            if w.len() != links - 1 {
+                return Err(Error::OutOfRange { name: "weights", value: w.len() as f64, expected: "one weight per turn: links - 1 of them" });
+            }
+            if let Some(bad) = w.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
+                return Err(Error::OutOfRange { name: "weights", value: *bad, expected: "every weight finite and > 0" });
+            }
+        }
+        Cost::Barrier { k, m } => {
+            if !(k.is_finite() && *k > 0.0) {
+                return Err(Error::OutOfRange { name: "K", value: *k, expected: "a finite K > 0" });
+            }
+            if !(m.is_finite() && *m >= 2.0 && *m <= 64.0) {
+                return Err(Error::OutOfRange { name: "m", value: *m, expected: "2 <= m <= 64 (Newton needs a twice differentiable cost)" });
+            }
+        }
+        _ => {}
+    }
+    Ok(())
+}
+
+/// Cost of one turn `Δ` at index `i` (1-based): value, first and second derivative.
+fn turn(cost: &Cost, i: usize, d: f64) -> (f64, f64, f64) {
+    match cost {
+        Cost::ScaleInvariant | Cost::Length => (d * d, 2.0 * d, 2.0),
+        Cost::Weighted(w) => {
+            let w = w[i - 1];
+            (w * d * d, 2.0 * w * d, 2.0 * w)
+        }
+        Cost::Barrier { k, m } => {
+            let a = (d / k).abs();
+            (a.powf(*m), m * d.signum() * a.powf(m - 1.0) / k, m * (m - 1.0) * a.powf(m - 2.0) / (k * k))
+        }
+    }
+}
+
+/// Cost of the whole sequence (see [`Cost`]).
+pub fn trajectory_cost(psi: &[f64], cost: &Cost) -> f64 {
+    let s: f64 = (1..psi.len()).map(|i| turn(cost, i, psi[i] - psi[i - 1]).0).sum();
+    match cost {
+        Cost::Length => s * psi.iter().map(|a| a.cos()).sum::<f64>(),
+        _ => s,
+    }
+}
+
+/// Newton system at `(Ψ, λ)`: residual `F` (n + 1 entries) and, if wanted,
+/// the step and the count of negative eigenvalues of the KKT matrix.
+struct Kkt {
+    residual: Vec<f64>,
+    step: Option<(Vec<f64>, f64)>,
+    negative: Option<usize>,
+}
+
+/// LDLᵀ solve of a symmetric tridiagonal system (`diag`, `off`); returns the
+/// solutions for each right-hand side and the number of negative pivots, or
+/// `None` on a (near) zero pivot. Written here: O(n), no library offers the
+/// inertia with it.
+fn tridiag(diag: &[f64], off: &[f64], rhs: &[Vec<f64>]) -> Option<(Vec<Vec<f64>>, usize)> {
+    let n = diag.len();
+    let mut d = vec![0.0; n];
+    let mut l = vec![0.0; n];
+    let scale = diag.iter().fold(0.0f64, |a, x| a.max(x.abs())).max(off.iter().fold(0.0f64, |a, x| a.max(x.abs())));
+    let mut neg = 0;
+    for i in 0..n {
+        d[i] = diag[i] - if i > 0 { l[i] * off[i - 1] } else { 0.0 };
+        if !(d[i].abs() > 1e-14 * scale) {
+            return None;
+        }
+        neg += usize::from(d[i] < 0.0);
+        if i + 1 < n {
+            l[i + 1] = off[i] / d[i];
+        }
+    }
+    let sols = rhs
+        .iter()
+        .map(|b| {
+            let mut y = b.clone();
+            for i in 1..n {
+                y[i] -= l[i] * y[i - 1];
+            }
+            for i in 0..n {
+                y[i] /= d[i];
+            }
+            for i in (0..n.saturating_sub(1)).rev() {
+                y[i] -= l[i + 1] * y[i + 1];
+            }
+            y
+        })
+        .collect();
+    Some((sols, neg))
+}
+
+fn kkt(psi: &[f64], lambda: f64, cost: &Cost, shift: f64) -> Kkt {
+    let nn = psi.len() - 1; // N
+    let n = nn - 1; // unknowns Ψ1 … ΨN−1
+    let turns: Vec<(f64, f64, f64)> = (1..=nn).map(|i| turn(cost, i, psi[i] - psi[i - 1])).collect();
+    let g: f64 = psi.iter().map(|a| a.sin()).sum();
+    // Gradient and tridiagonal Hessian of Σφ_i over the unknowns.
+    let mut grad: Vec<f64> = (1..nn).map(|j| turns[j - 1].1 - turns[j].1).collect();
+    let mut diag: Vec<f64> = (1..nn).map(|j| turns[j - 1].2 + turns[j].2).collect();
+    let mut off: Vec<f64> = (1..nn.saturating_sub(1)).map(|j| -turns[j].2).collect();
+    // Border columns B and block E of the augmented system [T B; Bᵀ E].
+    let a: Vec<f64> = (1..nn).map(|j| psi[j].cos()).collect();
+    let mut border = vec![a.clone()];
+    let mut e = DMatrix::<f64>::zeros(1, 1);
+    let mut aux_negative = 0;
+    if let Cost::Length = cost {
+        // cost = S·C: ∇ = C∇S + S∇C, ∇² = C∇²S + S∇²C + ∇S∇Cᵀ + ∇C∇Sᵀ; the
+        // rank-2 part goes to the border with z = M Uᵀ dy, M = [[0,1],[1,0]].
+        let s: f64 = turns.iter().map(|t| t.0).sum();
+        let c: f64 = psi.iter().map(|x| x.cos()).sum();
+        let gs = grad.clone();
+        let gc: Vec<f64> = (1..nn).map(|j| -psi[j].sin()).collect();
+        for j in 0..n {
+            grad[j] = c * gs[j] + s * gc[j];
+            diag[j] = c * diag[j] - s * psi[j + 1].cos();
+        }
+        for o in off.iter_mut() {
+            *o *= c;
+        }
+        border.push(gs);
+        border.push(gc);
+        e = DMatrix::from_row_slice(3, 3, &[0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, -1.0, 0.0]);
+        aux_negative = 1;
+    }
+    for j in 0..n {
+        grad[j] += lambda * a[j];
+        diag[j] += -lambda * psi[j + 1].sin() + shift;
+    }
+    let mut residual = grad.clone();
+    residual.push(g);
+    let k = border.len();
+    let mut rhs: Vec<Vec<f64>> = border.clone();
+    rhs.push(grad.iter().map(|x| -x).collect());
+    let Some((sol, neg_t)) = tridiag(&diag, &off, &rhs) else { return Kkt { residual, step: None, negative: None } };
+    // Schur complement E − BᵀT⁻¹B and right side s − BᵀT⁻¹r, s = (−g, 0, 0).
+    let dot = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(p, q)| p * q).sum::<f64>();
+    let schur = DMatrix::from_fn(k, k, |r, c| e[(r, c)] - dot(&border[r], &sol[c]));
+    let srhs = DVector::from_fn(k, |r, _| if r == 0 { -g } else { 0.0 } - dot(&border[r], &sol[k]));
+    let neg_s = schur.clone().symmetric_eigenvalues().iter().filter(|v| **v < 0.0).count();
+    let Some(w) = schur.lu().solve(&srhs) else { return Kkt { residual, step: None, negative: None } };
+    let dy: Vec<f64> = (0..n).map(|j| sol[k][j] - (0..k).map(|c| sol[c][j] * w[c]).sum::<f64>()).collect();
+    Kkt { residual, step: Some((dy, w[0])), negative: Some(neg_t + neg_s - aux_negative) }
+}
+
+fn norm_inf(v: &[f64]) -> f64 {
+    v.iter().fold(0.0, |a, x| a.max(x.abs()))
+}
+
+/// Newton's method on the KKT system from `psi` (ends fixed) and `lambda`,
+/// with backtracking on the residual; `None` if it does not converge.
+fn newton(mut psi: Vec<f64>, mut lambda: f64, cost: &Cost) -> Option<Trajectory> {
+    let nn = psi.len() - 1;
+    for _ in 0..NEWTON_STEPS {
+        let mut sys = kkt(&psi, lambda, cost, 0.0);
+        let r0 = norm_inf(&sys.residual);
+        if r0 <= TRAJECTORY_TOL {
+            let stable = sys.negative == Some(1);
+            let delta_x: f64 = psi.iter().map(|a| a.cos()).sum();
+            if !(delta_x > 0.0) {
+                return None;
+            }
+            return Some(Trajectory { cost: trajectory_cost(&psi, cost), psi, lambda, residual: r0, stable, delta_x });
+        }
+        // A singular Hessian: shift it (Levenberg) until the system solves.
+        let mut shift = 1e-8;
+        while sys.step.is_none() && shift < 1e8 {
+            sys = kkt(&psi, lambda, cost, shift);
+            shift *= 100.0;
+        }
+        let (dy, dl) = sys.step?;
+        let mut t = 1.0;
+        loop {
+            let mut trial = psi.clone();
+            for j in 1..nn {
+                trial[j] += t * dy[j - 1];
+            }
+            let tl = lambda + t * dl;
+            if norm_inf(&kkt(&trial, tl, cost, 0.0).residual) < r0 || t < 1e-4 {
+                psi = trial;
+                lambda = tl;
+                break;
+            }
+            t *= 0.5;
+        }
+    }
+    None
+}
+
+/// The paper's recursion from `(Ψ0, Ψ1, λ)`: `Ψ2 … ΨN` for `links = N + 1`
+/// links ((3.5), (4.3), the corrected barrier recursion), or `None` where it
+/// leaves the reals or overflows. Not for [`Cost::Length`], whose recursion
+/// involves the unknown sums S and C.
+pub fn shoot(links: usize, psi0: f64, psi1: f64, lambda: f64, cost: &Cost) -> Result<Option<Vec<f64>>, Error> {
+    check(links, psi0, psi1, cost)?;
+    if !lambda.is_finite() {
+        return Err(Error::NonFinite { name: "lambda" });
+    }
+    if let Cost::Length = cost {
+        return Err(Error::OutOfRange { name: "cost", value: 0.0, expected: "a separable cost (not \"length\") for shooting" });
+    }
+    let nn = links - 1;
+    let mut psi = vec![psi0, psi1];
+    for i in 1..nn {
+        // φ'_{i+1}(Δi+1) = φ'_i(Δi) + λ cos Ψi, inverted for Δi+1.
+        let d = psi[i] - psi[i - 1];
+        let target = turn(cost, i, d).1 + lambda * psi[i].cos();
+        let next = match cost {
+            Cost::Barrier { k, m } => {
+                // φ' = m·sgn(x)|x/K|^(m−1)/K.
+                let u = target * k / m;
+                k * u.signum() * u.abs().powf(1.0 / (m - 1.0))
+            }
+            Cost::Weighted(w) => target / (2.0 * w[i]),
+            _ => target / 2.0,
+        };
+        let v = psi[i] + next;
+        if !v.is_finite() || v.abs() > 1e6 {
+            return Ok(None);
+        }
+        psi.push(v);
+    }
+    Ok(Some(psi))
+}
+
+/// Every stationary trajectory found, sorted by cost; each a KKT point with
+/// `ΔX > 0`. Starts: the linear interpolation of the angles, sinusoidal
+/// detours of it, and (up to 201 links, not for [`Cost::Length`]) every
+/// solution of the paper's shooting sweep over `(Ψ1, λ)`.
+///
+/// # Errors
+/// [`Error::OutOfRange`] for `links` outside `2..=100001`, weights of the
+/// wrong number or not positive, `K ≤ 0`, `m` outside `[2, 64]`;
+/// [`Error::NonFinite`] for NaN/inf angles.
+pub fn trajectories(links: usize, psi0: f64, psi_n: f64, cost: &Cost) -> Result<Vec<Trajectory>, Error> {
+    check(links, psi0, psi_n, cost)?;
+    let nn = links - 1;
+    if nn == 1 {
+        // No free angle: the data meet ΔY = 0 or not.
+        let psi = vec![psi0, psi_n];
+        let g = psi0.sin() + psi_n.sin();
+        let delta_x = psi0.cos() + psi_n.cos();
+        return Ok(if g.abs() <= TRAJECTORY_TOL && delta_x > 0.0 {
+            vec![Trajectory { cost: trajectory_cost(&psi, cost), psi, lambda: 0.0, residual: g.abs(), stable: true, delta_x }]
+        } else {
+            vec![]
+        });
+    }
+    let linear: Vec<f64> = (0..=nn).map(|i| psi0 + (psi_n - psi0) * i as f64 / nn as f64).collect();
+    let mut starts: Vec<Vec<f64>> = vec![linear.clone()];
+    for amp in [-3.0, -1.5, -0.75, 0.75, 1.5, 3.0] {
+        starts.push(linear.iter().enumerate().map(|(i, a)| a + amp * (std::f64::consts::PI * i as f64 / nn as f64).sin()).collect());
+    }
+    if links <= SWEEP_MAX_LINKS && *cost != Cost::Length {
+        starts.extend(sweep(links, psi0, psi_n, cost));
+    }
+    let mut found: Vec<Trajectory> = Vec::new();
+    for mut s in starts {
+        // Shooting hits ΨN only to its tolerance: the ends are the data.
+        (s[0], s[nn]) = (psi0, psi_n);
+        // λ from least squares on the stationarity equations at the start.
+        let sys = kkt(&s, 0.0, cost, 0.0);
+        let a: Vec<f64> = (1..nn).map(|j| s[j].cos()).collect();
+        let aa: f64 = a.iter().map(|x| x * x).sum();
+        let lambda = if aa > 0.0 { -a.iter().zip(&sys.residual).map(|(p, q)| p * q).sum::<f64>() / aa } else { 0.0 };
+        if let Some(t) = newton(s, lambda, cost) {
+            if !found.iter().any(|f| f.psi.iter().zip(&t.psi).all(|(p, q)| (p - q).abs() < 1e-7)) {
+                found.push(t);
+            }
+        }
+    }
+    found.sort_by(|a, b| a.cost.total_cmp(&b.cost));
+    Ok(found)
+}
+
+/// The paper's sweep: 2-D Newton on `(Ψ1, λ)` for `ΨN(Ψ1; λ) = ΨN` and
+/// `δ(Ψ1; λ) = 0` (3.6), from a grid of starts; returns the sequences found.
+fn sweep(links: usize, psi0: f64, psi_n: f64, cost: &Cost) -> Vec<Vec<f64>> {
+    let nn = (links - 1) as f64;
+    let resid = |p1: f64, l: f64| -> Option<([f64; 2], Vec<f64>)> {
+        let psi = shoot(links, psi0, p1, l, cost).ok()??;
+        let g: f64 = psi.iter().map(|a| a.sin()).sum();
+        Some(([psi[psi.len() - 1] - psi_n, g], psi))
+    };
+    let mut out = Vec::new();
+    let step0 = (psi_n - psi0) / nn;
+    for a in -4..=4 {
+        for b in -4..=4 {
+            let (mut p1, mut l) = (psi0 + step0 + a as f64 * 0.4 / nn.sqrt(), b as f64 * 20.0 / (nn * nn));
+            for _ in 0..40 {
+                let Some((r, psi)) = resid(p1, l) else { break };
+                if r[0].abs().max(r[1].abs()) < 1e-11 {
+                    out.push(psi);
+                    break;
+                }
+                let h1 = 1e-7 * (1.0 + p1.abs());
+                let h2 = 1e-7 * (1.0 + l.abs()) / (nn * nn);
+                let (Some((r1, _)), Some((r2, _))) = (resid(p1 + h1, l), resid(p1, l + h2)) else { break };
+                let j = [[(r1[0] - r[0]) / h1, (r2[0] - r[0]) / h2], [(r1[1] - r[1]) / h1, (r2[1] - r[1]) / h2]];
+                let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+                if !(det.abs() > 0.0) {
+                    break;
+                }
+                let d1 = (r[0] * j[1][1] - r[1] * j[0][1]) / det;
+                let d2 = (j[0][0] * r[1] - j[1][0] * r[0]) / det;
+                // Damped: the recursion amplifies errors in Ψ1 over N steps.
+                let t = (0.3 / d1.abs().max(1e-300)).min(1.0);
+                p1 -= t * d1;
+                l -= t * d2;
+            }
+        }
+    }
+    out
+}
