@@ -27,6 +27,7 @@ from truespline._core import (
     Solution,
 )
 from truespline.solve import SolveResult, solve_tension, solve_tension_many
+from truespline.trajectory import TrajectoryResult, trajectory
 
 __all__ = [
     "Elastica",
@@ -38,6 +39,8 @@ __all__ = [
     "SolveResult",
     "solve_tension",
     "solve_tension_many",
+    "trajectory",
+    "TrajectoryResult",
     "TruesplineError",
     "NonFiniteError",
     "OutOfRangeError",

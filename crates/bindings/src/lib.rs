@@ -664,6 +664,51 @@ fn kappa_m_bound(sigma: f64) -> PyResult<(f64, f64)> {
     Ok((b.kappa_m, b.epsilon))
 }
 
+/// Every stationary discrete trajectory (Bruckstein & Netravali sections
+/// 3–4), sorted by cost: a list of dicts with `psi`, `points`, `lambda`,
+/// `cost`, `residual`, `stable`, `delta_x` (numpy arrays for the sequences).
+/// `cost` is "scale_invariant" or "length"; `weights` or `barrier` (K, m)
+/// select the weighted (4.2) or barrier (4.7) costs.
+#[pyfunction]
+#[pyo3(signature = (links, psi0, psi_n, cost = "scale_invariant", weights = None, barrier = None))]
+fn trajectory_raw<'py>(
+    py: Python<'py>,
+    links: usize,
+    psi0: f64,
+    psi_n: f64,
+    cost: &str,
+    weights: Option<Vec<f64>>,
+    barrier: Option<(f64, f64)>,
+) -> PyResult<Vec<Bound<'py, pyo3::types::PyDict>>> {
+    use truespline_solvers::Cost;
+    let c = match (cost, weights, barrier) {
+        (_, Some(_), Some(_)) => return Err(PyValueError::new_err("give weights or barrier, not both")),
+        ("scale_invariant", Some(w), None) => Cost::Weighted(w),
+        ("scale_invariant", None, Some((k, m))) => Cost::Barrier { k, m },
+        ("scale_invariant", None, None) => Cost::ScaleInvariant,
+        ("length", None, None) => Cost::Length,
+        ("length", _, _) => return Err(PyValueError::new_err("weights and barrier apply to the scale-invariant cost, not cost='length'")),
+        (other, _, _) => return Err(PyValueError::new_err(format!("cost must be 'scale_invariant' or 'length', got {other:?}"))),
+    };
+    let sols = py.allow_threads(|| truespline_solvers::trajectories(links, psi0, psi_n, &c)).map_err(py_err)?;
+    sols.iter()
+        .map(|s| {
+            let d = pyo3::types::PyDict::new(py);
+            d.set_item("psi", numpy::PyArray1::from_slice(py, &s.psi))?;
+            let pts = s.points();
+            let flat: Vec<f64> = pts.iter().flat_map(|p| [p[0], p[1]]).collect();
+            d.set_item("points", numpy::PyArrayMethods::reshape(&numpy::PyArray1::from_vec(py, flat), [pts.len(), 2])?)?;
+            d.set_item("lambda", s.lambda)?;
+            d.set_item("cost", s.cost)?;
+            d.set_item("residual", s.residual)?;
+            d.set_item("stable", s.stable)?;
+            d.set_item("delta_x", s.delta_x)?;
+            Ok(d)
+        })
+        .collect()
+}
+
+
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
@@ -675,6 +720,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PySolution>()?;
     m.add_function(wrap_pyfunction!(solve_tension_raw, m)?)?;
     m.add_function(wrap_pyfunction!(solve_tension_many_raw, m)?)?;
+    m.add_function(wrap_pyfunction!(trajectory_raw, m)?)?;
     m.add_function(wrap_pyfunction!(tension_analysis, m)?)?;
     m.add_function(wrap_pyfunction!(tension_objective, m)?)?;
     m.add("TruesplineError", py.get_type::<TruesplineError>())?;

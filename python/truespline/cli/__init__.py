@@ -14,9 +14,9 @@ import math
 import sys
 
 from truespline import __version__
-from truespline.cli import curve, reproduce, solve
+from truespline.cli import curve, reproduce, solve, trajectory
 
-COMMANDS = (curve, solve, reproduce)
+COMMANDS = (curve, solve, trajectory, reproduce)
 
 
 def parse_pose(text: str) -> tuple[float, float, float]:

@@ -1,0 +1,91 @@
+"""``truespline trajectory``: discrete minimal-energy trajectories
+(Bruckstein & Netravali sections 3–4)."""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+
+def _weights(text: str):
+    import os
+
+    if os.path.exists(text):
+        with open(text, encoding="utf-8") as f:
+            text = f.read().replace("\n", ",")
+    try:
+        return [float(v) for v in text.replace(" ", ",").split(",") if v.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a file or comma-separated weights, got {text[:60]!r}") from None
+
+
+def _barrier(text: str):
+    try:
+        k, m = (float(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected K,M (two numbers), got {text!r}") from None
+    return k, m
+
+
+def register(sub) -> None:
+    from truespline.cli import finite_float
+
+    p = sub.add_parser(
+        "trajectory",
+        help="discrete minimal-energy trajectories (Bruckstein-Netravali)",
+        description="Polygons of --links equal links from (0,0) to the positive x-axis (scaled to dX = 1) "
+        "with first and last directions given in degrees, minimising the sum of squared turns (scale "
+        "invariant), optionally weighted or with a curvature barrier; --length-constrained minimises the "
+        "discrete bending energy sum(turn^2)/l with dX = 1 instead. JSON angles are radians.",
+    )
+    p.add_argument("--links", type=int, required=True, metavar="N")
+    p.add_argument("--start-angle", type=finite_float, required=True, metavar="DEG")
+    p.add_argument("--end-angle", type=finite_float, required=True, metavar="DEG")
+    p.add_argument("--weights", type=_weights, metavar="FILE|w1,w2,...", help="one weight per turn (links - 1)")
+    p.add_argument("--barrier", type=_barrier, metavar="K,M", help="cost sum |turn/K|^M (M >= 2)")
+    p.add_argument("--length-constrained", action="store_true", help="cost sum(turn^2)/l with dX = 1 (eq. 3.1-3.2)")
+    p.add_argument("--json", action="store_true", help="print JSON (radians)")
+    p.add_argument("--svg", metavar="FILE", help="write an SVG of the trajectories")
+    p.set_defaults(run=run)
+
+
+def run(args) -> int:
+    from truespline.cli import write_json
+    from truespline.trajectory import trajectory
+
+    res = trajectory(args.links, math.radians(args.start_angle), math.radians(args.end_angle),
+                     cost="length" if args.length_constrained else "scale_invariant",
+                     weights=args.weights, barrier=args.barrier)
+    if args.svg and res.solutions:
+        with open(args.svg, "w", encoding="utf-8") as f:
+            f.write(polyline_svg([s["points"] for s in res.solutions], res.best))
+    if args.json:
+        write_json(res.to_json())
+        return 0
+    print(f"{res.status}: {res.message}")
+    for i, s in enumerate(res.solutions):
+        mark = "  (minimiser)" if i == res.best else ""
+        print(f"{i:>2} cost {s['cost']:.12g}  lambda {s['lambda']:.8g}  residual {s['residual']:.1e}  "
+              f"{'stable' if s['stable'] else 'unstable'}{mark}")
+    if args.svg and res.solutions:
+        print(f"wrote {args.svg}")
+    return 0
+
+
+def polyline_svg(polys, best) -> str:
+    """Standalone SVG of polylines (y up); the minimiser drawn thicker."""
+    from truespline.render import PALETTE
+
+    xs = [p[0] for poly in polys for p in poly]
+    ys = [p[1] for poly in polys for p in poly]
+    span = max(max(xs) - min(xs), max(ys) - min(ys), 1e-12)
+    pad = 0.06 * span
+    vx, vy, vw, vh = min(xs) - pad, -(max(ys) + pad), max(xs) - min(xs) + 2 * pad, max(ys) - min(ys) + 2 * pad
+    w = span / 250
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="{vx} {vy} {vw} {vh}" width="640" '
+           f'height="{max(1, round(640 * vh / vw))}">', '<g transform="scale(1,-1)">']
+    for i, poly in enumerate(polys):
+        pts = " ".join(f"{x},{y}" for x, y in poly)
+        out.append(f'<polyline points="{pts}" fill="none" stroke="{PALETTE[i % len(PALETTE)]}" '
+                   f'stroke-width="{w * (2.5 if i == best else 1)}"/>')
+    return "\n".join(out + ["</g>", "</svg>", ""])

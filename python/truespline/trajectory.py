@@ -1,0 +1,121 @@
+"""Discrete minimal-energy trajectories (Bruckstein & Netravali 1990,
+sections 3–4): ``links`` equal links, first and last directions given,
+from (0, 0) to the positive x-axis, scaled to ΔX = 1.
+
+Costs, Δi = Ψi − Ψi−1: ``"scale_invariant"`` Σ Δi² (3.3); ``"length"``
+Σ Δi²/l at ΔX = 1 (3.1 with both constraints 3.2: Horn's free length,
+discretised); ``weights`` Σ Wi Δi² (4.2); ``barrier=(K, m)`` Σ |Δi/K|^m
+(4.6–4.7, recursion corrected: see the Rust crate's ``discrete`` module).
+The numerics are in ``truespline-solvers``.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from truespline import _core
+
+
+@dataclass
+class TrajectoryResult:
+    """All stationary trajectories (``solutions``, dicts sorted by cost) and
+    the minimiser's ``psi``, ``points``, ``lam`` (λ), ``cost``, ``residual``
+    (None when there is none: see ``status`` and ``message``)."""
+
+    status: str
+    message: str
+    solutions: list = field(default_factory=list)
+    best: int | None = None
+
+    def _get(self, key):
+        return None if self.best is None else self.solutions[self.best][key]
+
+    @property
+    def psi(self):
+        return self._get("psi")
+
+    @property
+    def points(self):
+        return self._get("points")
+
+    @property
+    def lam(self):
+        return self._get("lambda")
+
+    @property
+    def cost(self):
+        return self._get("cost")
+
+    @property
+    def residual(self):
+        return self._get("residual")
+
+    def to_json(self) -> dict:
+        """``{"status", "message", "psi", "points", "lambda", "cost",
+        "residual", "solutions": [...]}`` (the minimiser's fields at the top,
+        null when there is none; every stationary trajectory in ``solutions``)."""
+
+        def plain(s):
+            return {"psi": s["psi"].tolist(), "points": s["points"].tolist(), "lambda": s["lambda"], "cost": s["cost"],
+                    "residual": s["residual"], "stable": s["stable"]}
+
+        top = plain(self.solutions[self.best]) if self.best is not None else {
+            "psi": None, "points": None, "lambda": None, "cost": None, "residual": None}
+        top.pop("stable", None)
+        return {"status": self.status, "message": self.message, **top, "solutions": [plain(s) for s in self.solutions]}
+
+
+def _angle(name, v) -> float:
+    try:
+        x = float(v)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be a number (radians), got {v!r}") from None
+    if not math.isfinite(x):
+        raise ValueError(f"{name} must be a finite number (radians), got {v!r}")
+    return x
+
+
+def trajectory(links: int, psi0: float, psiN: float, cost: str = "scale_invariant", weights=None, barrier=None) -> TrajectoryResult:
+    """Every stationary discrete trajectory with ``links`` links (N + 1 in
+    the paper's notation), first direction ``psi0`` and last ``psiN``
+    (radians), under ``ΔY = Σ sin Ψi = 0`` and ``ΔX > 0``, sorted by cost;
+    the minimiser is the cheapest strict local minimum.
+
+    Raises ``ValueError`` for links < 2, non-finite angles, weights of the
+    wrong number (links − 1, one per turn) or ≤ 0, K ≤ 0 or m outside [2, 64];
+    ``TypeError`` for non-numbers.
+    """
+    if isinstance(links, bool) or not isinstance(links, numbers.Integral):
+        raise TypeError(f"links must be an integer >= 2, got {links!r}")
+    if not 2 <= links <= 100_001:
+        raise ValueError(f"links must be from 2 to 100001, got {links}")
+    a, b = _angle("psi0", psi0), _angle("psiN", psiN)
+    w = None
+    if weights is not None:
+        w = np.asarray(weights, dtype=float).ravel()
+        if w.size != links - 1:
+            raise ValueError(f"weights must have links - 1 = {links - 1} entries (one per turn), got {w.size}")
+        if not np.all(np.isfinite(w)) or np.any(w <= 0):
+            raise ValueError("weights must be finite and > 0")
+        w = w.tolist()
+    bar = None
+    if barrier is not None:
+        try:
+            k, m = (float(v) for v in barrier)
+        except (TypeError, ValueError):
+            raise TypeError(f"barrier must be two numbers (K, m), got {barrier!r}") from None
+        bar = (k, m)
+    sols = _core.trajectory_raw(int(links), a, b, cost, w, bar)
+    if not sols:
+        return TrajectoryResult("no_solution", "no trajectory meets the data: no stationary angle sequence with "
+                                "sum(sin psi) = 0 and a positive x-displacement was found")
+    best = next((i for i, s in enumerate(sols) if s["stable"]), None)
+    if best is None:
+        return TrajectoryResult("no_stable_minimizer", f"{len(sols)} stationary trajectories, none a local minimum", sols)
+    n_st = sum(s["stable"] for s in sols)
+    return TrajectoryResult("ok", f"{len(sols)} stationary trajectories ({n_st} local minima); solution {best} is the minimiser",
+                            sols, best)

@@ -1,0 +1,146 @@
+"""Discrete trajectories (Bruckstein & Netravali sections 3–4) against a
+direct constrained minimisation over all angles (SciPy SLSQP, independent
+of our KKT/shooting code), plus the CLI contract and bad input."""
+
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from scipy.optimize import minimize
+
+import truespline as ts
+
+
+def cost_fn(kind, weights=None, barrier=None):
+    def f(psi):
+        d = np.diff(psi)
+        if barrier is not None:
+            k, m = barrier
+            return float(np.sum(np.abs(d / k) ** m))
+        if weights is not None:
+            return float(np.sum(np.asarray(weights) * d * d))
+        s = float(np.sum(d * d))
+        return s * float(np.sum(np.cos(psi))) if kind == "length" else s
+    return f
+
+
+def slsqp_minima(links, a, b, f, starts=12, seed=0):
+    """Local minima of f over Ψ1..ΨN−1 with Σ sin Ψ = 0, Σ cos Ψ > 0, from random starts."""
+    rng = np.random.default_rng(seed)
+    n = links - 1
+    lin = np.linspace(a, b, n + 1)
+    full = lambda x: np.concatenate([[a], x, [b]])
+    out = []
+    for k in range(starts):
+        x0 = lin[1:-1] + (0 if k == 0 else rng.normal(0, 0.6, n - 1) * np.sin(np.pi * np.arange(1, n) / n))
+        r = minimize(lambda x: f(full(x)), x0, method="SLSQP", tol=1e-14, options={"maxiter": 2000, "ftol": 1e-15},
+                     constraints=[{"type": "eq", "fun": lambda x: np.sum(np.sin(full(x)))},
+                                  {"type": "ineq", "fun": lambda x: np.sum(np.cos(full(x)))}])
+        if r.success and abs(np.sum(np.sin(full(r.x)))) < 1e-10 and np.sum(np.cos(full(r.x))) > 1e-6:
+            out.append((r.fun, full(r.x)))
+    return out
+
+
+CASES = [
+    ("scale_invariant", None, None),
+    ("length", None, None),
+    ("scale_invariant", "middle", None),
+    ("scale_invariant", None, (0.4, 4.0)),
+]
+
+
+@pytest.mark.parametrize("kind,weights,barrier", CASES)
+@pytest.mark.parametrize("links", [6, 12])
+def test_minimiser_matches_direct_constrained_minimisation(kind, weights, barrier, links):
+    rng = np.random.default_rng(links)
+    for _ in range(4):
+        a, b = rng.uniform(-1.2, 1.2, 2)
+        w = None
+        if weights == "middle":
+            n = links - 1
+            w = [10.0 if n / 3 <= i <= 2 * n / 3 else 1.0 for i in range(1, n + 1)]
+        res = ts.trajectory(links, a, b, cost=kind, weights=w, barrier=barrier)
+        f = cost_fn(kind, w, barrier)
+        direct = slsqp_minima(links, a, b, f)
+        assert direct, "SLSQP found nothing to compare with"
+        assert res.status == "ok"
+        # Our cost is the value of the sequence we return (independently recomputed) ...
+        assert abs(f(res.psi) - res.cost) <= 1e-12 * max(1.0, res.cost)
+        # ... no direct local minimum is cheaper than our minimiser ...
+        assert res.cost <= min(c for c, _ in direct) + 1e-9
+        # ... and each direct local minimum is one of our stable solutions (to SLSQP's accuracy).
+        for c, x in direct:
+            assert any(s["stable"] and np.max(np.abs(s["psi"] - x)) < 1e-5 for s in res.solutions), (c, x)
+
+
+def test_points_are_scaled_to_unit_displacement():
+    res = ts.trajectory(20, 0.3, -0.9)
+    p = res.points
+    assert p.shape == (21, 2)
+    assert np.allclose(p[0], [0, 0], atol=0) and abs(p[-1][0] - 1) < 1e-13 and abs(p[-1][1]) < 1e-13
+    seg = np.hypot(*np.diff(p, axis=0).T)
+    assert np.ptp(seg) < 1e-13
+    assert np.allclose(np.arctan2(*np.diff(p, axis=0).T[::-1]), res.psi, atol=1e-13)
+
+
+def test_convergence_towards_the_continuous_cost_bound():
+    # Symmetric data: the optimum is the discrete circle, N·C*_D = (Δψ)² exactly.
+    for links in (10, 100, 1000):
+        r = ts.trajectory(links, 0.7, -0.7)
+        assert abs((links - 1) * r.cost - 1.4 ** 2) < 1e-11
+
+
+@pytest.mark.parametrize("kwargs,err", [
+    (dict(links=1, psi0=0, psiN=1), ValueError),
+    (dict(links=10, psi0=math.nan, psiN=1), ValueError),
+    (dict(links=10, psi0=0, psiN=math.inf), ValueError),
+    (dict(links=10, psi0="a", psiN=1), TypeError),
+    (dict(links=2.5, psi0=0, psiN=1), TypeError),
+    (dict(links=10, psi0=0, psiN=1, weights=[1.0] * 8), ValueError),
+    (dict(links=10, psi0=0, psiN=1, weights=[1.0] * 8 + [-1.0]), ValueError),
+    (dict(links=10, psi0=0, psiN=1, barrier=(0.0, 4)), ValueError),
+    (dict(links=10, psi0=0, psiN=1, barrier=(1.0, 0.5)), ValueError),
+    (dict(links=10, psi0=0, psiN=1, cost="nope"), ValueError),
+])
+def test_bad_input(kwargs, err):
+    with pytest.raises(err):
+        ts.trajectory(**kwargs)
+
+
+def run_cli(*args):
+    return subprocess.run([sys.executable, "-m", "truespline", "trajectory", *args], capture_output=True, text=True)
+
+
+def test_cli_json_contract():
+    r = run_cli("--links", "10", "--start-angle", "0", "--end-angle", "60", "--json")
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    for key in ("status", "message", "psi", "points", "lambda", "cost", "residual"):
+        assert key in d
+    lib = ts.trajectory(10, 0.0, math.radians(60))
+    assert d["cost"] == lib.cost and d["psi"] == lib.psi.tolist()
+
+
+def test_cli_weights_barrier_svg(tmp_path):
+    svg = tmp_path / "t.svg"
+    r = run_cli("--links", "10", "--start-angle=-45", "--end-angle", "30", "--weights", ",".join(["1"] * 3 + ["10"] * 3 + ["1"] * 3),
+                "--svg", str(svg))
+    assert r.returncode == 0, r.stderr
+    import xml.etree.ElementTree as ET
+    assert ET.parse(svg).getroot().tag.endswith("svg")
+    r = run_cli("--links", "10", "--start-angle", "0", "--end-angle", "30", "--barrier", "0.5,4", "--json")
+    assert json.loads(r.stdout)["status"] == "ok"
+
+
+@pytest.mark.parametrize("args", [["--links", "1", "--start-angle", "0", "--end-angle", "1"],
+                                  ["--links", "10", "--start-angle", "nan", "--end-angle", "1"],
+                                  ["--links", "10", "--start-angle", "0", "--end-angle", "1", "--weights", "1,2"],
+                                  ["--links", "10", "--start-angle", "0", "--end-angle", "1", "--barrier", "x"]])
+def test_cli_bad_input_exits_2(args):
+    r = run_cli(*args)
+    # Exit 2; the error itself is one line (argparse puts its usage line before it).
+    assert r.returncode == 2 and r.stderr.strip().splitlines()[-1].startswith("truespline trajectory: error:"), r.stderr
+    assert "Traceback" not in r.stderr
