@@ -48,29 +48,44 @@ def curve_json(c: Elastica, tol: float = 1e-6, samples: int = 0) -> dict:
     return out
 
 
+def _svg_frame(xmin: float, ymin: float, xmax: float, ymax: float, width_px: int) -> tuple[list[str], float]:
+    """Opening tags of a y-up SVG showing the box with a 6 % margin, and a stroke width."""
+    span = max(xmax - xmin, ymax - ymin, 1e-12)
+    pad = 0.06 * span
+    vx, vy, vw, vh = xmin - pad, -(ymax + pad), (xmax - xmin) + 2 * pad, (ymax - ymin) + 2 * pad
+    return [
+        f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="{vx} {vy} {vw} {vh}" '
+        f'width="{width_px}" height="{max(1, round(width_px * vh / vw))}">',
+        '<g transform="scale(1,-1)">',
+    ], span / 250
+
+
 def svg_document(curves: Sequence[Elastica], tol: float = 1e-6, width_px: int = 640) -> str:
     """A standalone SVG drawing the curves as exact-to-`tol` Bézier paths,
     y axis up, with start (filled) and end (open) points marked."""
     boxes = [c.bounding_box() for c in curves]
-    xmin = min(b[0] for b in boxes)
-    ymin = min(b[1] for b in boxes)
-    xmax = max(b[2] for b in boxes)
-    ymax = max(b[3] for b in boxes)
-    span = max(xmax - xmin, ymax - ymin, 1e-12)
-    pad = 0.06 * span
-    vx, vy, vw, vh = xmin - pad, -(ymax + pad), (xmax - xmin) + 2 * pad, (ymax - ymin) + 2 * pad
-    stroke = span / 250
-    parts = [
-        f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="{vx} {vy} {vw} {vh}" '
-        f'width="{width_px}" height="{max(1, round(width_px * vh / vw))}">',
-        '<g transform="scale(1,-1)">',
-    ]
+    parts, stroke = _svg_frame(min(b[0] for b in boxes), min(b[1] for b in boxes), max(b[2] for b in boxes),
+                               max(b[3] for b in boxes), width_px)
     for i, c in enumerate(curves):
         col = PALETTE[i % len(PALETTE)]
         parts.append(f'<path d="{c.to_svg_path(tol)}" fill="none" stroke="{col}" stroke-width="{stroke}"/>')
         (x0, y0, _), (x1, y1, _) = c.start, c.end
         parts.append(f'<circle cx="{x0}" cy="{y0}" r="{2.5 * stroke}" fill="{col}"/>')
         parts.append(f'<circle cx="{x1}" cy="{y1}" r="{2.5 * stroke}" fill="white" stroke="{col}" stroke-width="{stroke}"/>')
+    parts += ["</g>", "</svg>", ""]
+    return "\n".join(parts)
+
+
+def polyline_svg(polys, best: int | None = None, width_px: int = 640) -> str:
+    """A standalone SVG of polylines ((n, 2) point arrays), y axis up; the
+    one at index `best` drawn thicker."""
+    xs = [p[0] for poly in polys for p in poly]
+    ys = [p[1] for poly in polys for p in poly]
+    parts, stroke = _svg_frame(min(xs), min(ys), max(xs), max(ys), width_px)
+    for i, poly in enumerate(polys):
+        pts = " ".join(f"{x},{y}" for x, y in poly)
+        parts.append(f'<polyline points="{pts}" fill="none" stroke="{PALETTE[i % len(PALETTE)]}" '
+                     f'stroke-width="{stroke * (2.5 if i == best else 1)}"/>')
     parts += ["</g>", "</svg>", ""]
     return "\n".join(parts)
 

@@ -96,12 +96,10 @@ def trajectory(links: int, psi0: float, psiN: float, cost: str = "scale_invarian
     a, b = _angle("psi0", psi0), _angle("psiN", psiN)
     w = None
     if weights is not None:
-        w = np.asarray(weights, dtype=float).ravel()
-        if w.size != links - 1:
-            raise ValueError(f"weights must have links - 1 = {links - 1} entries (one per turn), got {w.size}")
-        if not np.all(np.isfinite(w)) or np.any(w <= 0):
-            raise ValueError("weights must be finite and > 0")
-        w = w.tolist()
+        try:
+            w = np.asarray(weights, dtype=float).ravel().tolist()
+        except (TypeError, ValueError):
+            raise TypeError(f"weights must be numbers, one per turn (links - 1), got {weights!r}") from None
     bar = None
     if barrier is not None:
         try:

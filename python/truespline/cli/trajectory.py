@@ -51,6 +51,7 @@ def register(sub) -> None:
 
 def run(args) -> int:
     from truespline.cli import write_json
+    from truespline.render import polyline_svg
     from truespline.trajectory import trajectory
 
     res = trajectory(args.links, math.radians(args.start_angle), math.radians(args.end_angle),
@@ -71,21 +72,3 @@ def run(args) -> int:
         print(f"wrote {args.svg}")
     return 0
 
-
-def polyline_svg(polys, best) -> str:
-    """Standalone SVG of polylines (y up); the minimiser drawn thicker."""
-    from truespline.render import PALETTE
-
-    xs = [p[0] for poly in polys for p in poly]
-    ys = [p[1] for poly in polys for p in poly]
-    span = max(max(xs) - min(xs), max(ys) - min(ys), 1e-12)
-    pad = 0.06 * span
-    vx, vy, vw, vh = min(xs) - pad, -(max(ys) + pad), max(xs) - min(xs) + 2 * pad, max(ys) - min(ys) + 2 * pad
-    w = span / 250
-    out = [f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="{vx} {vy} {vw} {vh}" width="640" '
-           f'height="{max(1, round(640 * vh / vw))}">', '<g transform="scale(1,-1)">']
-    for i, poly in enumerate(polys):
-        pts = " ".join(f"{x},{y}" for x, y in poly)
-        out.append(f'<polyline points="{pts}" fill="none" stroke="{PALETTE[i % len(PALETTE)]}" '
-                   f'stroke-width="{w * (2.5 if i == best else 1)}"/>')
-    return "\n".join(out + ["</g>", "</svg>", ""])
