@@ -9,6 +9,7 @@
 
 mod bounds;
 mod discrete;
+mod roots;
 mod supplement;
 mod tension;
 

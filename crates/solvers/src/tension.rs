@@ -34,6 +34,7 @@
 //! checked directly. Completeness is tested against multi-start shooting.
 
 use crate::bounds::kappa_m_bound;
+use crate::roots::{zeros_between, FLAT};
 use std::f64::consts::{FRAC_PI_2, TAU};
 use truespline_core::{Elastica, Error, Pose, Regime};
 
@@ -47,10 +48,6 @@ const MIN_CELLS: usize = 8;
 /// A candidate is a solution when its end point misses by at most this
 /// (relative to the chord) and its end tangent by at most this (radians).
 pub const ACCEPT: f64 = 1e-9;
-/// Brent's method tolerance in the parameter, relative.
-const ROOT_TOL: f64 = 1e-15;
-/// Golden-section steps when probing a local minimum of |f|.
-const GOLDEN_STEPS: usize = 40;
 /// Relative tolerance on (30) when inverting κ (Theorem 7).
 const ORBIT_TOL: f64 = 1e-9;
 /// Above this normalised tension σd² a solution whose middle runs along the
@@ -220,10 +217,6 @@ impl Normalized {
 
 struct Search {
     norm: Normalized,
-    /// Which end coordinate the objective compares: 0 for BW's x¹ − P¹ (35),
-    /// 1 for x² − P², needed where κ0' ≡ 0 makes (35) vanish identically
-    /// (Theorem 8's exception, e.g. straight-line data).
-    coord: usize,
     case3_k0: Vec<f64>,
     evaluations: usize,
     start: Pose,
@@ -232,11 +225,11 @@ struct Search {
 }
 
 impl Search {
-    /// The normalised curve for parameter t, and f = x^c(L) − P^c for the
-    /// coordinate `self.coord`.
+    /// BW's objective (35)/(36), `f = x¹(L) − P¹`, at parameter t, and the
+    /// normalised curve.
     fn eval(&mut self, obj: Objective, j: u32, t: f64) -> Option<(f64, Elastica)> {
         let (f, c) = self.eval_both(obj, j, t)?;
-        Some((f[self.coord], c))
+        Some((f[0], c))
     }
 
     /// Both end-coordinate residuals `(x¹(L) − P¹, x²(L) − P²)` and the curve.
@@ -307,7 +300,7 @@ pub fn solve_tension_sampled(start: Pose, end: Pose, sigma: f64, periods: u32, c
     let (p, v, s) = (norm.p, norm.v, norm.sigma);
     let bound = bound_for_periods(s, periods)?;
     let case = if p[1] != 0.0 { 1 } else if v[0] != 0.0 { 2 } else { 3 };
-    let mut search = Search { norm, coord: 0, case3_k0: Vec::new(), evaluations: 0, start, end, sigma };
+    let mut search = Search { norm, case3_k0: Vec::new(), evaluations: 0, start, end, sigma };
     // (objective, intervals, zeros of (40), special values (45), width of the whole search range)
     let mut families: Vec<(Objective, Vec<(f64, f64)>, Vec<f64>, Vec<f64>, f64)> = Vec::new();
     let specials = special_values(&norm);
@@ -458,272 +451,9 @@ fn find_zeros(search: &mut Search, obj: Objective, j: u32, lo: f64, hi: f64, bre
         // The middle spacing of n tanh-sinh cells on [a, b] is about
         // 4.85·(b − a)/n: as fine as `cells` uniform cells across `width`.
         let n = ((4.85 * cells as f64 * (w[1] - w[0]) / width).ceil() as usize).max(MIN_CELLS);
-        out.extend(zeros_between(search, obj, j, w[0], w[1], n));
+        out.extend(zeros_between(&mut |t| search.eval_both(obj, j, t).map(|r| r.0), w[0], w[1], n));
     }
     out
-}
-
-/// Point `t(v)` of the double-exponential map of `[a, b]` (tanh-sinh):
-/// `t = a + (b − a)(1 + tanh(π/2·sinh v))/2`, written from the nearer end so
-/// that distances down to `1e-15·(b − a)` from either end are exact.
-fn tanh_sinh(a: f64, b: f64, v: f64) -> f64 {
-    let x = FRAC_PI_2 * v.sinh();
-    if x < 0.0 {
-        a + (b - a) / (1.0 + (-2.0 * x).exp())
-    } else {
-        b - (b - a) / (1.0 + (2.0 * x).exp())
-    }
-}
-
-/// `|v|` where the tanh-sinh points come within 1e-15 of the ends:
-/// `π/2·sinh V = 17.3`, i.e. `(1 + e^{2x})⁻¹ = 1e-15`.
-const TANH_SINH_EDGE: f64 = 3.09;
-/// A cell is bisected at most this many times (a factor 2^-12 in v).
-const MAX_DEPTH: u32 = 12;
-/// Safety factor on the local slope estimate when certifying a cell zero-free.
-const SLOPE_SAFETY: f64 = 4.0;
-/// Below this |f| (chord units) the objective is at its rounding level: no
-/// further bisection, one golden-section probe per run of such cells.
-const FLAT: f64 = 1e-9;
-/// Rounding level of an objective value (chord units): Brent stops there.
-const NOISE: f64 = 1e-14;
-
-/// Zeros of one objective on `[a, b]`, an interval where it is continuous
-/// except where Theorem 7's L wraps (handled by the caller) and possibly
-/// singular at the ends (borderline cusps). The parameter is sampled at
-/// `cells + 1` points uniform in `v` of the tanh-sinh map [`tanh_sinh`], which
-/// crowds them doubly exponentially towards the ends where f varies like
-/// log(t − a) (BW section 4: the paper's "few evaluations per interval",
-/// but without relying on its empirical observations (a), (b)). A cell
-/// `[v_i, v_{i+1}]` without a sign change is certified free of zeros when
-/// `|f_i| + |f_{i+1}| > S·M·h`, M the largest slope of it and its
-/// neighbours (a zero inside would need a steeper slope); otherwise it is
-/// bisected, up to [`MAX_DEPTH`] times, and a cell still not certified is
-/// probed by golden-section search for a minimum of |f| (a tangential zero
-/// or a close pair). Sign changes are refined by Brent's method.
-fn zeros_between(search: &mut Search, obj: Objective, j: u32, a: f64, b: f64, cells: usize) -> Vec<f64> {
-    let h0 = 2.0 * TANH_SINH_EDGE / cells as f64;
-    // Samples (v, t, depth of the cell to the right, f for both coordinates).
-    let mut pts: Vec<Sample> = Vec::with_capacity(2 * cells + 4);
-    let sample = |s: &mut Search, v: f64, t: f64, depth: u32| -> Sample { (v, t, depth, s.eval_both(obj, j, t).map(|r| r.0)) };
-    pts.push(sample(search, -TANH_SINH_EDGE - h0, a, 0));
-    for i in 0..=cells {
-        let v = -TANH_SINH_EDGE + h0 * i as f64;
-        pts.push(sample(search, v, tanh_sinh(a, b, v), 0));
-    }
-    pts.push(sample(search, TANH_SINH_EDGE + h0, b, 0));
-    pts.dedup_by(|x, y| x.1 == y.1);
-    // Bound on bisections per subinterval (cells left open are probed).
-    let mut budget = 8 * cells + 64;
-    // Refine until every cell is certified, bracketed or at full depth.
-    let mut i = 0;
-    while i + 1 < pts.len() && budget > 0 {
-        if !open_cell(&pts, i, cell_coord(&pts, i)) || pts[i].2 >= MAX_DEPTH {
-            i += 1;
-            continue;
-        }
-        let depth = pts[i].2;
-        let v = 0.5 * (pts[i].0 + pts[i + 1].0);
-        // The exact end points sit outside the map's range: bisect in t there.
-        let t = if pts[i].0 < -TANH_SINH_EDGE || pts[i + 1].0 > TANH_SINH_EDGE { 0.5 * (pts[i].1 + pts[i + 1].1) } else { tanh_sinh(a, b, v) };
-        if !(t > pts[i].1 && t < pts[i + 1].1) {
-            pts[i].2 = MAX_DEPTH;
-            continue;
-        }
-        budget -= 1;
-        let mid = sample(search, v, t, depth + 1);
-        pts[i].2 = depth + 1;
-        pts.insert(i + 1, mid);
-        // Re-examine the cell before too: its slope estimate may have grown.
-        i = i.saturating_sub(1);
-    }
-    let scale = b - a;
-    let mut out = Vec::new();
-    for i in 0..pts.len() {
-        let coord = cell_coord(&pts, i);
-        let f = |p: &Sample| p.3.map(|v| v[coord]);
-        let Some(fa) = f(&pts[i]) else { continue };
-        if fa == 0.0 {
-            out.push(pts[i].1);
-        } else if let Some(fb) = pts.get(i + 1).and_then(f) {
-            if fa * fb < 0.0 {
-                search.coord = coord;
-                out.extend(brent(search, obj, j, pts[i].1, pts[i + 1].1, fa, fb, scale));
-            }
-        }
-    }
-    // Probe each run of cells still open or flat, between its outer points.
-    let suspect = |i: usize| {
-        let c = cell_coord(&pts, i);
-        open_cell(&pts, i, c) || flat_cell(&pts, i, c)
-    };
-    let mut i = 0;
-    while i + 1 < pts.len() {
-        if !suspect(i) {
-            i += 1;
-            continue;
-        }
-        let first = i;
-        while i + 2 < pts.len() && suspect(i + 1) {
-            i += 1;
-        }
-        search.coord = cell_coord(&pts, first);
-        out.extend(probe_minimum(search, obj, j, pts[first].1, pts[i + 1].1, scale));
-        i += 1;
-    }
-    search.coord = 0;
-    out
-}
-
-/// The end coordinate searched on cell `i`: 0 (BW's (35), `x¹ − P¹`), or 1
-/// (`x² − P²`) where (35) vanishes at both samples up to rounding: it does so
-/// identically where κ0' ≡ 0 (Theorem 8's exception, e.g. straight-line
-/// data), and elsewhere every solution is a zero of (35).
-fn cell_coord(pts: &[Sample], i: usize) -> usize {
-    let zero = |k: usize| pts.get(k).and_then(|p| p.3).is_some_and(|f| f[0].abs() <= 1e-12 * (1.0 + f[1].abs()));
-    usize::from(zero(i) && zero(i + 1))
-}
-
-/// One sample of [`zeros_between`]: `(v, t, depth of the cell to its right, f for both coordinates)`.
-type Sample = (f64, f64, u32, Option<[f64; 2]>);
-
-/// Whether cell `i` (between samples i and i+1) may hide zeros that its
-/// samples do not show: both ends defined, no sign change, above the noise
-/// floor [`FLAT`], and not certified by the slope test
-/// `|f_i| + |f_{i+1}| > S·M·Δv`, with M the largest slope of the cell and its
-/// neighbours. A cell whose own slope exceeds 8 times its neighbours' holds a
-/// jump of f (where Theorem 7's L wraps from T to 0+) and is suspect only
-/// where a side continued by the neighbours' slope reaches zero in it.
-fn open_cell(pts: &[Sample], i: usize, coord: usize) -> bool {
-    let f = |k: usize| pts.get(k).and_then(|p| p.3).map(|v| v[coord]);
-    let (Some(fa), Some(fb)) = (f(i), f(i + 1)) else { return false };
-    if fa * fb <= 0.0 || fa.abs().max(fb.abs()) <= FLAT {
-        return false;
-    }
-    let slope = |k: usize| match (f(k), f(k + 1)) {
-        (Some(x), Some(y)) => (y - x).abs() / (pts[k + 1].0 - pts[k].0),
-        _ => 0.0,
-    };
-    // Next to a simple zero (a sign change in a neighbouring cell) with f
-    // monotone over the four samples around in steps of similar size, the
-    // cell is only the zero's flank.
-    let monotone = i > 0 && match (f(i - 1), f(i + 2)) {
-        (Some(f0), Some(f3)) => {
-            let (d0, d1, d2) = (fa - f0, fb - fa, f3 - fb);
-            let flank = f0 * fa <= 0.0 || fb * f3 <= 0.0;
-            // Steps within a factor 4 of each other: a smooth crossing, not a jump.
-            let (lo, hi) = (d0.abs().min(d1.abs()).min(d2.abs()), d0.abs().max(d1.abs()).max(d2.abs()));
-            flank && d0 * d1 > 0.0 && d1 * d2 > 0.0 && hi <= 4.0 * lo
-        }
-        _ => false,
-    };
-    if monotone {
-        return false;
-    }
-    let near = slope(i + 1).max(if i > 0 { slope(i - 1) } else { 0.0 });
-    let dv = pts[i + 1].0 - pts[i].0;
-    if slope(i) > 8.0 * near {
-        // A jump: suspect only where one side, continued, reaches 0 in the
-        // cell (a zero at the wrap, L = T, approached from that side).
-        return fa.abs().min(fb.abs()) <= SLOPE_SAFETY * near * dv;
-    }
-    fa.abs() + fb.abs() <= SLOPE_SAFETY * slope(i).max(near) * dv
-}
-
-/// Whether cell `i` lies in the noise floor: both |f| ≤ [`FLAT`], no sign change.
-fn flat_cell(pts: &[Sample], i: usize, coord: usize) -> bool {
-    let f = |k: usize| pts.get(k).and_then(|p| p.3).map(|v| v[coord]);
-    // Flat cells beside a sign change are the flanks of that simple zero.
-    let beside_zero = |k: Option<usize>| k.and_then(|k| Some(f(k)? * f(k + 1)? <= 0.0)).unwrap_or(false);
-    matches!((f(i), f(i + 1)), (Some(fa), Some(fb)) if fa * fb > 0.0 && fa.abs().max(fb.abs()) <= FLAT)
-        && !beside_zero(i.checked_sub(1))
-        && !beside_zero(Some(i + 1))
-}
-
-/// Brent's method (bracketed inverse quadratic / secant / bisection) for a
-/// sign change of f on [a, b]; `None` if f is undefined inside.
-#[allow(clippy::too_many_arguments)]
-fn brent(search: &mut Search, obj: Objective, j: u32, a: f64, b: f64, fa: f64, fb: f64, scale: f64) -> Option<f64> {
-    let f = |s: &mut Search, t: f64| s.eval(obj, j, t).map(|r| r.0);
-    let (mut a, mut b, mut fa, mut fb) = (a, b, fa, fb);
-    if fa.abs() < fb.abs() {
-        std::mem::swap(&mut a, &mut b);
-        std::mem::swap(&mut fa, &mut fb);
-    }
-    let (mut c, mut fc, mut d) = (a, fa, b - a);
-    let mut bisected = true;
-    for _ in 0..200 {
-        // Stop at the bracket's last bits, or where f is at its rounding level.
-        if fb == 0.0 || fb.abs() <= NOISE || (b - a).abs() <= ROOT_TOL * scale + 4.0 * f64::EPSILON * b.abs() {
-            return Some(b);
-        }
-        let mut s = if fa != fc && fb != fc {
-            a * fb * fc / ((fa - fb) * (fa - fc)) + b * fa * fc / ((fb - fa) * (fb - fc)) + c * fa * fb / ((fc - fa) * (fc - fb))
-        } else {
-            b - fb * (b - a) / (fb - fa)
-        };
-        let lo = (3.0 * a + b) / 4.0;
-        let between = if lo < b { s > lo && s < b } else { s > b && s < lo };
-        if !between || (bisected && (s - b).abs() >= (b - c).abs() / 2.0) || (!bisected && (s - b).abs() >= (c - d).abs() / 2.0) {
-            s = 0.5 * (a + b);
-            bisected = true;
-        } else {
-            bisected = false;
-        }
-        let fs = f(search, s)?;
-        d = c;
-        c = b;
-        fc = fb;
-        if fa * fs < 0.0 {
-            b = s;
-            fb = fs;
-        } else {
-            a = s;
-            fa = fs;
-        }
-        if fa.abs() < fb.abs() {
-            std::mem::swap(&mut a, &mut b);
-            std::mem::swap(&mut fa, &mut fb);
-        }
-    }
-    Some(b)
-}
-
-/// Golden-section minimisation of |f| on [a, b]; returns zeros found: a sign
-/// change (refined by Brent) or a minimum with |f| below the acceptance level.
-fn probe_minimum(search: &mut Search, obj: Objective, j: u32, a: f64, b: f64, scale: f64) -> Vec<f64> {
-    const INV_PHI: f64 = 0.618_033_988_749_894_8;
-    let g = |s: &mut Search, t: f64| s.eval(obj, j, t).map(|r| r.0);
-    let (mut lo, mut hi) = (a, b);
-    let (mut x1, mut x2) = (hi - INV_PHI * (hi - lo), lo + INV_PHI * (hi - lo));
-    let (Some(mut f1), Some(mut f2)) = (g(search, x1), g(search, x2)) else { return vec![] };
-    let Some(fa) = g(search, a) else { return vec![] };
-    for _ in 0..GOLDEN_STEPS {
-        for (x, fx) in [(x1, f1), (x2, f2)] {
-            if fx * fa < 0.0 {
-                // A close pair of zeros: one on each side of x.
-                let fb_end = g(search, b).unwrap_or(fa);
-                let mut out: Vec<f64> = brent(search, obj, j, a, x, fa, fx, scale).into_iter().collect();
-                out.extend(brent(search, obj, j, x, b, fx, fb_end, scale));
-                return out;
-            }
-        }
-        if f1.abs() < f2.abs() {
-            hi = x2;
-            (x2, f2) = (x1, f1);
-            x1 = hi - INV_PHI * (hi - lo);
-            let Some(v) = g(search, x1) else { return vec![] };
-            f1 = v;
-        } else {
-            lo = x1;
-            (x1, f1) = (x2, f2);
-            x2 = lo + INV_PHI * (hi - lo);
-            let Some(v) = g(search, x2) else { return vec![] };
-            f2 = v;
-        }
-    }
-    let x = if f1.abs() < f2.abs() { x1 } else { x2 };
-    vec![x]
 }
 
 /// Remove repeats (the same curve found from two objectives or twice), drop
@@ -859,7 +589,6 @@ pub fn search_intervals(norm: &Normalized, bound: f64) -> Vec<(f64, f64)> {
 pub fn objective_value(norm: &Normalized, obj: Objective, j: u32, t: f64) -> Option<f64> {
     let mut search = Search {
         norm: *norm,
-        coord: 0,
         case3_k0: Vec::new(),
         evaluations: 0,
         start: Pose::new(0.0, 0.0, FRAC_PI_2),
