@@ -13,6 +13,8 @@ regime's defining relations, and the integrator solves
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from scipy.integrate._ivp import dop853_coefficients as d853
 
@@ -141,3 +143,17 @@ def integrate(rows: np.ndarray, fractions=(0.25, 0.5, 0.75, 1.0), refine: int = 
     """
     steps = 4 * int(np.ceil(10 * refine * frequency(rows).max()))
     return _rk8(rows, steps, fractions).astype(float).transpose(2, 0, 1).copy()
+
+
+def end_errors_by_ode(sol, start, end):
+    """|x(L) − end|/chord and the tangent error of a solver's solution (its
+    σ, κ0, κ0', L placed at ``start``), by the RK8 reference."""
+    c = sol.curve
+    ref = integrate(np.array([[c.sigma, c.kappa0, c.dkappa0, c.length]]), fractions=(1.0,))[0, 0]
+    x0, y0, t0 = start
+    ct, st = math.cos(t0), math.sin(t0)
+    x = x0 + ref[0] * ct - ref[1] * st
+    y = y0 + ref[0] * st + ref[1] * ct
+    chord = math.hypot(end[0] - x0, end[1] - y0)
+    dth = (t0 + ref[2] - end[2] + math.pi) % (2 * math.pi) - math.pi
+    return math.hypot(x - end[0], y - end[1]) / chord, abs(dth)

@@ -9,23 +9,10 @@ import numpy as np
 import pytest
 
 import truespline as ts
-from reference import integrate
+from reference import end_errors_by_ode
 from truespline.cli import main
 
 TOL = 1e-10
-
-
-def end_errors_by_ode(sol, start, end):
-    """|x(L) − end|/chord and the tangent error, by the RK8 reference."""
-    c = sol.curve
-    ref = integrate(np.array([[c.sigma, c.kappa0, c.dkappa0, c.length]]), fractions=(1.0,))[0, 0]
-    x0, y0, t0 = start
-    ct, st = math.cos(t0), math.sin(t0)
-    x = x0 + ref[0] * ct - ref[1] * st
-    y = y0 + ref[0] * st + ref[1] * ct
-    chord = math.hypot(end[0] - x0, end[1] - y0)
-    dth = (t0 + ref[2] - end[2] + math.pi) % (2 * math.pi) - math.pi
-    return math.hypot(x - end[0], y - end[1]) / chord, abs(dth)
 
 
 def random_problems(n, seed=3):

@@ -26,7 +26,7 @@ from truespline._core import (
     kappa_m_bound,
     Solution,
 )
-from truespline.solve import SolveResult, solve_tension, solve_tension_many
+from truespline.solve import SolveResult, solve_scale_invariant, solve_tension, solve_tension_many
 from truespline.trajectory import TrajectoryResult, trajectory
 
 __all__ = [
@@ -39,6 +39,7 @@ __all__ = [
     "SolveResult",
     "solve_tension",
     "solve_tension_many",
+    "solve_scale_invariant",
     "trajectory",
     "TrajectoryResult",
     "TruesplineError",

@@ -79,11 +79,14 @@ class Solution:
     periods: float
     end_error: float
     objective: str
+    scale_invariant_energy: float
 
 def solve_tension_raw(start: Tuple[float, float, float], end: Tuple[float, float, float], sigma: float,
                       periods: int = 1) -> Tuple[list[Solution], str, str, int]: ...
 def solve_tension_many_raw(starts: NDArray[np.float64], ends: NDArray[np.float64], sigma: NDArray[np.float64],
                            periods: int = 1) -> dict: ...
+def solve_scale_invariant_raw(start: Tuple[float, float, float], end: Tuple[float, float, float],
+                              periods: int = 1) -> Tuple[list[Solution], str, str]: ...
 def trajectory_raw(links: int, psi0: float, psi_n: float, cost: str = "scale_invariant",
                    weights: Optional[list] = None, barrier: Optional[Tuple[float, float]] = None) -> list: ...
 def tension_analysis(start: Tuple[float, float, float], end: Tuple[float, float, float], sigma: float,

@@ -1,8 +1,10 @@
 """Boundary-value solvers: every elastic curve through given end poses.
 
 ``solve_tension`` implements Brunnett & Wendt 1994 (Hermite interpolation
-by elastica with tension σ, all solutions of length ≤ n periods of κ); the
-numerics are in the Rust crate ``truespline-solvers``.
+by elastica with tension σ, all solutions of length ≤ n periods of κ);
+``solve_scale_invariant`` Bruckstein & Netravali 1990, eqs. 2.8–2.12 (free
+length, energy L·∫κ²). The numerics are in the Rust crate
+``truespline-solvers``.
 """
 
 from __future__ import annotations
@@ -38,10 +40,12 @@ _MAX_PERIODS = 64
 
 
 class SolveResult(Sequence):
-    """The solutions of one problem, sorted by total energy (a sequence of
-    :class:`truespline.Solution`; ``result[0]`` is the minimiser), with
-    ``status`` (``"ok"`` or ``"no_solution"``), a ``message`` saying why,
-    the ``problem`` as given and BW's ``case`` (1, 2 or 3)."""
+    """The solutions of one problem, sorted by the model's energy (total
+    energy ∫(κ² + σ) for tension, C* = L·∫κ² for scale-invariant; a
+    sequence of :class:`truespline.Solution`; ``result[0]`` is the
+    minimiser), with ``status`` (``"ok"`` or ``"no_solution"``), a
+    ``message`` saying why, the ``problem`` as given and BW's ``case`` (1, 2
+    or 3; None for models other than tension)."""
 
     def __init__(self, solutions, status, message, problem, case):
         self.solutions = list(solutions)
@@ -58,7 +62,7 @@ class SolveResult(Sequence):
 
     @property
     def minimizer(self):
-        """The solution of least total energy, or None."""
+        """The solution of least energy (the model's), or None."""
         return self.solutions[0] if self.solutions else None
 
     def to_json(self) -> dict:
@@ -79,6 +83,7 @@ class SolveResult(Sequence):
                     "inflectional": s.inflectional,
                     "periods": s.periods,
                     "end_error": s.end_error,
+                    "scale_invariant_energy": s.scale_invariant_energy,
                     "objective": s.objective,
                     "regime": s.curve.regime,
                     "minimizer": i == 0,
@@ -108,6 +113,26 @@ def solve_tension(start, end, sigma: float, periods: int = 1) -> SolveResult:
     problem = {"start": {"x": a[0], "y": a[1], "theta": a[2]}, "end": {"x": b[0], "y": b[1], "theta": b[2]},
                "model": "tension", "sigma": float(sigma), "periods": n}
     return SolveResult(sols, status, message, problem, case)
+
+
+def solve_scale_invariant(start, end, periods: int = 1) -> SolveResult:
+    """Every curve from ``start = (x, y, θ)`` to ``end`` (radians), length
+    free, that is stationary for Bruckstein & Netravali's scale-invariant
+    energy C* = L·∫κ² ds (eq. 2.8), of at most ``periods`` periods of its
+    curvature, sorted by C* (``result[0]`` is the minimiser). Each is an
+    elastic curve with σ = ∫κ²/L whose end force is perpendicular to the
+    chord (eq. 2.10); C* ≥ (Δψ)² (2.12), with equality for the circular arc
+    of symmetric data.
+
+    Raises ValueError for NaN/inf, coincident points or periods out of
+    1..64; TypeError for arguments of the wrong kind.
+    """
+    a, b = _pose("start", start), _pose("end", end)
+    n = _periods(periods)
+    sols, status, message = _core.solve_scale_invariant_raw(a, b, n)
+    problem = {"start": {"x": a[0], "y": a[1], "theta": a[2]}, "end": {"x": b[0], "y": b[1], "theta": b[2]},
+               "model": "scale_invariant", "periods": n}
+    return SolveResult(sols, status, message, problem, None)
 
 
 def solve_tension_many(starts, ends, sigma, periods: int = 1) -> dict:

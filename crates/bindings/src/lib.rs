@@ -485,6 +485,11 @@ impl PySolution {
     fn periods(&self) -> f64 {
         self.inner.curve.periods()
     }
+    /// Bruckstein–Netravali's scale-invariant energy ``C* = L·∫κ² ds`` (eq. 2.8).
+    #[getter]
+    fn scale_invariant_energy(&self) -> f64 {
+        self.inner.curve.length() * self.inner.curve.bending_energy()
+    }
     /// ``max(|x(L) − P|/chord, |θ(L) − θ1|)`` by the closed form.
     #[getter]
     fn end_error(&self) -> f64 {
@@ -501,6 +506,7 @@ impl PySolution {
             O::Case2 => "case2".into(),
             O::Case3(i) => format!("case3_{i}"),
             O::Constant => "constant".into(),
+            O::ScaleInvariant => "scale_invariant".into(),
         }
     }
     fn __repr__(&self) -> String {
@@ -548,6 +554,28 @@ fn solve_tension_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64
     } else {
         let msg = format!("{} solution(s); the first is the minimiser of the total energy", sols.len());
         Ok((sols, "ok", msg, r.case))
+    }
+}
+
+/// Every stationary curve of the scale-invariant energy ``C* = L·∫κ²``
+/// (Bruckstein & Netravali 1990, eqs. 2.8–2.12) from ``start`` to ``end``
+/// with free length, of at most ``periods`` periods of κ, sorted by C*; the
+/// first is the minimiser. Returns ``(solutions, status, message)``.
+#[pyfunction]
+#[pyo3(signature = (start, end, periods = 1))]
+fn solve_scale_invariant_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64), periods: u32) -> PyResult<(Vec<PySolution>, &'static str, String)> {
+    let (a, b) = (Pose::new(start.0, start.1, start.2), Pose::new(end.0, end.1, end.2));
+    let r = py.allow_threads(|| truespline_solvers::solve_scale_invariant(a, b, periods)).map_err(py_err)?;
+    let sols: Vec<PySolution> = r.solutions.iter().map(|s| PySolution { inner: *s }).collect();
+    if sols.is_empty() {
+        let msg = format!(
+            "no curve of stationary scale-invariant energy L*int(kappa^2) and length of at most {periods} period(s) of its curvature              joins these poses (tangent angles {:.6} and {:.6} rad relative to the chord): the univariate objective y(L) was searched              over the whole parameter circle without a zero that meets the end conditions",
+            r.psi[0], r.psi[1]
+        );
+        Ok((sols, "no_solution", msg))
+    } else {
+        let msg = format!("{} solution(s); the first is the minimiser of C* = L*int(kappa^2)", sols.len());
+        Ok((sols, "ok", msg))
     }
 }
 
@@ -619,6 +647,7 @@ fn solve_tension_many_raw<'py>(
 /// plots and reports: ``(case, P, V, sigma_n, intervals(bound), roots of (40)
 /// grouped (plus, minus), special values (45))``.
 #[pyfunction]
+#[pyo3(signature = (start, end, sigma, bound = None))]
 fn tension_analysis(
     start: (f64, f64, f64),
     end: (f64, f64, f64),
@@ -720,6 +749,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PySolution>()?;
     m.add_function(wrap_pyfunction!(solve_tension_raw, m)?)?;
     m.add_function(wrap_pyfunction!(solve_tension_many_raw, m)?)?;
+    m.add_function(wrap_pyfunction!(solve_scale_invariant_raw, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory_raw, m)?)?;
     m.add_function(wrap_pyfunction!(tension_analysis, m)?)?;
     m.add_function(wrap_pyfunction!(tension_objective, m)?)?;

@@ -5,16 +5,19 @@
 //! with tension, every solution (`tension`, with the κ_m bound of Theorem 9
 //! in `bounds` and the length formula of their supplement in `supplement`),
 //! and Bruckstein & Netravali's discrete minimal-energy trajectories
-//! (`discrete`).
+//! (`discrete`), and their continuous scale-invariant curves
+//! (`scale_invariant`).
 
 mod bounds;
 mod discrete;
 mod roots;
+mod scale_invariant;
 mod supplement;
 mod tension;
 
 pub use bounds::{kappa_m_bound, KappaBound};
 pub use discrete::{shoot, trajectories, trajectory_cost, Cost, Trajectory, MAX_LINKS, TRAJECTORY_TOL};
+pub use scale_invariant::{solve_scale_invariant, ScaleInvariantResult};
 pub use supplement::supplement_length;
 pub use tension::{
     borderline_groups, borderline_polynomial, borderline_roots, objective_value, search_intervals, solve_tension, solve_tension_sampled, special_values, CELLS, Normalized, Objective, TensionResult,

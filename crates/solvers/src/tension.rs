@@ -90,6 +90,8 @@ pub enum Objective {
     Case3(usize),
     /// A circle `κ ≡ ±sqrt(σ)` or the line, checked directly.
     Constant,
+    /// The scale-invariant solver's `y(L) = 0` (see `solve_scale_invariant`).
+    ScaleInvariant,
 }
 
 /// One interpolating elastica.
@@ -210,7 +212,7 @@ impl Normalized {
                 let (_, _, c) = self.abc(k0);
                 Some((k0, t, c, t * v[1]))
             }
-            Objective::Constant => None,
+            Objective::Constant | Objective::ScaleInvariant => None,
         }
     }
 }
@@ -364,7 +366,7 @@ pub fn solve_tension_sampled(start: Pose, end: Pose, sigma: f64, periods: u32, c
         }
     }
     found.extend(constant_curvature_solutions(&search, periods));
-    dedupe_and_sort(&mut found, periods);
+    dedupe_and_sort(&mut found, periods, TensionSolution::total_energy);
     Ok(TensionResult { normalized: norm, case, solutions: found, evaluations: search.evaluations })
 }
 
@@ -457,14 +459,14 @@ fn find_zeros(search: &mut Search, obj: Objective, j: u32, lo: f64, hi: f64, bre
 }
 
 /// Remove repeats (the same curve found from two objectives or twice), drop
-/// curves longer than `periods` periods, sort by total energy.
-fn dedupe_and_sort(found: &mut Vec<TensionSolution>, periods: u32) {
+/// curves longer than `periods` periods, sort by `energy` (ties by length).
+pub(crate) fn dedupe_and_sort(found: &mut Vec<TensionSolution>, periods: u32, energy: impl Fn(&TensionSolution) -> f64) {
     found.retain(|s| {
         let t = s.curve.period();
         let limit = if t.is_finite() { periods as f64 * t * (1.0 + 1e-9) } else { f64::INFINITY };
         s.curve.length() <= limit || matches!(s.curve.regime(), Regime::Circle | Regime::Line)
     });
-    found.sort_by(|a, b| a.total_energy().total_cmp(&b.total_energy()).then(a.curve.length().total_cmp(&b.curve.length())));
+    found.sort_by(|a, b| energy(a).total_cmp(&energy(b)).then(a.curve.length().total_cmp(&b.curve.length())));
     let mut out: Vec<TensionSolution> = Vec::new();
     for s in found.drain(..) {
         let same = |o: &TensionSolution| {
@@ -474,8 +476,11 @@ fn dedupe_and_sort(found: &mut Vec<TensionSolution>, periods: u32) {
                 && (c.dkappa0() - d.dkappa0()).abs() <= 1e-7 * (1.0 + c.dkappa0().abs() + c.kappa0().powi(2))
                 && (c.length() - d.length()).abs() <= 1e-7 * c.length()
         };
-        if !out.iter().any(same) {
-            out.push(s);
+        // Keep the exact circle or line where a search also converged to it.
+        match out.iter().position(same) {
+            None => out.push(s),
+            Some(k) if s.objective == Objective::Constant => out[k] = s,
+            Some(_) => {}
         }
     }
     *found = out;

@@ -8,14 +8,17 @@ def register(sub) -> None:
 
     p = sub.add_parser(
         "solve",
-        help="all elastic curves between two poses (Brunnett-Wendt tension model)",
-        description="Every elastic curve with tension S from --start to --end (positions and tangent "
-        "directions, angles in degrees) of length at most --periods periods of its curvature, sorted by "
-        "total energy; the first is the minimiser. JSON angles are radians.",
+        help="all minimal-energy curves between two poses (tension or scale-invariant model)",
+        description="Every elastic curve from --start to --end (positions and tangent directions, angles in "
+        "degrees) of length at most --periods periods of its curvature: with tension S (Brunnett-Wendt), sorted "
+        "by total energy, or stationary for the scale-invariant energy L*int(kappa^2) with free length "
+        "(Bruckstein-Netravali), sorted by it. The first is the minimiser. JSON angles are radians.",
     )
     p.add_argument("--start", type=parse_pose, required=True, metavar="X,Y,DEG")
     p.add_argument("--end", type=parse_pose, required=True, metavar="X,Y,DEG")
-    p.add_argument("--tension", type=finite_float, required=True, metavar="S", help="tension sigma >= 0")
+    model = p.add_mutually_exclusive_group(required=True)
+    model.add_argument("--tension", type=finite_float, metavar="S", help="tension sigma >= 0")
+    model.add_argument("--scale-invariant", action="store_true", help="free length, energy L*int(kappa^2) (Bruckstein-Netravali 2.8)")
     p.add_argument("--periods", type=int, default=1, metavar="N", help="longest solution in periods of kappa (1..64, default 1)")
     p.add_argument("--json", action="store_true", help="print JSON (radians)")
     p.add_argument("--svg", metavar="FILE", help="write an SVG of all solutions")
@@ -27,24 +30,31 @@ def register(sub) -> None:
 def run(args) -> int:
     from truespline.cli import write_json
     from truespline.render import plot_png, svg_document
-    from truespline.solve import solve_tension
+    from truespline.solve import solve_scale_invariant, solve_tension
 
-    res = solve_tension(args.start, args.end, args.tension, periods=args.periods)
+    if args.scale_invariant:
+        res = solve_scale_invariant(args.start, args.end, periods=args.periods)
+        title = "scale-invariant"
+    else:
+        res = solve_tension(args.start, args.end, args.tension, periods=args.periods)
+        title = f"tension {args.tension:g}"
     curves = [s.curve for s in res]
     if args.svg and curves:
         with open(args.svg, "w", encoding="utf-8") as f:
             f.write(svg_document(curves, tol=args.tol))
     if args.png and curves:
-        plot_png(curves, args.png, title=f"tension {args.tension:g}: {len(curves)} solution(s)")
+        plot_png(curves, args.png, title=f"{title}: {len(curves)} solution(s)")
     if args.json:
         write_json(res.to_json())
         return 0
     print(f"{res.status}: {res.message}")
     if curves:
-        print(f"{'#':>2} {'kappa0':>14} {'dkappa0':>14} {'length':>12} {'bending E':>12} {'total E':>12} {'periods':>8}  regime")
+        print(f"{'#':>2} {'sigma':>12} {'kappa0':>14} {'dkappa0':>14} {'length':>12} {'bending E':>12} {'total E':>12} "
+              f"{'L*bending E':>12} {'periods':>8}  regime")
         for i, s in enumerate(res):
-            print(f"{i:>2} {s.kappa0:14.8g} {s.dkappa0:14.8g} {s.length:12.8g} {s.bending_energy:12.8g} "
-                  f"{s.total_energy:12.8g} {s.periods:8.4f}  {s.curve.regime}{'  (minimiser)' if i == 0 else ''}")
+            print(f"{i:>2} {s.sigma:12.8g} {s.kappa0:14.8g} {s.dkappa0:14.8g} {s.length:12.8g} {s.bending_energy:12.8g} "
+                  f"{s.total_energy:12.8g} {s.scale_invariant_energy:12.8g} {s.periods:8.4f}  {s.curve.regime}"
+                  f"{'  (minimiser)' if i == 0 else ''}")
     for name in (args.svg, args.png):
         if name and curves:
             print(f"wrote {name}")
