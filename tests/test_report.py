@@ -29,3 +29,25 @@ def test_gallery_is_normalised_and_classified():
         if c.regime == "non_inflectional":
             assert c.parameter == pytest.approx(float(label.split("=")[1]), rel=1e-14)
     assert seen == {"inflectional", "non_inflectional", "borderline", "circle"}
+
+
+def test_shooting_functions_vanish_at_each_trajectory():
+    # Figures 3–8 panels (b), (c): the binding's ψ(Ψ1; λ), δ(Ψ1; λ) at a
+    # KKT solution's (Ψ1, λ) give its ΨN and ΔY = 0.
+    from truespline import _core
+
+    for links, p0, pn in [(10, 0.0, 1.0), (100, -math.pi / 4, 0.5), (10, -math.pi / 2, -2.0)]:
+        t = ts.trajectory(links, p0, pn)
+        end, delta = _core.shoot_scale_invariant(links, p0, [float(t.psi[1])], t.lam)
+        assert abs(end[0] - pn) < 1e-9 and abs(delta[0]) < 1e-9
+
+
+def test_barrier_pushes_the_largest_turn_below_k():
+    # The report's barrier figure: K = 0.8 × the largest turn at m = 2.
+    import numpy as np
+
+    base = ts.trajectory(100, math.pi / 2, 0.0)
+    k = 0.8 * float(np.abs(np.diff(base.psi)).max())
+    largest = [float(np.abs(np.diff(ts.trajectory(100, math.pi / 2, 0.0, barrier=(k, m)).psi)).max()) for m in (2, 4, 8, 16)]
+    assert largest == sorted(largest, reverse=True)
+    assert largest[0] > k and all(x < k for x in largest[1:])

@@ -737,6 +737,34 @@ fn trajectory_raw<'py>(
         .collect()
 }
 
+/// The paper's shooting functions (3.6) for the scale-invariant recursion
+/// (3.5): for each `Ψ1` in `psi1`, run (3.5) from `(Ψ0, Ψ1, λ)` over
+/// `links = N + 1` links and return `(ψ(Ψ1; λ) = ΨN, δ(Ψ1; λ) = Σ sin Ψi)`
+/// as two numpy arrays (NaN where the recursion leaves the finite range).
+#[pyfunction]
+fn shoot_scale_invariant<'py>(
+    py: Python<'py>,
+    links: usize,
+    psi0: f64,
+    psi1: Vec<f64>,
+    lam: f64,
+) -> PyResult<(Bound<'py, numpy::PyArray1<f64>>, Bound<'py, numpy::PyArray1<f64>>)> {
+    let c = truespline_solvers::Cost::ScaleInvariant;
+    let (mut end, mut delta) = (Vec::with_capacity(psi1.len()), Vec::with_capacity(psi1.len()));
+    for &p1 in &psi1 {
+        match truespline_solvers::shoot(links, psi0, p1, lam, &c).map_err(py_err)? {
+            Some(psi) => {
+                end.push(psi[psi.len() - 1]);
+                delta.push(psi.iter().map(|p| p.sin()).sum());
+            }
+            None => {
+                end.push(f64::NAN);
+                delta.push(f64::NAN);
+            }
+        }
+    }
+    Ok((numpy::PyArray1::from_vec(py, end), numpy::PyArray1::from_vec(py, delta)))
+}
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -751,6 +779,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(solve_tension_many_raw, m)?)?;
     m.add_function(wrap_pyfunction!(solve_scale_invariant_raw, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory_raw, m)?)?;
+    m.add_function(wrap_pyfunction!(shoot_scale_invariant, m)?)?;
     m.add_function(wrap_pyfunction!(tension_analysis, m)?)?;
     m.add_function(wrap_pyfunction!(tension_objective, m)?)?;
     m.add("TruesplineError", py.get_type::<TruesplineError>())?;
