@@ -144,3 +144,45 @@ def test_cli_bad_input_exits_2(args):
     # Exit 2; the error itself is one line (argparse puts its usage line before it).
     assert r.returncode == 2 and r.stderr.strip().splitlines()[-1].startswith("truespline trajectory: error:"), r.stderr
     assert "Traceback" not in r.stderr
+
+
+def _descent_after_perturbation(psi, lam):
+    """Cost change C*_D(Ψ + tδ + correction) − C*_D(Ψ) along the most negative
+    direction of the Lagrangian's Hessian on the constraint's tangent space,
+    with ΔY = Σ sin Ψi = 0 restored exactly (Newton along ∇ΔY). Negative:
+    a feasible perturbation lowers the cost, so Ψ is not a local minimum."""
+    psi = np.asarray(psi, dtype=float)
+    n = len(psi) - 2
+    inner = psi[1:-1]
+    # ∇²(Σ Δi² + λ Σ sin Ψi) over the inner angles: 2·tridiag(−1, 2, −1) − λ diag(sin Ψi).
+    h = 4 * np.eye(n) - 2 * np.eye(n, k=1) - 2 * np.eye(n, k=-1) - lam * np.diag(np.sin(inner))
+    g = np.cos(inner)
+    z = np.linalg.svd(g[None, :])[2][1:].T  # orthonormal basis of g⊥
+    w, v = np.linalg.eigh(z.T @ h @ z)
+    d = z @ v[:, 0]
+    cost = lambda p: float(np.sum(np.diff(p) ** 2))
+    best = 0.0
+    for t in (1e-2, 3e-3, 1e-3):
+        q = psi.copy()
+        q[1:-1] += t * d
+        for _ in range(50):
+            r = np.sum(np.sin(q))
+            gq = np.cos(q[1:-1])
+            q[1:-1] -= r * gq / (gq @ gq)
+        assert abs(np.sum(np.sin(q))) < 1e-13 and np.sum(np.cos(q)) > 0
+        best = min(best, cost(q) - cost(psi))
+    return w[0], best
+
+
+def test_unstable_trajectories_have_a_cost_lowering_feasible_perturbation_and_stable_ones_do_not():
+    seen = {True: 0, False: 0}
+    for p0 in np.linspace(-3, 3, 7):
+        for pn in np.linspace(-3, 3, 7):
+            for s in ts.trajectory(10, p0, pn).solutions:
+                lowest, change = _descent_after_perturbation(s["psi"], s["lambda"])
+                seen[s["stable"]] += 1
+                if s["stable"]:
+                    assert lowest > 0 and change == 0.0
+                else:
+                    assert lowest < 0 and change < 0, (p0, pn, s["cost"])
+    assert seen[True] > 40 and seen[False] > 40
