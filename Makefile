@@ -13,14 +13,14 @@ STAMP  := $(VENV)/.deps-stamp
 BUILT  := $(VENV)/.built-stamp
 SOURCES := $(shell find crates python -name '*.rs' -o -name '*.py' -o -name 'Cargo.toml' 2>/dev/null) Cargo.toml pyproject.toml
 
-.PHONY: all build demo test test-rust test-python bench clean
+.PHONY: all build demo test test-rust test-python chromium bench clean
 
 all: build
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install --quiet --upgrade pip
-	$(PIP) install --quiet "maturin>=1.5,<2" numpy matplotlib pytest scipy mpmath
+	$(PIP) install --quiet "maturin>=1.5,<2" numpy matplotlib pytest scipy mpmath starlette uvicorn httpx httpx2 playwright
 	touch $@
 
 $(BUILT): $(STAMP) $(SOURCES)
@@ -38,7 +38,11 @@ demo: build
 test-rust:
 	cargo test --workspace --exclude truespline-python --release
 
-test-python: build
+# The editor's browser test drives Debian's Chromium through Playwright.
+chromium:
+	@command -v chromium >/dev/null 2>&1 || { apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium; }
+
+test-python: build chromium
 	$(PY) -m pytest -q
 
 test: test-rust test-python
@@ -46,6 +50,10 @@ test: test-rust test-python
 bench: build
 	cargo bench -p truespline-core --bench eval
 	$(PY) bench/bench_eval.py
+	$(PY) bench/bench_tension.py
+	$(PY) bench/bench_scale_invariant.py
+	$(PY) bench/bench_trajectory.py
+	$(PY) bench/bench_server.py
 
 clean:
 	rm -rf $(VENV) build target

@@ -1,0 +1,1 @@
+"""``truespline serve``: the browser editor and its JSON API (``app``)."""

@@ -1,0 +1,161 @@
+"""The editor in a real browser (Playwright driving Debian's Chromium, which
+`make test` installs when missing): load the page, drag the end handle,
+check that the drawn paths and the solution list change and match
+/api/solve for the new data, switch models, export SVG and parse it.
+A screenshot is saved to build/test-artifacts/editor.png."""
+
+import json
+import os
+import shutil
+import socket
+import threading
+import time
+import urllib.request
+import xml.etree.ElementTree as ET
+
+import pytest
+import uvicorn
+
+from truespline.server.app import create_app
+
+CHROMIUM = os.environ.get("TRUESPLINE_CHROMIUM") or shutil.which("chromium") or shutil.which("chromium-browser")
+ARTIFACTS = os.path.join(os.path.dirname(__file__), os.pardir, "build", "test-artifacts")
+
+
+@pytest.fixture(scope="module")
+def server():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    srv = uvicorn.Server(uvicorn.Config(create_app(), host="127.0.0.1", port=port, log_level="warning"))
+    t = threading.Thread(target=srv.run, daemon=True)
+    t.start()
+    for _ in range(200):
+        if srv.started:
+            break
+        time.sleep(0.05)
+    assert srv.started, "server did not start"
+    yield f"http://127.0.0.1:{port}"
+    srv.should_exit = True
+    t.join(5)
+
+
+@pytest.fixture(scope="module")
+def page(server):
+    # Not a skip: `make test` installs Chromium, so a missing one is a failure.
+    assert CHROMIUM, "Chromium not found: install Debian's chromium (make test does) or set TRUESPLINE_CHROMIUM"
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM, args=["--no-sandbox"])
+        pg = browser.new_page(viewport={"width": 1400, "height": 900}, accept_downloads=True)
+        yield pg
+        browser.close()
+
+
+def api(server, problem):
+    req = urllib.request.Request(server + "/api/solve", data=json.dumps(problem).encode(), headers={"Content-Type": "application/json"})
+    with urllib.request.urlopen(req) as r:
+        return json.load(r)
+
+
+def drawn(pg):
+    """The drawn paths as (n, 2) point lists (they are polylines 'M x y L x y …')."""
+    ds = pg.eval_on_selector_all("#curves path.solution", "els => els.map(e => e.getAttribute('d'))")
+    return [[[float(v) for v in seg.split()] for seg in d[1:].split(" L ")] for d in ds]
+
+
+def as_drawn(res):
+    """What the page should draw for an /api/solve answer: each solution's samples."""
+    return [[[x, y] for x, y in zip(s["samples"]["x"], s["samples"]["y"])] for s in res["solutions"]]
+
+
+def rows(pg):
+    return pg.eval_on_selector_all("#solutions tbody tr", "els => els.map(e => Array.from(e.cells).map(c => c.textContent))")
+
+
+def state(pg):
+    return pg.evaluate("({...state})")
+
+
+def problem_of(st):
+    import math
+
+    p = {"start": {"x": st["x0"], "y": st["y0"], "theta": math.radians(st["t0"])},
+         "end": {"x": st["x1"], "y": st["y1"], "theta": math.radians(st["t1"])}, "model": st["model"], "periods": st["periods"], "samples": 200}
+    if st["model"] == "tension":
+        p["sigma"] = st["sigma"]
+    return p
+
+
+def wait_settled(pg, rev_before):
+    pg.wait_for_function(f"Number(document.body.dataset.rev) > {rev_before} && !inflight && !pending")
+
+
+def test_editor_drag_switch_export(server, page, tmp_path):
+    pg = page
+    pg.goto(server + "/#x0=-1&y0=0&t0=60&x1=1&y1=0&t1=-60&model=tension&sigma=2&periods=1")
+    pg.wait_for_function("Number(document.body.dataset.rev) > 0 && !inflight")
+    before_paths, before_rows = drawn(pg), rows(pg)
+    assert before_paths and len(before_rows) == len(before_paths)
+    want = api(server, problem_of(state(pg)))
+    assert before_paths == as_drawn(want)
+
+    # Drag the end point handle by (−60, −90) px with the mouse.
+    box = pg.locator("#end1").bounding_box()
+    cx, cy = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    rev = int(pg.evaluate("document.body.dataset.rev"))
+    pg.mouse.move(cx, cy)
+    pg.mouse.down()
+    for i in range(1, 11):
+        pg.mouse.move(cx - 6 * i, cy - 9 * i)
+    pg.mouse.up()
+    wait_settled(pg, rev)
+    st = state(pg)
+    assert st["y1"] > 0.3 and st["x1"] < 0.9, st
+    after_paths, after_rows = drawn(pg), rows(pg)
+    assert after_paths != before_paths and after_rows != before_rows
+    want = api(server, problem_of(st))
+    assert after_paths == as_drawn(want)
+    assert len(after_rows) == len(want["solutions"])
+    assert "y1=" in pg.url and f"{st['y1']:.4f}"[:5] in pg.url
+    # Selecting a row highlights its curve.
+    if len(after_rows) > 1:
+        pg.locator("#solutions tbody tr").nth(1).click()
+        assert "selected" in pg.locator("#solutions tbody tr").nth(1).get_attribute("class")
+        assert "faded" not in pg.locator("#curves path.solution").nth(1).get_attribute("class")
+    assert pg.locator("#comb line").count() > 10 and pg.locator("#kplot polyline").count() == 1
+
+    # Switch to the scale-invariant model.
+    rev = int(pg.evaluate("document.body.dataset.rev"))
+    pg.select_option("#model", "scale_invariant")
+    wait_settled(pg, rev)
+    st = state(pg)
+    assert st["model"] == "scale_invariant"
+    want = api(server, problem_of(st))
+    assert drawn(pg) == as_drawn(want) and want["solutions"]
+
+    # Export the selected curve as SVG and parse it.
+    with pg.expect_download() as dl:
+        pg.click("#export-svg")
+    path = tmp_path / "curve.svg"
+    dl.value.save_as(path)
+    root = ET.parse(path).getroot()
+    paths = root.findall(".//{http://www.w3.org/2000/svg}path")
+    fitted = api(server, dict(problem_of(st), bezier_tol=1e-6))
+    assert len(paths) == 1 and paths[0].get("d") == fitted["solutions"][0]["path"]
+
+    os.makedirs(ARTIFACTS, exist_ok=True)
+    pg.screenshot(path=os.path.join(ARTIFACTS, "editor.png"), full_page=True)
+
+
+def test_no_solution_message_in_page(server, page):
+    pg = page
+    # Unresolvable tension (σ·d² = 1e5): the page shows the message, no curves.
+    pg.goto(server + "/#x0=-1&y0=0&t0=90&x1=1&y1=0&t1=90&model=tension&sigma=100000&periods=1")
+    pg.reload()
+    pg.wait_for_function("Number(document.body.dataset.rev) > 0 && !inflight && !pending")
+    res = api(server, problem_of(state(pg)))
+    text = pg.inner_text("#message")
+    assert res["status"] == "no_solution" and text == res["message"]
+    assert "error" in pg.get_attribute("#message", "class") and drawn(pg) == []
