@@ -1,7 +1,8 @@
 """Discrete trajectories (Bruckstein–Netravali): solves per second for 10,
 100 and 1000 links (all stationary trajectories: KKT Newton from 7 starts,
 plus the paper's shooting sweep up to 201 links), next to SciPy SLSQP
-(one local minimum from the linear start) on the same problems, same run.
+(one local minimum from the linear start) on the same problems, same run;
+"fast" is trajectory(..., fast=True): Newton from the linear start only.
 
 Run: .venv/bin/python bench/bench_trajectory.py
 """
@@ -31,12 +32,13 @@ def rate(fn, problems, budget=3.0):
 
 def main():
     rng = np.random.default_rng(3)
-    print(f"{'links':>6} {'truespline (all) /s':>20} {'us/solve':>10} {'SciPy SLSQP (one) /s':>22}")
+    print(f"{'links':>6} {'truespline (all) /s':>20} {'fast (one) /s':>14} {'us/fast solve':>14} {'SciPy SLSQP (one) /s':>22}")
     for links in (10, 100, 1000):
         probs = [(links, *rng.uniform(-1.2, 1.2, 2)) for _ in range(2000)]
         ours = rate(lambda n, a, b: ts.trajectory(n, a, b), probs)
+        fast = rate(lambda n, a, b: ts.trajectory(n, a, b, fast=True), probs)
         sp = rate(slsqp, probs, budget=3.0 if links < 1000 else 10.0)
-        print(f"{links:>6} {ours:20.1f} {1e6 / ours:10.1f} {sp:22.2f}")
+        print(f"{links:>6} {ours:20.1f} {fast:14.1f} {1e6 / fast:14.1f} {sp:22.2f}")
 
 
 if __name__ == "__main__":

@@ -186,3 +186,19 @@ def test_unstable_trajectories_have_a_cost_lowering_feasible_perturbation_and_st
                 else:
                     assert lowest < 0 and change < 0, (p0, pn, s["cost"])
     assert seen[True] > 40 and seen[False] > 40
+
+
+def test_fast_path_is_a_stable_stationary_trajectory_and_usually_the_minimiser():
+    rng = np.random.default_rng(9)
+    same = 0
+    for links in (10, 100):
+        for a, b in rng.uniform(-1.2, 1.2, (20, 2)):
+            fast, full = ts.trajectory(links, a, b, fast=True), ts.trajectory(links, a, b)
+            assert fast.status == "ok" and len(fast.solutions) == 1 and fast.solutions[0]["stable"]
+            # It is one of the stationary trajectories the full search lists.
+            assert any(np.abs(s["psi"] - fast.psi).max() < 1e-7 for s in full.solutions)
+            assert fast.residual <= 1e-10 and abs(np.sum(np.sin(fast.psi))) <= 1e-10
+            same += abs(fast.cost - full.cost) <= 1e-12 * full.cost
+    assert same >= 36
+    with pytest.raises(TypeError, match="fast"):
+        ts.trajectory(10, 0.1, 0.2, fast="yes")

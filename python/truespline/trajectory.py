@@ -79,11 +79,18 @@ def _angle(name, v) -> float:
     return x
 
 
-def trajectory(links: int, psi0: float, psiN: float, cost: str = "scale_invariant", weights=None, barrier=None) -> TrajectoryResult:
+def trajectory(links: int, psi0: float, psiN: float, cost: str = "scale_invariant", weights=None, barrier=None,
+               fast: bool = False) -> TrajectoryResult:
     """Every stationary discrete trajectory with ``links`` links (N + 1 in
     the paper's notation), first direction ``psi0`` and last ``psiN``
     (radians), under ``ΔY = Σ sin Ψi = 0`` and ``ΔX > 0``, sorted by cost;
     the minimiser is the cheapest strict local minimum.
+
+    ``fast=True``: only the first strict local minimum that Newton's method
+    reaches from the linear interpolation of the angles (then from detours
+    of it), without the paper's shooting sweep: much faster, but where
+    several minima exist it need not be the cheapest, and ``solutions``
+    holds just that one.
 
     Raises ``ValueError`` for links < 2, non-finite angles, weights of the
     wrong number (links − 1, one per turn) or ≤ 0, K ≤ 0 or m outside [2, 64];
@@ -107,7 +114,12 @@ def trajectory(links: int, psi0: float, psiN: float, cost: str = "scale_invarian
         except (TypeError, ValueError):
             raise TypeError(f"barrier must be two numbers (K, m), got {barrier!r}") from None
         bar = (k, m)
-    sols = _core.trajectory_raw(int(links), a, b, cost, w, bar)
+    if not isinstance(fast, bool):
+        raise TypeError(f"fast must be True or False, got {fast!r}")
+    sols = _core.trajectory_raw(int(links), a, b, cost, w, bar, fast)
+    if fast and not sols:
+        return TrajectoryResult("no_solution", "fast path: Newton's method reached no local minimum from the linear start "
+                                "or its detours; trajectory(..., fast=False) also runs the shooting sweep")
     if not sols:
         return TrajectoryResult("no_solution", "no trajectory meets the data: no stationary angle sequence with "
                                 "sum(sin psi) = 0 and a positive x-displacement was found")

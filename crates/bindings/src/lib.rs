@@ -697,9 +697,12 @@ fn kappa_m_bound(sigma: f64) -> PyResult<(f64, f64)> {
 /// 3–4), sorted by cost: a list of dicts with `psi`, `points`, `lambda`,
 /// `cost`, `residual`, `stable`, `delta_x` (numpy arrays for the sequences).
 /// `cost` is "scale_invariant" or "length"; `weights` or `barrier` (K, m)
-/// select the weighted (4.2) or barrier (4.7) costs.
+/// select the weighted (4.2) or barrier (4.7) costs. With `fast`, only the
+/// first local minimum Newton reaches from the linear start (or its
+/// detours), no sweep: zero or one dicts.
 #[pyfunction]
-#[pyo3(signature = (links, psi0, psi_n, cost = "scale_invariant", weights = None, barrier = None))]
+#[pyo3(signature = (links, psi0, psi_n, cost = "scale_invariant", weights = None, barrier = None, fast = false))]
+#[allow(clippy::too_many_arguments)]
 fn trajectory_raw<'py>(
     py: Python<'py>,
     links: usize,
@@ -708,6 +711,7 @@ fn trajectory_raw<'py>(
     cost: &str,
     weights: Option<Vec<f64>>,
     barrier: Option<(f64, f64)>,
+    fast: bool,
 ) -> PyResult<Vec<Bound<'py, pyo3::types::PyDict>>> {
     use truespline_solvers::Cost;
     let c = match (cost, weights, barrier) {
@@ -719,7 +723,15 @@ fn trajectory_raw<'py>(
         ("length", _, _) => return Err(PyValueError::new_err("weights and barrier apply to the scale-invariant cost, not cost='length'")),
         (other, _, _) => return Err(PyValueError::new_err(format!("cost must be 'scale_invariant' or 'length', got {other:?}"))),
     };
-    let sols = py.allow_threads(|| truespline_solvers::trajectories(links, psi0, psi_n, &c)).map_err(py_err)?;
+    let sols = py
+        .allow_threads(|| {
+            if fast {
+                truespline_solvers::first_minimizer(links, psi0, psi_n, &c).map(|t| t.into_iter().collect())
+            } else {
+                truespline_solvers::trajectories(links, psi0, psi_n, &c)
+            }
+        })
+        .map_err(py_err)?;
     sols.iter()
         .map(|s| {
             let d = pyo3::types::PyDict::new(py);

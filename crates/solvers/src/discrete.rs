@@ -195,7 +195,8 @@ fn tridiag(diag: &[f64], off: &[f64], rhs: &[Vec<f64>]) -> Option<(Vec<Vec<f64>>
     Some((sols, neg))
 }
 
-fn kkt(psi: &[f64], lambda: f64, cost: &Cost, shift: f64) -> Kkt {
+/// The Newton system; with `solve = false` only its residual (line search).
+fn kkt(psi: &[f64], lambda: f64, cost: &Cost, shift: f64, solve: bool) -> Kkt {
     let nn = psi.len() - 1; // N
     let n = nn - 1; // unknowns Ψ1 … ΨN−1
     let turns: Vec<(f64, f64, f64)> = (1..=nn).map(|i| turn(cost, i, psi[i] - psi[i - 1])).collect();
@@ -234,6 +235,9 @@ fn kkt(psi: &[f64], lambda: f64, cost: &Cost, shift: f64) -> Kkt {
     }
     let mut residual = grad.clone();
     residual.push(g);
+    if !solve {
+        return Kkt { residual, step: None, negative: None };
+    }
     let k = border.len();
     let mut rhs: Vec<Vec<f64>> = border.clone();
     rhs.push(grad.iter().map(|x| -x).collect());
@@ -242,8 +246,18 @@ fn kkt(psi: &[f64], lambda: f64, cost: &Cost, shift: f64) -> Kkt {
     let dot = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(p, q)| p * q).sum::<f64>();
     let schur = DMatrix::from_fn(k, k, |r, c| e[(r, c)] - dot(&border[r], &sol[c]));
     let srhs = DVector::from_fn(k, |r, _| if r == 0 { -g } else { 0.0 } - dot(&border[r], &sol[k]));
-    let neg_s = schur.clone().symmetric_eigenvalues().iter().filter(|v| **v < 0.0).count();
-    let Some(w) = schur.lu().solve(&srhs) else { return Kkt { residual, step: None, negative: None } };
+    let (neg_s, w) = if k == 1 {
+        // One constraint: a scalar Schur complement (no allocation, the common case).
+        let s = schur[(0, 0)];
+        if s == 0.0 {
+            return Kkt { residual, step: None, negative: None };
+        }
+        (usize::from(s < 0.0), DVector::from_element(1, srhs[0] / s))
+    } else {
+        let neg = schur.clone().symmetric_eigenvalues().iter().filter(|v| **v < 0.0).count();
+        let Some(w) = schur.lu().solve(&srhs) else { return Kkt { residual, step: None, negative: None } };
+        (neg, w)
+    };
     let dy: Vec<f64> = (0..n).map(|j| sol[k][j] - (0..k).map(|c| sol[c][j] * w[c]).sum::<f64>()).collect();
     Kkt { residual, step: Some((dy, w[0])), negative: Some(neg_t + neg_s - aux_negative) }
 }
@@ -257,7 +271,7 @@ fn norm_inf(v: &[f64]) -> f64 {
 fn newton(mut psi: Vec<f64>, mut lambda: f64, cost: &Cost) -> Option<Trajectory> {
     let nn = psi.len() - 1;
     for _ in 0..NEWTON_STEPS {
-        let mut sys = kkt(&psi, lambda, cost, 0.0);
+        let mut sys = kkt(&psi, lambda, cost, 0.0, true);
         let r0 = norm_inf(&sys.residual);
         if r0 <= TRAJECTORY_TOL {
             let stable = sys.negative == Some(1);
@@ -270,7 +284,7 @@ fn newton(mut psi: Vec<f64>, mut lambda: f64, cost: &Cost) -> Option<Trajectory>
         // A singular Hessian: shift it (Levenberg) until the system solves.
         let mut shift = 1e-8;
         while sys.step.is_none() && shift < 1e8 {
-            sys = kkt(&psi, lambda, cost, shift);
+            sys = kkt(&psi, lambda, cost, shift, true);
             shift *= 100.0;
         }
         let (dy, dl) = sys.step?;
@@ -281,7 +295,7 @@ fn newton(mut psi: Vec<f64>, mut lambda: f64, cost: &Cost) -> Option<Trajectory>
                 trial[j] += t * dy[j - 1];
             }
             let tl = lambda + t * dl;
-            if norm_inf(&kkt(&trial, tl, cost, 0.0).residual) < r0 || t < 1e-4 {
+            if norm_inf(&kkt(&trial, tl, cost, 0.0, false).residual) < r0 || t < 1e-4 {
                 psi = trial;
                 lambda = tl;
                 break;
@@ -341,34 +355,15 @@ pub fn trajectories(links: usize, psi0: f64, psi_n: f64, cost: &Cost) -> Result<
     check(links, psi0, psi_n, cost)?;
     let nn = links - 1;
     if nn == 1 {
-        // No free angle: the data meet ΔY = 0 or not.
-        let psi = vec![psi0, psi_n];
-        let g = psi0.sin() + psi_n.sin();
-        let delta_x = psi0.cos() + psi_n.cos();
-        return Ok(if g.abs() <= TRAJECTORY_TOL && delta_x > 0.0 {
-            vec![Trajectory { cost: trajectory_cost(&psi, cost), psi, lambda: 0.0, residual: g.abs(), stable: true, delta_x }]
-        } else {
-            vec![]
-        });
+        return Ok(single_turn(psi0, psi_n, cost).into_iter().collect());
     }
-    let linear: Vec<f64> = (0..=nn).map(|i| psi0 + (psi_n - psi0) * i as f64 / nn as f64).collect();
-    let mut starts: Vec<Vec<f64>> = vec![linear.clone()];
-    for amp in [-3.0, -1.5, -0.75, 0.75, 1.5, 3.0] {
-        starts.push(linear.iter().enumerate().map(|(i, a)| a + amp * (std::f64::consts::PI * i as f64 / nn as f64).sin()).collect());
-    }
+    let mut starts = newton_starts(nn, psi0, psi_n);
     if links <= SWEEP_MAX_LINKS && *cost != Cost::Length {
         starts.extend(sweep(links, psi0, psi_n, cost));
     }
     let mut found: Vec<Trajectory> = Vec::new();
-    for mut s in starts {
-        // Shooting hits ΨN only to its tolerance: the ends are the data.
-        (s[0], s[nn]) = (psi0, psi_n);
-        // λ from least squares on the stationarity equations at the start.
-        let sys = kkt(&s, 0.0, cost, 0.0);
-        let a: Vec<f64> = (1..nn).map(|j| s[j].cos()).collect();
-        let aa: f64 = a.iter().map(|x| x * x).sum();
-        let lambda = if aa > 0.0 { -a.iter().zip(&sys.residual).map(|(p, q)| p * q).sum::<f64>() / aa } else { 0.0 };
-        if let Some(t) = newton(s, lambda, cost) {
+    for s in starts {
+        if let Some(t) = solve_from(s, psi0, psi_n, cost) {
             if !found.iter().any(|f| f.psi.iter().zip(&t.psi).all(|(p, q)| (p - q).abs() < 1e-7)) {
                 found.push(t);
             }
@@ -376,6 +371,55 @@ pub fn trajectories(links: usize, psi0: f64, psi_n: f64, cost: &Cost) -> Result<
     }
     found.sort_by(|a, b| a.cost.total_cmp(&b.cost));
     Ok(found)
+}
+
+/// The fast path: the first local minimum (stable KKT point) that Newton's
+/// method reaches from the linear interpolation of the angles, then from
+/// its sinusoidal detours in turn; no shooting sweep. Not necessarily the
+/// cheapest of [`trajectories`] where several minima exist; `None` where
+/// no start reaches one.
+///
+/// # Errors
+/// As [`trajectories`].
+pub fn first_minimizer(links: usize, psi0: f64, psi_n: f64, cost: &Cost) -> Result<Option<Trajectory>, Error> {
+    check(links, psi0, psi_n, cost)?;
+    let nn = links - 1;
+    if nn == 1 {
+        return Ok(single_turn(psi0, psi_n, cost));
+    }
+    Ok(newton_starts(nn, psi0, psi_n).into_iter().filter_map(|s| solve_from(s, psi0, psi_n, cost)).find(|t| t.stable))
+}
+
+/// Two links: no free angle; the data meet ΔY = 0 with ΔX > 0 or not.
+fn single_turn(psi0: f64, psi_n: f64, cost: &Cost) -> Option<Trajectory> {
+    let psi = vec![psi0, psi_n];
+    let g = psi0.sin() + psi_n.sin();
+    let delta_x = psi0.cos() + psi_n.cos();
+    (g.abs() <= TRAJECTORY_TOL && delta_x > 0.0).then(|| Trajectory { cost: trajectory_cost(&psi, cost), psi, lambda: 0.0, residual: g.abs(), stable: true, delta_x })
+}
+
+/// Newton starts: the linear interpolation of the angles and six
+/// sinusoidal detours of it.
+fn newton_starts(nn: usize, psi0: f64, psi_n: f64) -> Vec<Vec<f64>> {
+    let linear: Vec<f64> = (0..=nn).map(|i| psi0 + (psi_n - psi0) * i as f64 / nn as f64).collect();
+    let mut starts: Vec<Vec<f64>> = vec![linear.clone()];
+    for amp in [-3.0, -1.5, -0.75, 0.75, 1.5, 3.0] {
+        starts.push(linear.iter().enumerate().map(|(i, a)| a + amp * (std::f64::consts::PI * i as f64 / nn as f64).sin()).collect());
+    }
+    starts
+}
+
+/// KKT Newton from the angle sequence `s`, with λ from least squares on the
+/// stationarity equations there.
+fn solve_from(mut s: Vec<f64>, psi0: f64, psi_n: f64, cost: &Cost) -> Option<Trajectory> {
+    let nn = s.len() - 1;
+    // Shooting hits ΨN only to its tolerance: the ends are the data.
+    (s[0], s[nn]) = (psi0, psi_n);
+    let sys = kkt(&s, 0.0, cost, 0.0, false);
+    let a: Vec<f64> = (1..nn).map(|j| s[j].cos()).collect();
+    let aa: f64 = a.iter().map(|x| x * x).sum();
+    let lambda = if aa > 0.0 { -a.iter().zip(&sys.residual).map(|(p, q)| p * q).sum::<f64>() / aa } else { 0.0 };
+    newton(s, lambda, cost)
 }
 
 /// The paper's sweep: 2-D Newton on `(Ψ1, λ)` for `ΨN(Ψ1; λ) = ΨN` and

@@ -16,7 +16,7 @@ mod supplement;
 mod tension;
 
 pub use bounds::{kappa_m_bound, KappaBound};
-pub use discrete::{shoot, trajectories, trajectory_cost, Cost, Trajectory, MAX_LINKS, TRAJECTORY_TOL};
+pub use discrete::{first_minimizer, shoot, trajectories, trajectory_cost, Cost, Trajectory, MAX_LINKS, TRAJECTORY_TOL};
 pub use scale_invariant::{solve_scale_invariant, ScaleInvariantResult};
 pub use supplement::supplement_length;
 pub use tension::{
