@@ -26,7 +26,7 @@ from truespline._core import (
     kappa_m_bound,
     Solution,
 )
-from truespline.solve import SolveResult, solve_scale_invariant, solve_tension, solve_tension_many
+from truespline.solve import SolveResult, solve_free, solve_scale_invariant, solve_tension, solve_tension_many
 from truespline.trajectory import TrajectoryResult, trajectory
 
 __all__ = [
@@ -40,6 +40,7 @@ __all__ = [
     "solve_tension",
     "solve_tension_many",
     "solve_scale_invariant",
+    "solve_free",
     "trajectory",
     "TrajectoryResult",
     "TruesplineError",

@@ -41,18 +41,21 @@ _MAX_PERIODS = 64
 
 class SolveResult(Sequence):
     """The solutions of one problem, sorted by the model's energy (total
-    energy ∫(κ² + σ) for tension, C* = L·∫κ² for scale-invariant; a
-    sequence of :class:`truespline.Solution`; ``result[0]`` is the
-    minimiser), with ``status`` (``"ok"`` or ``"no_solution"``), a
+    energy ∫(κ² + σ) for tension, ∫κ² for free length, C* = L·∫κ² for
+    scale-invariant; a sequence of :class:`truespline.Solution`), with the
+    ``minimizer`` (``result[0]`` except for free length, where it is the
+    stable solution of least energy), ``status`` (``"ok"``,
+    ``"no_solution"`` or, for free length, ``"no_stable_minimizer"``), a
     ``message`` saying why, the ``problem`` as given and BW's ``case`` (1, 2
     or 3; None for models other than tension)."""
 
-    def __init__(self, solutions, status, message, problem, case):
+    def __init__(self, solutions, status, message, problem, case, minimizer_index=0):
         self.solutions = list(solutions)
         self.status = status
         self.message = message
         self.problem = problem
         self.case = case
+        self.minimizer_index = minimizer_index if self.solutions else None
 
     def __len__(self):
         return len(self.solutions)
@@ -62,8 +65,9 @@ class SolveResult(Sequence):
 
     @property
     def minimizer(self):
-        """The solution of least energy (the model's), or None."""
-        return self.solutions[0] if self.solutions else None
+        """The minimiser: the solution of least energy (the model's; for
+        free length the stable one of least energy), or None."""
+        return None if self.minimizer_index is None else self.solutions[self.minimizer_index]
 
     def to_json(self) -> dict:
         """The JSON form shared by the CLI and the server (radians)."""
@@ -86,7 +90,8 @@ class SolveResult(Sequence):
                     "scale_invariant_energy": s.scale_invariant_energy,
                     "objective": s.objective,
                     "regime": s.curve.regime,
-                    "minimizer": i == 0,
+                    "minimizer": i == self.minimizer_index,
+                    **({"stable": s.stable} if self.problem.get("model") == "free" else {}),
                 }
                 for i, s in enumerate(self.solutions)
             ],
@@ -113,6 +118,29 @@ def solve_tension(start, end, sigma: float, periods: int = 1) -> SolveResult:
     problem = {"start": {"x": a[0], "y": a[1], "theta": a[2]}, "end": {"x": b[0], "y": b[1], "theta": b[2]},
                "model": "tension", "sigma": float(sigma), "periods": n}
     return SolveResult(sols, status, message, problem, case)
+
+
+def solve_free(start, end, periods: int = 1) -> SolveResult:
+    """Horn's free-length problem for any data: every curve from ``start``
+    to ``end`` (radians) that is stationary for the bending energy ∫κ² ds
+    with its length free (the σ = 0 elastica), of at most ``periods``
+    periods of its curvature, sorted by energy, each with ``stable``: True
+    for a strict local minimum with the ends clamped, False for a saddle,
+    None where the second variation is degenerate (undecided; Horn's
+    symmetric curve is such a case, see the report). ``result.minimizer``
+    is the stable curve of least energy; where there is none the status is
+    ``"no_stable_minimizer"`` (the energy can be lowered by growing the
+    curve) and ``minimizer`` is None.
+
+    Raises ValueError for NaN/inf, coincident points or periods out of
+    1..64; TypeError for arguments of the wrong kind.
+    """
+    a, b = _pose("start", start), _pose("end", end)
+    n = _periods(periods)
+    sols, status, message, best = _core.solve_free_raw(a, b, n)
+    problem = {"start": {"x": a[0], "y": a[1], "theta": a[2]}, "end": {"x": b[0], "y": b[1], "theta": b[2]},
+               "model": "free", "periods": n}
+    return SolveResult(sols, status, message, problem, None, best)
 
 
 def solve_scale_invariant(start, end, periods: int = 1) -> SolveResult:

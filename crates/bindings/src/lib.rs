@@ -441,6 +441,8 @@ fn complete_integrals(m: f64, mc: Option<f64>) -> PyResult<(f64, f64)> {
 #[derive(Clone)]
 struct PySolution {
     inner: truespline_solvers::TensionSolution,
+    /// Free-length stability (None: not asked, or undecided).
+    stable: Option<bool>,
 }
 
 #[pymethods]
@@ -484,6 +486,14 @@ impl PySolution {
     #[getter]
     fn periods(&self) -> f64 {
         self.inner.curve.periods()
+    }
+    /// For free-length solutions (``solve_free``): whether the curve is a
+    /// strict local minimum of ``∫κ²`` with the ends clamped and the length
+    /// free; ``None`` where undecided (a degenerate second variation) and
+    /// for the other models.
+    #[getter]
+    fn stable(&self) -> Option<bool> {
+        self.stable
     }
     /// Bruckstein–Netravali's scale-invariant energy ``C* = L·∫κ² ds`` (eq. 2.8).
     #[getter]
@@ -548,7 +558,7 @@ fn no_solution_message(r: &truespline_solvers::TensionResult, sigma: f64, period
 fn solve_tension_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64), sigma: f64, periods: u32) -> PyResult<(Vec<PySolution>, &'static str, String, u8)> {
     let (a, b) = (Pose::new(start.0, start.1, start.2), Pose::new(end.0, end.1, end.2));
     let r = py.allow_threads(|| truespline_solvers::solve_tension(a, b, sigma, periods)).map_err(py_err)?;
-    let sols: Vec<PySolution> = r.solutions.iter().map(|s| PySolution { inner: *s }).collect();
+    let sols: Vec<PySolution> = r.solutions.iter().map(|s| PySolution { inner: *s, stable: None }).collect();
     if sols.is_empty() {
         Ok((sols, "no_solution", no_solution_message(&r, sigma, periods), r.case))
     } else {
@@ -566,7 +576,7 @@ fn solve_tension_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64
 fn solve_scale_invariant_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64), periods: u32) -> PyResult<(Vec<PySolution>, &'static str, String)> {
     let (a, b) = (Pose::new(start.0, start.1, start.2), Pose::new(end.0, end.1, end.2));
     let r = py.allow_threads(|| truespline_solvers::solve_scale_invariant(a, b, periods)).map_err(py_err)?;
-    let sols: Vec<PySolution> = r.solutions.iter().map(|s| PySolution { inner: *s }).collect();
+    let sols: Vec<PySolution> = r.solutions.iter().map(|s| PySolution { inner: *s, stable: None }).collect();
     if sols.is_empty() {
         let msg = format!(
             "no curve of stationary scale-invariant energy L*int(kappa^2) and length of at most {periods} period(s) of its curvature              joins these poses (tangent angles {:.6} and {:.6} rad relative to the chord): the univariate objective y(L) was searched              over the whole parameter circle without a zero that meets the end conditions",
@@ -577,6 +587,38 @@ fn solve_scale_invariant_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, 
         let msg = format!("{} solution(s); the first is the minimiser of C* = L*int(kappa^2)", sols.len());
         Ok((sols, "ok", msg))
     }
+}
+
+/// Every stationary curve of Horn's free-length problem (``∫κ²`` with the
+/// length free: the σ = 0 elastica) from ``start`` to ``end`` of at most
+/// ``periods`` periods of κ, sorted by bending energy, each with its
+/// stability. Returns ``(solutions, status, message, minimizer index or
+/// None)``; status ``"ok"``, ``"no_solution"`` or ``"no_stable_minimizer"``.
+#[pyfunction]
+#[pyo3(signature = (start, end, periods = 1))]
+fn solve_free_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64), periods: u32) -> PyResult<(Vec<PySolution>, &'static str, String, Option<usize>)> {
+    let (a, b) = (Pose::new(start.0, start.1, start.2), Pose::new(end.0, end.1, end.2));
+    let r = py.allow_threads(|| truespline_solvers::solve_free(a, b, periods)).map_err(py_err)?;
+    let sols: Vec<PySolution> = r.solutions.iter().map(|s| PySolution { inner: s.solution, stable: s.stable }).collect();
+    let undecided = r.solutions.iter().filter(|s| s.stable.is_none()).count();
+    let (status, msg) = match (sols.len(), r.minimizer) {
+        (0, _) => (
+            "no_solution",
+            format!(
+                "no stationary curve of the free-length energy int(kappa^2) (a sigma = 0 elastica) of at most {periods} period(s) of its \
+                 curvature joins these poses, so there is no curve of least energy among such curves"
+            ),
+        ),
+        (n, None) => (
+            "no_stable_minimizer",
+            format!(
+                "no stable minimiser: none of the {n} stationary curve(s) is a strict local minimum ({undecided} with a degenerate second \
+                 variation, the rest unstable); the energy decreases as the curve grows without bound"
+            ),
+        ),
+        (n, Some(i)) => ("ok", format!("{n} stationary curve(s); solution {i} is the minimiser: the stable one of least energy")),
+    };
+    Ok((sols, status, msg, r.minimizer))
 }
 
 /// Batch version over ``n`` problems, parallel on all cores with the GIL
@@ -790,6 +832,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(solve_tension_raw, m)?)?;
     m.add_function(wrap_pyfunction!(solve_tension_many_raw, m)?)?;
     m.add_function(wrap_pyfunction!(solve_scale_invariant_raw, m)?)?;
+    m.add_function(wrap_pyfunction!(solve_free_raw, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory_raw, m)?)?;
     m.add_function(wrap_pyfunction!(shoot_scale_invariant, m)?)?;
     m.add_function(wrap_pyfunction!(tension_analysis, m)?)?;

@@ -411,15 +411,59 @@ fn newton_starts(nn: usize, psi0: f64, psi_n: f64) -> Vec<Vec<f64>> {
 
 /// KKT Newton from the angle sequence `s`, with λ from least squares on the
 /// stationarity equations there.
-fn solve_from(mut s: Vec<f64>, psi0: f64, psi_n: f64, cost: &Cost) -> Option<Trajectory> {
+pub(crate) fn solve_from(mut s: Vec<f64>, psi0: f64, psi_n: f64, cost: &Cost) -> Option<Trajectory> {
     let nn = s.len() - 1;
     // Shooting hits ΨN only to its tolerance: the ends are the data.
     (s[0], s[nn]) = (psi0, psi_n);
-    let sys = kkt(&s, 0.0, cost, 0.0, false);
-    let a: Vec<f64> = (1..nn).map(|j| s[j].cos()).collect();
-    let aa: f64 = a.iter().map(|x| x * x).sum();
-    let lambda = if aa > 0.0 { -a.iter().zip(&sys.residual).map(|(p, q)| p * q).sum::<f64>() / aa } else { 0.0 };
+    let lambda = least_squares_lambda(&s, cost);
     newton(s, lambda, cost)
+}
+
+/// λ minimising the stationarity residual `|∇cost + λ∇ΔY|` at `psi`.
+pub(crate) fn least_squares_lambda(psi: &[f64], cost: &Cost) -> f64 {
+    let nn = psi.len() - 1;
+    let sys = kkt(psi, 0.0, cost, 0.0, false);
+    let a: Vec<f64> = (1..nn).map(|j| psi[j].cos()).collect();
+    let aa: f64 = a.iter().map(|x| x * x).sum();
+    if aa > 0.0 { -a.iter().zip(&sys.residual).map(|(p, q)| p * q).sum::<f64>() / aa } else { 0.0 }
+}
+
+/// Lowest eigenvalue of the Hessian of `cost + λΔY` restricted to the
+/// tangent space of `ΔY = 0` at `psi` (ends fixed): the shift `t` at which
+/// the KKT matrix with Hessian `H + tI` gains a negative eigenvalue beyond
+/// the one the constraint gives (Haynsworth), found by bisection on `t`.
+pub(crate) fn lowest_reduced_eigenvalue(psi: &[f64], lambda: f64, cost: &Cost) -> Option<f64> {
+    // Shifts where the factorisation meets a zero pivot are moved slightly.
+    let extra = |t: f64| (0..4).find_map(|k| kkt(psi, lambda, cost, t * (1.0 + 1e-9 * k as f64) + 1e-300, true).negative).map(|n| n > 1);
+    let mut hi = 1.0;
+    let mut steps = 0;
+    while extra(hi)? {
+        hi *= 2.0;
+        steps += 1;
+        if steps > 200 {
+            return None;
+        }
+    }
+    let mut lo = -hi;
+    if !extra(lo)? {
+        // Even H − hi·I is positive on the tangent space: grow the bracket downwards.
+        while !extra(lo)? {
+            lo *= 2.0;
+            steps += 1;
+            if steps > 200 {
+                return None;
+            }
+        }
+    }
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if extra(mid)? {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(-0.5 * (lo + hi))
 }
 
 /// The paper's sweep: 2-D Newton on `(Ψ1, λ)` for `ΨN(Ψ1; λ) = ΨN` and

@@ -1,7 +1,8 @@
 //! # truespline-solvers
 //!
 //! Boundary-value solvers built on the exact elastic curve of
-//! `truespline-core`: Brunnett & Wendt's Hermite interpolation by elastica
+//! `truespline-core`: Horn's free-length curves with their stability
+//! (`free`), Brunnett & Wendt's Hermite interpolation by elastica
 //! with tension, every solution (`tension`, with the κ_m bound of Theorem 9
 //! in `bounds` and the length formula of their supplement in `supplement`),
 //! and Bruckstein & Netravali's discrete minimal-energy trajectories
@@ -10,6 +11,7 @@
 
 mod bounds;
 mod discrete;
+mod free;
 mod roots;
 mod scale_invariant;
 mod supplement;
@@ -17,6 +19,7 @@ mod tension;
 
 pub use bounds::{kappa_m_bound, KappaBound};
 pub use discrete::{first_minimizer, shoot, trajectories, trajectory_cost, Cost, Trajectory, MAX_LINKS, TRAJECTORY_TOL};
+pub use free::{free_length_lowest_mode, free_length_stability, solve_free, FreeResult, FreeSolution, DEGENERATE, SAME_CURVE, STABILITY_LINKS};
 pub use scale_invariant::{solve_scale_invariant, ScaleInvariantResult};
 pub use supplement::supplement_length;
 pub use tension::{

@@ -208,7 +208,7 @@ impl Normalized {
                 Some((k0, dk0, c, dk0 * v[1] + b))
             }
             Objective::Case3(i) => {
-                let k0 = case3_k0[i];
+                let k0 = *case3_k0.get(i)?;
                 let (_, _, c) = self.abc(k0);
                 Some((k0, t, c, t * v[1]))
             }
@@ -331,7 +331,10 @@ pub fn solve_tension_sampled(start: Pose, end: Pose, sigma: f64, periods: u32, c
                 if k0s[i].abs() <= bound {
                     // κ0' ranges over ±(bound² − σ)/2, far wider than where solutions
                     // lie: sample 8 times as densely (case 3 data are exceptional).
-                    families.push((Objective::Case3(i), vec![(-dk_max, dk_max)], Vec::new(), Vec::new(), 2.0 * dk_max / 8.0));
+                    // Where κ0² = σ, κ0' = 0 is the circle or line: L is undetermined
+                    // there and f has a pole; split the interval at it.
+                    let pole = if (k0s[i] * k0s[i] - s).abs() <= 1e-12 * (1.0 + s) { vec![0.0] } else { Vec::new() };
+                    families.push((Objective::Case3(i), vec![(-dk_max, dk_max)], pole, Vec::new(), 2.0 * dk_max / 8.0));
                 }
             }
             search.case3_k0 = k0s;

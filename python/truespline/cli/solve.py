@@ -19,6 +19,7 @@ def register(sub) -> None:
     model = p.add_mutually_exclusive_group(required=True)
     model.add_argument("--tension", type=finite_float, metavar="S", help="tension sigma >= 0")
     model.add_argument("--scale-invariant", action="store_true", help="free length, energy L*int(kappa^2) (Bruckstein-Netravali 2.8)")
+    model.add_argument("--free", action="store_true", help="free length, energy int(kappa^2) (Horn): stationary curves and their stability")
     p.add_argument("--periods", type=int, default=1, metavar="N", help="longest solution in periods of kappa (1..64, default 1)")
     p.add_argument("--json", action="store_true", help="print JSON (radians)")
     p.add_argument("--svg", metavar="FILE", help="write an SVG of all solutions")
@@ -30,9 +31,12 @@ def register(sub) -> None:
 def run(args) -> int:
     from truespline.cli import write_json
     from truespline.render import plot_png, svg_document
-    from truespline.solve import solve_scale_invariant, solve_tension
+    from truespline.solve import solve_free, solve_scale_invariant, solve_tension
 
-    if args.scale_invariant:
+    if args.free:
+        res = solve_free(args.start, args.end, periods=args.periods)
+        title = "free length"
+    elif args.scale_invariant:
         res = solve_scale_invariant(args.start, args.end, periods=args.periods)
         title = "scale-invariant"
     else:
@@ -50,11 +54,11 @@ def run(args) -> int:
     print(f"{res.status}: {res.message}")
     if curves:
         print(f"{'#':>2} {'sigma':>12} {'kappa0':>14} {'dkappa0':>14} {'length':>12} {'bending E':>12} {'total E':>12} "
-              f"{'L*bending E':>12} {'periods':>8}  regime")
+              f"{'L*bending E':>12} {'periods':>8} {'stable':>7}  regime")
         for i, s in enumerate(res):
             print(f"{i:>2} {s.sigma:12.8g} {s.kappa0:14.8g} {s.dkappa0:14.8g} {s.length:12.8g} {s.bending_energy:12.8g} "
-                  f"{s.total_energy:12.8g} {s.scale_invariant_energy:12.8g} {s.periods:8.4f}  {s.curve.regime}"
-                  f"{'  (minimiser)' if i == 0 else ''}")
+                  f"{s.total_energy:12.8g} {s.scale_invariant_energy:12.8g} {s.periods:8.4f} {('-' if s.stable is None else str(s.stable)):>7}  {s.curve.regime}"
+                  f"{'  (minimiser)' if i == res.minimizer_index else ''}")
     for name in (args.svg, args.png):
         if name and curves:
             print(f"wrote {name}")

@@ -1,0 +1,135 @@
+//! Horn's free-length problem for any data: every stationary curve of the
+//! bending energy `∫κ² ds` with the length free, and whether each is a
+//! strict local minimum (Horn 1983; Bruckstein & Netravali eqs. 2.3–2.4).
+//!
+//! With the length free, the first variation adds the transversality
+//! condition that the Hamiltonian vanishes, which is σ = 0 in BW's eq. 3:
+//! the stationary curves are the σ = 0 elastica through the data, found by
+//! [`solve_tension`] at σ = 0 (its κ_m bound for σ = 0 is Corollary 10's
+//! limit, see `bounds`).
+//!
+//! Stability (a strict local minimum among curves with the same end points
+//! and tangents, any length): the second variation has no closed form we
+//! can rely on here, so it is read from the discretised problem, Bruckstein
+//! & Netravali's `C_D` (3.1–3.2): the polygon of the curve's tangent angles
+//! at the link midpoints is polished by KKT Newton to the discrete
+//! stationary point next to it, and the lowest eigenvalue of the reduced
+//! Hessian there is found by bisection on the inertia of the shifted KKT
+//! matrix; two resolutions extrapolate it to the continuum. Its sign is the
+//! verdict; near zero (a fold of the solution set, e.g. Horn's symmetric
+//! data) the verdict is `None`. tests/test_free.py checks the verdicts by
+//! perturbing the continuous curves directly.
+
+use crate::discrete::{least_squares_lambda, lowest_reduced_eigenvalue, solve_from, Cost};
+use crate::tension::{solve_tension, TensionSolution};
+use truespline_core::{Elastica, Error, Pose};
+
+/// Links of the discretisation that decides stability.
+pub const STABILITY_LINKS: usize = 400;
+/// Largest difference (radians) between the polished discrete angles and the
+/// curve's tangent angles at the link midpoints for the polish to count.
+pub const SAME_CURVE: f64 = 0.05;
+/// An extrapolated lowest mode within this of zero counts as degenerate.
+/// Stable curves away from a fold have modes of order 1 (2.8 and 3.9 in the
+/// tests' examples); at Horn's symmetric data, a fold where a stable and an
+/// unstable branch meet, the mode is 0 (measured: 1.3e-1, 6.5e-2, 3.2e-2,
+/// 1.6e-2, 8.1e-3 on 100 … 1600 links).
+pub const DEGENERATE: f64 = 1e-2;
+
+/// One stationary curve of the free-length problem.
+#[derive(Debug, Clone, Copy)]
+pub struct FreeSolution {
+    /// The σ = 0 elastica and how it was found.
+    pub solution: TensionSolution,
+    /// Strict local minimum of ∫κ² with free length (`None`: undecided).
+    pub stable: Option<bool>,
+    /// The extrapolated lowest mode of the second variation (scaled; see
+    /// [`free_length_lowest_mode`]): positive for a minimum.
+    pub lowest_mode: f64,
+}
+
+/// All stationary curves, sorted by bending energy, and the minimiser: the
+/// stable one of least energy (`None` where no curve is stable: then the
+/// energy has no minimiser near these curves, it decreases as the curve
+/// grows).
+#[derive(Debug, Clone)]
+pub struct FreeResult {
+    /// Stationary curves, sorted by ∫κ².
+    pub solutions: Vec<FreeSolution>,
+    /// Index of the minimiser in `solutions`.
+    pub minimizer: Option<usize>,
+}
+
+/// Every stationary curve of `∫κ² ds` with free length from `start` to
+/// `end` (positions and tangent directions) of at most `periods` periods of
+/// κ, each with its stability; see the module doc.
+///
+/// # Errors
+/// As [`solve_tension`] (NaN/inf, coincident points, `periods` outside 1..=64).
+pub fn solve_free(start: Pose, end: Pose, periods: u32) -> Result<FreeResult, Error> {
+    let r = solve_tension(start, end, 0.0, periods)?;
+    let solutions: Vec<FreeSolution> = r
+        .solutions
+        .iter()
+        .map(|s| {
+            let (stable, lowest_mode) = free_length_stability(&s.curve, STABILITY_LINKS);
+            FreeSolution { solution: *s, stable, lowest_mode }
+        })
+        .collect();
+    let minimizer = solutions.iter().position(|s| s.stable == Some(true));
+    Ok(FreeResult { solutions, minimizer })
+}
+
+/// The lowest eigenvalue of the second variation of `∫κ²` (free length,
+/// ends clamped) at `curve`, from the discretised problem on `links` links:
+/// the lowest eigenvalue of the reduced Hessian of `C_D` at the polished
+/// (or, where Newton does not settle next to the curve, the sampled)
+/// polygon, in units of the lowest eigenvalue `2C(π/N)²` of its bending
+/// part (C = Σ cos Ψi), so that it has a limit as `links` grows.
+pub fn free_length_lowest_mode(curve: &Elastica, links: usize) -> Option<f64> {
+    let a = curve.start();
+    let b = curve.end();
+    let (dx, dy) = (b.x - a.x, b.y - a.y);
+    if !(dx.hypot(dy) > 0.0) || links < 3 {
+        return None;
+    }
+    let phi = dy.atan2(dx);
+    let h = curve.length() / links as f64;
+    // Tangent angles (unwrapped, relative to the chord) at the link midpoints.
+    let mut psi = Vec::with_capacity(links);
+    for i in 0..links {
+        psi.push(curve.state((i as f64 + 0.5) * h).ok()?.theta - phi);
+    }
+    let (psi0, psi_n) = (a.theta - phi, b.theta - phi);
+    let guess = psi.clone();
+    let polished = solve_from(psi, psi0, psi_n, &Cost::Length)
+        .filter(|t| !t.psi.iter().zip(&guess).skip(1).take(links - 2).any(|(p, q)| (p - q).abs() > SAME_CURVE));
+    let (at, lam) = match polished {
+        Some(t) => (t.psi, t.lambda),
+        None => {
+            let mut at = guess;
+            (at[0], at[links - 1]) = (psi0, psi_n);
+            let lam = least_squares_lambda(&at, &Cost::Length);
+            (at, lam)
+        }
+    };
+    let mu = lowest_reduced_eigenvalue(&at, lam, &Cost::Length)?;
+    let c: f64 = at.iter().map(|p| p.cos()).sum();
+    Some(mu / (2.0 * c * (std::f64::consts::PI / (links - 1) as f64).powi(2)))
+}
+
+/// Whether `curve` (a stationary curve of the free-length problem) is a
+/// strict local minimum of `∫κ²` under perturbations that keep its end
+/// points and end tangents: the sign of the lowest mode
+/// ([`free_length_lowest_mode`]) extrapolated to infinitely many links from
+/// `links` and `2·links` (Richardson, the discretisation error is O(1/N));
+/// `None` where it is within [`DEGENERATE`] of zero (the second variation
+/// is degenerate: the test is undecided) or cannot be computed. Also
+/// returns the extrapolated mode.
+pub fn free_length_stability(curve: &Elastica, links: usize) -> (Option<bool>, f64) {
+    let (Some(m1), Some(m2)) = (free_length_lowest_mode(curve, links), free_length_lowest_mode(curve, 2 * links)) else {
+        return (None, f64::NAN);
+    };
+    let mu = 2.0 * m2 - m1;
+    ((mu.abs() > DEGENERATE).then_some(mu > 0.0), mu)
+}
