@@ -59,3 +59,21 @@ fn worked_example_intermediate_numbers() {
         assert!((got - want).abs() < 3e-3, "{r1:?} {r2:?}");
     }
 }
+
+#[test]
+fn horn_data_keep_the_half_period_curve_for_every_period_count() {
+    // Case 3 with σ = 0: κ0 = 0 and f has a pole at κ0' = 0 (the line); the
+    // interval is split there. Before, with periods ≥ 3 the sampling straddled
+    // the pole and the 1/2-cycle curve (Horn's) was lost.
+    use std::f64::consts::FRAC_PI_2;
+    let (a, b) = (Pose::new(-1.0, 0.0, FRAC_PI_2), Pose::new(1.0, 0.0, -FRAC_PI_2));
+    for periods in 1..=8u32 {
+        let r = solve_tension(a, b, 0.0, periods).unwrap();
+        let cycles: Vec<f64> = r.solutions.iter().map(|s| (s.curve.periods() * 2.0).round() / 2.0).collect();
+        let want: Vec<f64> = (0..periods).map(|k| k as f64 + 0.5).collect();
+        assert_eq!(cycles, want, "periods {periods}");
+    }
+    // The case-3 objective can be evaluated without the solver's roots of (24).
+    let n = truespline_solvers::Normalized::new(a, b, 0.0).unwrap();
+    assert!(truespline_solvers::objective_value(&n, Objective::Case3(0), 0, 1.0).is_none());
+}

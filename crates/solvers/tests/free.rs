@@ -1,0 +1,24 @@
+//! Free-length stationary curves and their stability verdicts (the direct
+//! perturbation checks of the verdicts are in tests/test_free.py).
+
+use std::f64::consts::FRAC_PI_2;
+use truespline_core::Pose;
+use truespline_solvers::{free_length_lowest_mode, solve_free, DEGENERATE};
+
+#[test]
+fn verdicts_at_a_minimum_a_saddle_and_horns_fold() {
+    let r = solve_free(Pose::new(0.0, 0.0, 0.3), Pose::new(1.0, 0.2, -0.5), 1).unwrap();
+    assert_eq!(r.solutions.iter().map(|s| s.stable).collect::<Vec<_>>(), vec![Some(true), Some(false)]);
+    assert_eq!(r.minimizer, Some(0));
+    // The lowest mode converges (O(1/N)) to an O(1) value for a minimum ...
+    let m: Vec<f64> = [400, 800, 1600].iter().map(|&n| free_length_lowest_mode(&r.solutions[0].solution.curve, n).unwrap()).collect();
+    assert!((m[2] - m[1]).abs() < 1e-3 && m[2] > 1.0, "{m:?}");
+    // ... and to zero at Horn's symmetric data (a fold): undecided.
+    let h = solve_free(Pose::new(-1.0, 0.0, FRAC_PI_2), Pose::new(1.0, 0.0, -FRAC_PI_2), 1).unwrap();
+    assert_eq!(h.solutions.len(), 1);
+    assert!(h.solutions[0].stable.is_none() && h.solutions[0].lowest_mode.abs() < DEGENERATE && h.minimizer.is_none());
+    // Straight-line data: the segment, E = 0, a minimum.
+    let l = solve_free(Pose::new(0.0, 0.0, 0.4), Pose::new(0.4f64.cos(), 0.4f64.sin(), 0.4), 1).unwrap();
+    assert_eq!(l.minimizer, Some(0));
+    assert!(l.solutions[0].solution.curve.bending_energy() == 0.0);
+}
