@@ -621,6 +621,35 @@ fn solve_free_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64), 
     Ok((sols, status, msg, r.minimizer))
 }
 
+/// Horn's comparison curves for his symmetric problem (one quadrant, width
+/// 1: from (1, 0) vertical to the top (0, H)): the semicircle, best two
+/// arcs, best ellipse, Cornu spiral and the optimum ``n``-arc curves for
+/// each n in ``arcs``. A list of dicts ``name, energy, length, height,
+/// parameter, points`` ((k, 2) array).
+#[pyfunction]
+#[pyo3(signature = (arcs = vec![3, 4, 5, 6, 8, 16, 32, 64]))]
+fn horn_comparisons<'py>(py: Python<'py>, arcs: Vec<usize>) -> PyResult<Vec<Bound<'py, pyo3::types::PyDict>>> {
+    use truespline_solvers as s;
+    let mut curves = vec![s::semicircle(), s::two_arc().map_err(py_err)?, s::best_ellipse().map_err(py_err)?, s::cornu()];
+    for n in arcs {
+        curves.push(s::multi_arc(n).map_err(py_err)?);
+    }
+    curves
+        .iter()
+        .map(|c| {
+            let d = pyo3::types::PyDict::new(py);
+            d.set_item("name", &c.name)?;
+            d.set_item("energy", c.energy)?;
+            d.set_item("length", c.length)?;
+            d.set_item("height", c.height)?;
+            d.set_item("parameter", c.parameter)?;
+            let flat: Vec<f64> = c.points.iter().flat_map(|p| [p[0], p[1]]).collect();
+            d.set_item("points", numpy::PyArrayMethods::reshape(&numpy::PyArray1::from_vec(py, flat), [c.points.len(), 2])?)?;
+            Ok(d)
+        })
+        .collect()
+}
+
 /// Batch version over ``n`` problems, parallel on all cores with the GIL
 /// released. ``starts``, ``ends``: (n, 3) arrays; ``sigma``: (n,) array.
 /// Returns flat arrays (one row per solution) and per-problem counts and
@@ -833,6 +862,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(solve_tension_many_raw, m)?)?;
     m.add_function(wrap_pyfunction!(solve_scale_invariant_raw, m)?)?;
     m.add_function(wrap_pyfunction!(solve_free_raw, m)?)?;
+    m.add_function(wrap_pyfunction!(horn_comparisons, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory_raw, m)?)?;
     m.add_function(wrap_pyfunction!(shoot_scale_invariant, m)?)?;
     m.add_function(wrap_pyfunction!(tension_analysis, m)?)?;
