@@ -29,6 +29,7 @@ from truespline._core import (
 )
 from truespline.solve import SolveResult, solve_free, solve_scale_invariant, solve_tension, solve_tension_many
 from truespline.trajectory import TrajectoryResult, trajectory
+from truespline.compare import CompareRow, compare
 
 __all__ = [
     "Elastica",
@@ -44,6 +45,8 @@ __all__ = [
     "solve_scale_invariant",
     "solve_free",
     "trajectory",
+    "compare",
+    "CompareRow",
     "TrajectoryResult",
     "TruesplineError",
     "NonFiniteError",

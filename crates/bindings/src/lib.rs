@@ -650,6 +650,37 @@ fn horn_comparisons<'py>(py: Python<'py>, arcs: Vec<usize>) -> PyResult<Vec<Boun
         .collect()
 }
 
+/// The comparison families between two poses: the least-energy biarc, the
+/// G¹ clothoid and the least-energy cubic Bézier. A list of dicts ``name``
+/// and either ``energy, length, params, points`` or ``error`` (a family
+/// that cannot join the data says why).
+#[pyfunction]
+fn compare_families<'py>(py: Python<'py>, start: (f64, f64, f64), end: (f64, f64, f64)) -> PyResult<Vec<Bound<'py, pyo3::types::PyDict>>> {
+    use truespline_solvers as s;
+    let (a, b) = ([start.0, start.1, start.2], [end.0, end.1, end.2]);
+    // Bad data (NaN, coincident points) is the caller's error, not a family's.
+    s::Normalized::new(Pose::new(a[0], a[1], a[2]), Pose::new(b[0], b[1], b[2]), 0.0).map_err(py_err)?;
+    let results = py.allow_threads(|| [("biarc", s::min_energy_biarc(a, b)), ("clothoid", s::clothoid_g1(a, b)), ("cubic", s::cubic_min_energy(a, b))]);
+    results
+        .into_iter()
+        .map(|(name, r)| {
+            let d = pyo3::types::PyDict::new(py);
+            d.set_item("name", name)?;
+            match r {
+                Ok(c) => {
+                    d.set_item("energy", c.energy)?;
+                    d.set_item("length", c.length)?;
+                    d.set_item("params", c.params.clone())?;
+                    let flat: Vec<f64> = c.points.iter().flat_map(|p| [p[0], p[1]]).collect();
+                    d.set_item("points", numpy::PyArrayMethods::reshape(&numpy::PyArray1::from_vec(py, flat), [c.points.len(), 2])?)?;
+                }
+                Err(e) => d.set_item("error", e.to_string())?,
+            }
+            Ok(d)
+        })
+        .collect()
+}
+
 /// Batch version over ``n`` problems, parallel on all cores with the GIL
 /// released. ``starts``, ``ends``: (n, 3) arrays; ``sigma``: (n,) array.
 /// Returns flat arrays (one row per solution) and per-problem counts and
@@ -863,6 +894,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(solve_scale_invariant_raw, m)?)?;
     m.add_function(wrap_pyfunction!(solve_free_raw, m)?)?;
     m.add_function(wrap_pyfunction!(horn_comparisons, m)?)?;
+    m.add_function(wrap_pyfunction!(compare_families, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory_raw, m)?)?;
     m.add_function(wrap_pyfunction!(shoot_scale_invariant, m)?)?;
     m.add_function(wrap_pyfunction!(tension_analysis, m)?)?;

@@ -14,9 +14,9 @@ import math
 import sys
 
 from truespline import __version__
-from truespline.cli import curve, reproduce, serve, solve, trajectory
+from truespline.cli import compare, curve, reproduce, serve, solve, trajectory
 
-COMMANDS = (curve, solve, trajectory, reproduce, serve)
+COMMANDS = (curve, solve, compare, trajectory, reproduce, serve)
 
 
 def parse_pose(text: str) -> tuple[float, float, float]:

@@ -1,0 +1,79 @@
+"""``compare``: every curve family between two poses, side by side.
+
+The exact elastica models (Horn's free length, Bruckstein–Netravali's
+scale-invariant energy) next to the families users would otherwise pick:
+the least-energy biarc, the G¹ clothoid (Euler spiral) and the cubic
+Hermite/Bézier curve with energy-optimal tangent magnitudes (the extension
+Bruckstein & Netravali propose in section 4). Numerics in the Rust crate
+``truespline-solvers`` (``free``, ``scale_invariant``, ``comparison``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from truespline import _core
+from truespline.solve import _pose, solve_free, solve_scale_invariant
+
+
+@dataclass
+class CompareRow:
+    """One family: ``energy`` = ∫κ² ds, ``length``, ``scale_invariant_energy``
+    = L·∫κ², ``points`` (n, 2) along the curve, ``curve`` (an
+    :class:`truespline.Elastica` for the elastica rows, else None),
+    ``params`` (the family's), ``status`` ``"ok"`` or a reason it is absent."""
+
+    family: str
+    status: str
+    energy: float | None = None
+    length: float | None = None
+    scale_invariant_energy: float | None = None
+    params: dict = field(default_factory=dict)
+    points: np.ndarray | None = None
+    curve: object = None
+
+
+def _elastica_row(name, res, extra) -> CompareRow:
+    best = res.minimizer
+    if best is None:
+        return CompareRow(name, res.message)
+    c = best.curve
+    smp = c.sample(400)
+    return CompareRow(name, "ok", best.bending_energy, best.length, best.scale_invariant_energy,
+                      {"sigma": best.sigma, "kappa0": best.kappa0, "dkappa0": best.dkappa0, **extra(best)}, smp.points, c)
+
+
+def compare(start, end) -> list[CompareRow]:
+    """Every family between ``start = (x, y, θ)`` and ``end`` (radians):
+    rows for the free-length elastica (Horn; the stable minimiser, if any),
+    the scale-invariant elastica (the minimiser of L·∫κ²), the least-energy
+    biarc, the G¹ clothoid and the least-energy cubic, each with its
+    energy ∫κ², length and L·∫κ².
+
+    Raises ValueError for NaN/inf or coincident points; TypeError for
+    arguments of the wrong kind.
+    """
+    a, b = _pose("start", start), _pose("end", end)
+    rows = [
+        _elastica_row("elastica, free length (Horn)", solve_free(a, b), lambda s: {"stable": s.stable}),
+        _elastica_row("elastica, scale-invariant (Bruckstein-Netravali)", solve_scale_invariant(a, b), lambda s: {}),
+    ]
+    names = {"biarc": "biarc (least energy)", "clothoid": "clothoid (G1 Euler spiral)", "cubic": "cubic Bezier (energy-optimal handles)"}
+    keys = {"biarc": ("k1", "l1", "k2", "l2"), "clothoid": ("kappa0", "dkappa", "length"), "cubic": ("alpha", "beta")}
+    for f in _core.compare_families(a, b):
+        if "error" in f:
+            rows.append(CompareRow(names[f["name"]], f["error"]))
+        else:
+            rows.append(CompareRow(names[f["name"]], "ok", f["energy"], f["length"], f["energy"] * f["length"],
+                                   dict(zip(keys[f["name"]], f["params"])), np.asarray(f["points"])))
+    return rows
+
+
+def compare_json(start, end) -> dict:
+    """The JSON form of :func:`compare` (``truespline compare --json``)."""
+    a, b = _pose("start", start), _pose("end", end)
+    return {"problem": {"start": {"x": a[0], "y": a[1], "theta": a[2]}, "end": {"x": b[0], "y": b[1], "theta": b[2]}},
+            "families": [{"family": r.family, "status": r.status, "energy": r.energy, "length": r.length,
+                          "scale_invariant_energy": r.scale_invariant_energy, "params": r.params} for r in compare(a, b)]}
