@@ -2,7 +2,7 @@
 `make test` installs when missing): load the page, drag the end handle,
 check that the drawn paths and the solution list change and match
 /api/solve for the new data, switch models, export SVG and parse it.
-A screenshot is saved to build/test-artifacts/editor.png."""
+Screenshots are saved to build/test-artifacts/ (editor.png, editor-free-compare.png)."""
 
 import json
 import os
@@ -82,7 +82,7 @@ def problem_of(st):
     import math
 
     p = {"start": {"x": st["x0"], "y": st["y0"], "theta": math.radians(st["t0"])},
-         "end": {"x": st["x1"], "y": st["y1"], "theta": math.radians(st["t1"])}, "model": st["model"], "periods": st["periods"], "samples": 200}
+         "end": {"x": st["x1"], "y": st["y1"], "theta": math.radians(st["t1"])}, "model": st["model"], "periods": st["periods"], "samples": 200, "compare": st["compare"]}
     if st["model"] == "tension":
         p["sigma"] = st["sigma"]
     return p
@@ -134,6 +134,31 @@ def test_editor_drag_switch_export(server, page, tmp_path):
     assert st["model"] == "scale_invariant"
     want = api(server, problem_of(st))
     assert drawn(pg) == as_drawn(want) and want["solutions"]
+
+    # Free length with the comparison overlay: the families drawn match the API.
+    rev = int(pg.evaluate("document.body.dataset.rev"))
+    pg.select_option("#model", "free")
+    wait_settled(pg, rev)
+    rev = int(pg.evaluate("document.body.dataset.rev"))
+    pg.check("#compare")
+    wait_settled(pg, rev)
+    st = state(pg)
+    assert st["model"] == "free" and st["compare"] and "compare=true" in pg.url
+    free = api(server, problem_of(st))
+    assert drawn(pg) == as_drawn(free)
+    fam = [f for f in free["comparison"] if f["status"] == "ok"]
+    assert pg.locator("#comparison path.family").count() == len(fam) >= 2
+    assert pg.locator("#comparison-list li").count() == 3
+    stable_cells = pg.eval_on_selector_all("#solutions tbody tr", "els => els.map(e => e.cells[6].textContent)")
+    assert stable_cells == [{True: "yes", False: "no", None: "undecided"}[s["stable"]] for s in free["solutions"]]
+    os.makedirs(ARTIFACTS, exist_ok=True)
+    pg.screenshot(path=os.path.join(ARTIFACTS, "editor-free-compare.png"), full_page=True)
+    pg.select_option("#model", "scale_invariant")
+    wait_settled(pg, int(pg.evaluate("document.body.dataset.rev")) - 1)
+    pg.uncheck("#compare")
+    wait_settled(pg, int(pg.evaluate("document.body.dataset.rev")) - 1)
+    st = state(pg)
+    want = api(server, problem_of(st))
 
     # Export the selected curve as SVG and parse it.
     with pg.expect_download() as dl:

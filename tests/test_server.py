@@ -11,6 +11,7 @@ import pytest
 from starlette.testclient import TestClient
 
 import truespline as ts
+import truespline.compare  # noqa: F401  (ts.compare_json below)
 from truespline.server.app import MAX_BODY, create_app
 
 GOOD = {"start": {"x": -1, "y": 0, "theta": 1.0}, "end": {"x": 1, "y": 0.2, "theta": -0.8}, "model": "tension", "sigma": 2.0}
@@ -24,20 +25,21 @@ def client():
 
 def test_health_and_page(client):
     h = client.get("/api/health").json()
-    assert h["status"] == "ok" and set(h["models"]) == {"tension", "scale_invariant"}
+    assert h["status"] == "ok" and set(h["models"]) == {"tension", "free", "scale_invariant"}
     page = client.get("/")
     assert page.status_code == 200 and "editor.js" in page.text
     assert client.get("/static/editor.js").status_code == 200
 
 
-@pytest.mark.parametrize("model", ["tension", "scale_invariant"])
+@pytest.mark.parametrize("model", ["tension", "free", "scale_invariant"])
 def test_solve_matches_the_library_and_the_cli_schema(client, model):
     req = dict(GOOD, model=model, bezier_tol=1e-6)
     r = client.post("/api/solve", json=req)
     assert r.status_code == 200
     out = r.json()
     start, end = ((p["x"], p["y"], p["theta"]) for p in (req["start"], req["end"]))
-    lib = ts.solve_tension(start, end, 2.0) if model == "tension" else ts.solve_scale_invariant(start, end)
+    lib = {"tension": lambda: ts.solve_tension(start, end, 2.0), "free": lambda: ts.solve_free(start, end),
+           "scale_invariant": lambda: ts.solve_scale_invariant(start, end)}[model]()
     ref = lib.to_json()
     assert out["status"] == ref["status"] and len(out["solutions"]) == len(ref["solutions"]) >= 1
     for got, want, sol in zip(out["solutions"], ref["solutions"], lib):
@@ -48,6 +50,20 @@ def test_solve_matches_the_library_and_the_cli_schema(client, model):
         pts = sol.curve.point(np.array(smp["s"]))
         assert np.abs(pts - np.column_stack([smp["x"], smp["y"]])).max() < 1e-12
         assert got["path"] == sol.curve.to_svg_path(tol=1e-6 * math.hypot(end[0] - start[0], end[1] - start[1]))
+
+
+def test_comparison_families_on_request(client):
+    out = client.post("/api/solve", json=dict(GOOD, compare=True)).json()
+    start, end = ((p["x"], p["y"], p["theta"]) for p in (GOOD["start"], GOOD["end"]))
+    ref = ts.compare_json(start, end)["families"][2:]
+    got = out["comparison"]
+    assert [g["family"] for g in got] == [r["family"] for r in ref]
+    for g, r in zip(got, ref):
+        assert g["status"] == r["status"] and g["energy"] == r["energy"]
+        if g["status"] == "ok":
+            assert len(g["x"]) == len(g["y"]) > 10
+    assert "comparison" not in client.post("/api/solve", json=GOOD).json()
+    assert client.post("/api/solve", json=dict(GOOD, compare="yes")).status_code == 400
 
 
 def test_no_solution_is_a_200_with_status(client):
@@ -87,7 +103,7 @@ def _fuzz(rng):
             p.pop(rng.choice(["x", "y", "theta"]))
         return p
 
-    req = {"start": pose(), "end": pose(), "model": rng.choice(["tension"] * 5 + ["scale_invariant"] * 5 + ["free", 3, None]),
+    req = {"start": pose(), "end": pose(), "model": rng.choice(["tension"] * 5 + ["scale_invariant"] * 3 + ["free"] * 2 + ["fixed", 3, None]),
            "sigma": number() if rng.random() < 0.1 else rng.uniform(0, 200),
            "periods": rng.choice([1] * 8 + [2, 0, 65, 1.5, "1", None])}
     for k in list(req):

@@ -29,7 +29,7 @@ from truespline._core import (
 )
 from truespline.solve import SolveResult, solve_free, solve_scale_invariant, solve_tension, solve_tension_many
 from truespline.trajectory import TrajectoryResult, trajectory
-from truespline.compare import CompareRow, compare
+from truespline.compare import CompareRow, compare, compare_json
 
 __all__ = [
     "Elastica",
@@ -47,6 +47,7 @@ __all__ = [
     "trajectory",
     "compare",
     "CompareRow",
+    "compare_json",
     "TrajectoryResult",
     "TruesplineError",
     "NonFiniteError",

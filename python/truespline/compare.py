@@ -60,8 +60,15 @@ def compare(start, end) -> list[CompareRow]:
         _elastica_row("elastica, free length (Horn)", solve_free(a, b), lambda s: {"stable": s.stable}),
         _elastica_row("elastica, scale-invariant (Bruckstein-Netravali)", solve_scale_invariant(a, b), lambda s: {}),
     ]
+    return rows + comparison_families(a, b)
+
+
+def comparison_families(start, end) -> list[CompareRow]:
+    """Rows for the biarc, clothoid and cubic only (see :func:`compare`)."""
+    a, b = _pose("start", start), _pose("end", end)
     names = {"biarc": "biarc (least energy)", "clothoid": "clothoid (G1 Euler spiral)", "cubic": "cubic Bezier (energy-optimal handles)"}
     keys = {"biarc": ("k1", "l1", "k2", "l2"), "clothoid": ("kappa0", "dkappa", "length"), "cubic": ("alpha", "beta")}
+    rows = []
     for f in _core.compare_families(a, b):
         if "error" in f:
             rows.append(CompareRow(names[f["name"]], f["error"]))

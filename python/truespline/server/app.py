@@ -2,13 +2,16 @@
 
 ``POST /api/solve`` takes the ``problem`` object of ``truespline solve
 --json`` (``{"start": {"x", "y", "theta"}, "end": {...}, "model":
-"tension" | "scale_invariant", "sigma", "periods"}``, radians) and answers
+"tension" | "free" | "scale_invariant", "sigma", "periods"}``, radians) and answers
 with the same JSON as the CLI, plus per solution what the editor draws:
 ``"samples"`` (``s, x, y, theta, kappa`` at ``samples`` points uniform in
 arc length: the drawn polyline, the curvature comb and the κ(s) plot) and,
 when the request has ``"bezier_tol"`` (relative to the chord), ``"path"``:
 SVG path data of cubic Béziers within that distance of the curve (for
-export; fitting costs about 1 ms per piece, too slow for every drag step). ``GET /api/health`` says it is alive;
+export; fitting costs about 1 ms per piece, too slow for every drag step).
+With ``"compare": true`` the answer adds ``"comparison"``: the biarc,
+clothoid and cubic for the same data (``family, status, energy, length,
+scale_invariant_energy, x, y``). ``GET /api/health`` says it is alive;
 ``GET /`` is the editor (static files shipped in the package, no CDN).
 
 Bad requests (bodies over 64 KiB, malformed JSON, non-finite numbers,
@@ -30,11 +33,12 @@ from starlette.routing import Mount, Route
 from starlette.staticfiles import StaticFiles
 
 from truespline import __version__
-from truespline.solve import solve_scale_invariant, solve_tension
+from truespline.compare import comparison_families
+from truespline.solve import solve_free, solve_scale_invariant, solve_tension
 
 MAX_BODY = 64 * 1024
 TIME_LIMIT_S = 5.0
-MODELS = ("tension", "scale_invariant")
+MODELS = ("tension", "free", "scale_invariant")
 MAX_SAMPLES = 2000
 STATIC = os.path.join(os.path.dirname(__file__), "static")
 
@@ -90,6 +94,9 @@ def parse_problem(body: bytes) -> dict:
         out["sigma"] = _number(req, "sigma", "problem")
         if out["sigma"] < 0:
             raise BadRequest(f"sigma must be >= 0, got {out['sigma']}")
+    out["compare"] = req.get("compare", False)
+    if not isinstance(out["compare"], bool):
+        raise BadRequest(f"compare must be true or false, got {json.dumps(out['compare'])}")
     out["bezier_tol"] = None
     if "bezier_tol" in req:
         tol = _number(req, "bezier_tol", "problem")
@@ -103,9 +110,17 @@ def solve_problem(p: dict) -> dict:
     """The CLI's solve JSON for problem ``p``, plus drawing data per solution."""
     if p["model"] == "tension":
         res = solve_tension(p["start"], p["end"], p["sigma"], periods=p["periods"])
+    elif p["model"] == "free":
+        res = solve_free(p["start"], p["end"], periods=p["periods"])
     else:
         res = solve_scale_invariant(p["start"], p["end"], periods=p["periods"])
     out = res.to_json()
+    if p["compare"]:
+        out["comparison"] = [
+            {"family": r.family, "status": r.status, "energy": r.energy, "length": r.length, "scale_invariant_energy": r.scale_invariant_energy,
+             **({"x": r.points[:, 0].tolist(), "y": r.points[:, 1].tolist()} if r.points is not None else {})}
+            for r in comparison_families(p["start"], p["end"])
+        ]
     chord = math.hypot(p["end"][0] - p["start"][0], p["end"][1] - p["start"][1])
     for s, js in zip(res, out["solutions"]):
         c = s.curve

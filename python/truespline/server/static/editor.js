@@ -8,7 +8,9 @@ const COLORS = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9"
 const HANDLE = 0.6; // tangent handle distance from its end point (world units)
 const $ = (id) => document.getElementById(id);
 
-const state = { x0: -1, y0: 0, t0: 60, x1: 1, y1: 0, t1: -60, model: "tension", sigma: 2, periods: 1 };
+const state = { x0: -1, y0: 0, t0: 60, x1: 1, y1: 0, t1: -60, model: "tension", sigma: 2, periods: 1, compare: false };
+const MODELS = ["tension", "free", "scale_invariant"];
+const FAMILY_COLORS = ["#888888", "#AA7744", "#7744AA"];
 let result = null;
 let selected = 0;
 let inflight = false;
@@ -20,7 +22,8 @@ function readHash() {
     const v = Number(q.get(k));
     if (q.has(k) && Number.isFinite(v)) state[k] = v;
   }
-  if (["tension", "scale_invariant"].includes(q.get("model"))) state.model = q.get("model");
+  if (MODELS.includes(q.get("model"))) state.model = q.get("model");
+  state.compare = q.get("compare") === "true";
 }
 
 function writeHash() {
@@ -38,6 +41,7 @@ function problem() {
     model: state.model,
     periods: state.periods,
     samples: 200,
+    compare: state.compare,
   };
   if (state.model === "tension") p.sigma = state.sigma;
   return p;
@@ -50,6 +54,7 @@ function syncFields() {
   }
   $("sigma-slider").value = Math.min(state.sigma, 100);
   $("model").value = state.model;
+  $("compare").checked = state.compare;
   for (const el of document.querySelectorAll(".tension-only")) el.style.display = state.model === "tension" ? "" : "none";
 }
 
@@ -101,6 +106,7 @@ function render() {
     path.classList.add("solution");
     if (s.minimizer) path.classList.add("minimizer");
     if (s.stable === false) path.classList.add("unstable");
+    if (s.stable === null) path.classList.add("undecided");
     if (sols.length > 1 && i !== selected) path.classList.add("faded");
     path.addEventListener("click", () => select(i));
     curves.appendChild(path);
@@ -108,12 +114,33 @@ function render() {
     if (i === selected) tr.className = "selected";
     const cells = [s.length, s.bending_energy, s.total_energy, s.scale_invariant_energy];
     tr.innerHTML = `<td><span class="swatch" style="background:${COLORS[i % COLORS.length]}"></span>${i}${s.minimizer ? "*" : ""}</td>` +
-      cells.map((v) => `<td>${fmt(v)}</td>`).join("") + `<td>${s.inflectional ? "yes" : "no"}</td><td>${s.stable === undefined ? "—" : s.stable ? "yes" : "no"}</td>`;
+      cells.map((v) => `<td>${fmt(v)}</td>`).join("") + `<td>${s.inflectional ? "yes" : "no"}</td><td>${s.stable === undefined ? "—" : s.stable === null ? "undecided" : s.stable ? "yes" : "no"}</td>`;
     tr.addEventListener("click", () => select(i));
     body.appendChild(tr);
   });
   drawComb(sols[selected]);
+  drawComparison(result.comparison || []);
   document.body.dataset.rev = String(Number(document.body.dataset.rev) + 1);
+}
+
+// The comparison families (biarc, clothoid, cubic) with their energies.
+function drawComparison(rows) {
+  const g = $("comparison");
+  g.replaceChildren();
+  const list = $("comparison-list");
+  list.replaceChildren();
+  rows.forEach((r, i) => {
+    const li = document.createElement("li");
+    li.style.color = FAMILY_COLORS[i % FAMILY_COLORS.length];
+    if (r.status === "ok") {
+      const d = "M " + r.x.map((v, j) => `${v} ${r.y[j]}`).join(" L ");
+      g.appendChild(setAttrs(document.createElementNS(NS, "path"), { d, class: "family", stroke: FAMILY_COLORS[i % FAMILY_COLORS.length] }));
+      li.textContent = `${r.family}: ∫κ² = ${fmt(r.energy)}, length ${fmt(r.length)}`;
+    } else {
+      li.textContent = `${r.family}: none (${r.status})`;
+    }
+    list.appendChild(li);
+  });
 }
 
 function select(i) {
@@ -233,6 +260,10 @@ function init() {
   });
   $("model").addEventListener("change", () => {
     state.model = $("model").value;
+    changed();
+  });
+  $("compare").addEventListener("change", () => {
+    state.compare = $("compare").checked;
     changed();
   });
   $("export-svg").addEventListener("click", exportSvg);
