@@ -431,37 +431,37 @@ pub(crate) fn least_squares_lambda(psi: &[f64], cost: &Cost) -> f64 {
 /// Lowest eigenvalue of the Hessian of `cost + λΔY` restricted to the
 /// tangent space of `ΔY = 0` at `psi` (ends fixed): the shift `t` at which
 /// the KKT matrix with Hessian `H + tI` gains a negative eigenvalue beyond
-/// the one the constraint gives (Haynsworth), found by bisection on `t`.
-pub(crate) fn lowest_reduced_eigenvalue(psi: &[f64], lambda: f64, cost: &Cost) -> Option<f64> {
+/// the one the constraint gives (Haynsworth), found by bisection on `t`
+/// from a bracket grown from `±scale`, to within `rel·scale`.
+pub(crate) fn lowest_reduced_eigenvalue(psi: &[f64], lambda: f64, cost: &Cost, scale: f64, rel: f64) -> Option<f64> {
     // Shifts where the factorisation meets a zero pivot are moved slightly.
     let extra = |t: f64| (0..4).find_map(|k| kkt(psi, lambda, cost, t * (1.0 + 1e-9 * k as f64) + 1e-300, true).negative).map(|n| n > 1);
-    let mut hi = 1.0;
+    // Bracket [lo, hi] with extra(lo) and !extra(hi), growing from ±scale.
+    let (mut lo, mut hi) = (-scale, scale);
     let mut steps = 0;
     while extra(hi)? {
-        hi *= 2.0;
+        (lo, hi) = (hi, 2.0 * hi);
         steps += 1;
         if steps > 200 {
             return None;
         }
     }
-    let mut lo = -hi;
-    if !extra(lo)? {
-        // Even H − hi·I is positive on the tangent space: grow the bracket downwards.
-        while !extra(lo)? {
-            lo *= 2.0;
-            steps += 1;
-            if steps > 200 {
-                return None;
-            }
+    while !extra(lo)? {
+        (hi, lo) = (lo, 2.0 * lo);
+        steps += 1;
+        if steps > 200 {
+            return None;
         }
     }
-    for _ in 0..60 {
+    // To `rel·scale`.
+    while hi - lo > rel * scale && steps < 400 {
         let mid = 0.5 * (lo + hi);
         if extra(mid)? {
             lo = mid;
         } else {
             hi = mid;
         }
+        steps += 1;
     }
     Some(-0.5 * (lo + hi))
 }

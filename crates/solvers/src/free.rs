@@ -25,7 +25,7 @@ use crate::tension::{solve_tension, TensionSolution};
 use truespline_core::{Elastica, Error, Pose};
 
 /// Links of the discretisation that decides stability.
-pub const STABILITY_LINKS: usize = 400;
+pub const STABILITY_LINKS: usize = 200;
 /// Largest difference (radians) between the polished discrete angles and the
 /// curve's tangent angles at the link midpoints for the polish to count.
 pub const SAME_CURVE: f64 = 0.05;
@@ -113,9 +113,10 @@ pub fn free_length_lowest_mode(curve: &Elastica, links: usize) -> Option<f64> {
             (at, lam)
         }
     };
-    let mu = lowest_reduced_eigenvalue(&at, lam, &Cost::Length)?;
     let c: f64 = at.iter().map(|p| p.cos()).sum();
-    Some(mu / (2.0 * c * (std::f64::consts::PI / (links - 1) as f64).powi(2)))
+    let unit = 2.0 * c * (std::f64::consts::PI / (links - 1) as f64).powi(2);
+    let mu = lowest_reduced_eigenvalue(&at, lam, &Cost::Length, unit, 1e-4)?;
+    Some(mu / unit)
 }
 
 /// Whether `curve` (a stationary curve of the free-length problem) is a
