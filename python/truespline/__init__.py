@@ -27,7 +27,7 @@ from truespline._core import (
     kappa_m_bound,
     Solution,
 )
-from truespline.solve import SolveResult, solve_free, solve_scale_invariant, solve_tension, solve_tension_many
+from truespline.solve import SolveResult, solve_free, solve_length, solve_scale_invariant, solve_tension, solve_tension_many
 from truespline.trajectory import TrajectoryResult, trajectory
 from truespline.compare import CompareRow, compare, compare_json
 
@@ -44,6 +44,7 @@ __all__ = [
     "solve_tension_many",
     "solve_scale_invariant",
     "solve_free",
+    "solve_length",
     "trajectory",
     "compare",
     "CompareRow",

@@ -41,11 +41,12 @@ _MAX_PERIODS = 64
 
 class SolveResult(Sequence):
     """The solutions of one problem, sorted by the model's energy (total
-    energy ∫(κ² + σ) for tension, ∫κ² for free length, C* = L·∫κ² for
+    energy ∫(κ² + σ) for tension, ∫κ² for free and fixed length, C* = L·∫κ² for
     scale-invariant; a sequence of :class:`truespline.Solution`), with the
-    ``minimizer`` (``result[0]`` except for free length, where it is the
-    stable solution of least energy), ``status`` (``"ok"``,
-    ``"no_solution"`` or, for free length, ``"no_stable_minimizer"``), a
+    ``minimizer`` (``result[0]`` except for free and fixed length, where it
+    is the stable solution of least energy), ``status`` (``"ok"``,
+    ``"no_solution"`` or, for free and fixed length,
+    ``"no_stable_minimizer"``), a
     ``message`` saying why, the ``problem`` as given and BW's ``case`` (1, 2
     or 3; None for models other than tension)."""
 
@@ -91,7 +92,7 @@ class SolveResult(Sequence):
                     "objective": s.objective,
                     "regime": s.curve.regime,
                     "minimizer": i == self.minimizer_index,
-                    **({"stable": s.stable} if self.problem.get("model") == "free" else {}),
+                    **({"stable": s.stable} if self.problem.get("model") in ("free", "length") else {}),
                 }
                 for i, s in enumerate(self.solutions)
             ],
@@ -140,6 +141,30 @@ def solve_free(start, end, periods: int = 1) -> SolveResult:
     sols, status, message, best = _core.solve_free_raw(a, b, n)
     problem = {"start": {"x": a[0], "y": a[1], "theta": a[2]}, "end": {"x": b[0], "y": b[1], "theta": b[2]},
                "model": "free", "periods": n}
+    return SolveResult(sols, status, message, problem, None, best)
+
+
+def solve_length(start, end, length: float, periods: int = 1) -> SolveResult:
+    """Kallay's fixed-length problem (Bruckstein & Netravali eqs. 2.5–2.7):
+    the curves from ``start`` to ``end`` (radians) of length ``length`` that
+    are stationary for ∫κ² ds, of at most ``periods`` periods of their
+    curvature, sorted by energy. Each is an elastic curve whose ``sigma`` is
+    the Lagrange multiplier of the length (any sign; dE/dL = −σ), with
+    ``stable`` as for :func:`solve_free`; ``result.minimizer`` is the stable
+    one of least energy. A length equal to the chord gives the segment when
+    the end tangents lie along it.
+
+    Raises ValueError for NaN/inf, coincident points, a length shorter than
+    the chord (or equal to it with other tangents) or periods out of 1..64;
+    TypeError for arguments of the wrong kind.
+    """
+    a, b = _pose("start", start), _pose("end", end)
+    if isinstance(length, bool) or not isinstance(length, numbers.Real):
+        raise TypeError(f"length must be a number >= the chord, got {length!r}")
+    n = _periods(periods)
+    sols, status, message, best = _core.solve_length_raw(a, b, float(length), n)
+    problem = {"start": {"x": a[0], "y": a[1], "theta": a[2]}, "end": {"x": b[0], "y": b[1], "theta": b[2]},
+               "model": "length", "length": float(length), "periods": n}
     return SolveResult(sols, status, message, problem, None, best)
 
 

@@ -517,6 +517,7 @@ impl PySolution {
             O::Case3(i) => format!("case3_{i}"),
             O::Constant => "constant".into(),
             O::ScaleInvariant => "scale_invariant".into(),
+            O::FixedLength => "fixed_length".into(),
         }
     }
     fn __repr__(&self) -> String {
@@ -617,6 +618,28 @@ fn solve_free_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64), 
             ),
         ),
         (n, Some(i)) => ("ok", format!("{n} stationary curve(s); solution {i} is the minimiser: the stable one of least energy")),
+    };
+    Ok((sols, status, msg, r.minimizer))
+}
+
+/// Kallay's fixed-length problem: the stationary curves of ``∫κ²`` among
+/// curves of length ``length`` from ``start`` to ``end`` (σ is the
+/// multiplier, any sign), of at most ``periods`` periods of κ, sorted by
+/// energy, each with its stability. Returns ``(solutions, status, message,
+/// minimizer index or None)``.
+#[pyfunction]
+#[pyo3(signature = (start, end, length, periods = 1))]
+fn solve_length_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64), length: f64, periods: u32) -> PyResult<(Vec<PySolution>, &'static str, String, Option<usize>)> {
+    let (a, b) = (Pose::new(start.0, start.1, start.2), Pose::new(end.0, end.1, end.2));
+    let r = py.allow_threads(|| truespline_solvers::solve_length(a, b, length, periods)).map_err(py_err)?;
+    let sols: Vec<PySolution> = r.solutions.iter().map(|s| PySolution { inner: s.solution, stable: s.stable }).collect();
+    let (status, msg) = match (sols.len(), r.minimizer) {
+        (0, _) => (
+            "no_solution",
+            format!("no stationary curve of length {length} and at most {periods} period(s) of its curvature was found between these poses"),
+        ),
+        (n, None) => ("no_stable_minimizer", format!("no stable minimiser: none of the {n} stationary curve(s) of length {length} is a strict local minimum")),
+        (n, Some(i)) => ("ok", format!("{n} stationary curve(s) of length {length}; solution {i} is the minimiser: the stable one of least energy")),
     };
     Ok((sols, status, msg, r.minimizer))
 }
@@ -893,6 +916,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(solve_tension_many_raw, m)?)?;
     m.add_function(wrap_pyfunction!(solve_scale_invariant_raw, m)?)?;
     m.add_function(wrap_pyfunction!(solve_free_raw, m)?)?;
+    m.add_function(wrap_pyfunction!(solve_length_raw, m)?)?;
     m.add_function(wrap_pyfunction!(horn_comparisons, m)?)?;
     m.add_function(wrap_pyfunction!(compare_families, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory_raw, m)?)?;

@@ -2,7 +2,7 @@
 //!
 //! Boundary-value solvers built on the exact elastic curve of
 //! `truespline-core`: Horn's free-length curves with their stability
-//! (`free`), Brunnett & Wendt's Hermite interpolation by elastica
+//! (`free`), Kallay's fixed-length curves (`fixed_length`), Brunnett & Wendt's Hermite interpolation by elastica
 //! with tension, every solution (`tension`, with the κ_m bound of Theorem 9
 //! in `bounds` and the length formula of their supplement in `supplement`),
 //! and Bruckstein & Netravali's discrete minimal-energy trajectories
@@ -12,6 +12,7 @@
 mod bounds;
 mod comparison;
 mod discrete;
+mod fixed_length;
 mod free;
 mod roots;
 mod scale_invariant;
@@ -21,6 +22,7 @@ mod tension;
 pub use bounds::{kappa_m_bound, KappaBound};
 pub use comparison::{best_ellipse, clothoid_g1, cornu, cubic_min_energy, fresnel, min_energy_biarc, multi_arc, semicircle, two_arc, Comparison, FamilyCurve};
 pub use discrete::{first_minimizer, shoot, trajectories, trajectory_cost, Cost, Trajectory, MAX_LINKS, TRAJECTORY_TOL};
+pub use fixed_length::{fixed_length_lowest_mode, fixed_length_stability, solve_length, LengthResult, LengthSolution, LENGTH_STABILITY_LINKS};
 pub use free::{free_length_lowest_mode, free_length_stability, solve_free, FreeResult, FreeSolution, DEGENERATE, SAME_CURVE, STABILITY_LINKS};
 pub use scale_invariant::{solve_scale_invariant, ScaleInvariantResult};
 pub use supplement::supplement_length;

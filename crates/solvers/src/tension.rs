@@ -92,6 +92,8 @@ pub enum Objective {
     Constant,
     /// The scale-invariant solver's `y(L) = 0` (see `solve_scale_invariant`).
     ScaleInvariant,
+    /// Continued in length to the fixed-length problem (see `solve_length`).
+    FixedLength,
 }
 
 /// One interpolating elastica.
@@ -212,7 +214,7 @@ impl Normalized {
                 let (_, _, c) = self.abc(k0);
                 Some((k0, t, c, t * v[1]))
             }
-            Objective::Constant | Objective::ScaleInvariant => None,
+            Objective::Constant | Objective::ScaleInvariant | Objective::FixedLength => None,
         }
     }
 }

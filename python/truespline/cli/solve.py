@@ -20,6 +20,7 @@ def register(sub) -> None:
     model.add_argument("--tension", type=finite_float, metavar="S", help="tension sigma >= 0")
     model.add_argument("--scale-invariant", action="store_true", help="free length, energy L*int(kappa^2) (Bruckstein-Netravali 2.8)")
     model.add_argument("--free", action="store_true", help="free length, energy int(kappa^2) (Horn): stationary curves and their stability")
+    model.add_argument("--length", type=finite_float, metavar="L", help="fixed length L, energy int(kappa^2) (Kallay): sigma is the multiplier")
     p.add_argument("--periods", type=int, default=1, metavar="N", help="longest solution in periods of kappa (1..64, default 1)")
     p.add_argument("--json", action="store_true", help="print JSON (radians)")
     p.add_argument("--svg", metavar="FILE", help="write an SVG of all solutions")
@@ -31,9 +32,12 @@ def register(sub) -> None:
 def run(args) -> int:
     from truespline.cli import write_json
     from truespline.render import plot_png, svg_document
-    from truespline.solve import solve_free, solve_scale_invariant, solve_tension
+    from truespline.solve import solve_free, solve_length, solve_scale_invariant, solve_tension
 
-    if args.free:
+    if args.length is not None:
+        res = solve_length(args.start, args.end, args.length, periods=args.periods)
+        title = f"length {args.length:g}"
+    elif args.free:
         res = solve_free(args.start, args.end, periods=args.periods)
         title = "free length"
     elif args.scale_invariant:
