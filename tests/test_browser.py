@@ -85,6 +85,8 @@ def problem_of(st):
          "end": {"x": st["x1"], "y": st["y1"], "theta": math.radians(st["t1"])}, "model": st["model"], "periods": st["periods"], "samples": 200, "compare": st["compare"]}
     if st["model"] == "tension":
         p["sigma"] = st["sigma"]
+    if st["model"] == "length":
+        p["length"] = st["length"]
     return p
 
 
@@ -153,6 +155,15 @@ def test_editor_drag_switch_export(server, page, tmp_path):
     assert stable_cells == [{True: "yes", False: "no", None: "undecided"}[s["stable"]] for s in free["solutions"]]
     os.makedirs(ARTIFACTS, exist_ok=True)
     pg.screenshot(path=os.path.join(ARTIFACTS, "editor-free-compare.png"), full_page=True)
+    # Fixed length: type L in the field.
+    pg.select_option("#model", "length")
+    wait_settled(pg, int(pg.evaluate("document.body.dataset.rev")) - 1)
+    pg.fill("#length", "3.5")
+    wait_settled(pg, int(pg.evaluate("document.body.dataset.rev")) - 1)
+    st = state(pg)
+    assert st["model"] == "length" and st["length"] == 3.5
+    fixed = api(server, problem_of(st))
+    assert drawn(pg) == as_drawn(fixed) and all(abs(s["length"] - 3.5) < 1e-12 for s in fixed["solutions"])
     pg.select_option("#model", "scale_invariant")
     wait_settled(pg, int(pg.evaluate("document.body.dataset.rev")) - 1)
     pg.uncheck("#compare")

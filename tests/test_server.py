@@ -25,20 +25,21 @@ def client():
 
 def test_health_and_page(client):
     h = client.get("/api/health").json()
-    assert h["status"] == "ok" and set(h["models"]) == {"tension", "free", "scale_invariant"}
+    assert h["status"] == "ok" and set(h["models"]) == {"tension", "free", "length", "scale_invariant"}
     page = client.get("/")
     assert page.status_code == 200 and "editor.js" in page.text
     assert client.get("/static/editor.js").status_code == 200
 
 
-@pytest.mark.parametrize("model", ["tension", "free", "scale_invariant"])
+@pytest.mark.parametrize("model", ["tension", "free", "length", "scale_invariant"])
 def test_solve_matches_the_library_and_the_cli_schema(client, model):
-    req = dict(GOOD, model=model, bezier_tol=1e-6)
+    req = dict(GOOD, model=model, bezier_tol=1e-6, length=3.0)
     r = client.post("/api/solve", json=req)
     assert r.status_code == 200
     out = r.json()
     start, end = ((p["x"], p["y"], p["theta"]) for p in (req["start"], req["end"]))
     lib = {"tension": lambda: ts.solve_tension(start, end, 2.0), "free": lambda: ts.solve_free(start, end),
+           "length": lambda: ts.solve_length(start, end, 3.0),
            "scale_invariant": lambda: ts.solve_scale_invariant(start, end)}[model]()
     ref = lib.to_json()
     assert out["status"] == ref["status"] and len(out["solutions"]) == len(ref["solutions"]) >= 1
@@ -84,6 +85,8 @@ def test_no_solution_is_a_200_with_status(client):
     (json.dumps(dict(GOOD, start={"x": 1, "y": 0.2, "theta": 0})).replace('"x": -1', '"x": 1').encode(), 400, "different from the start"),
     (json.dumps(dict(GOOD, start=[0, 0, 0])).encode(), 400, "start must be an object"),
     (json.dumps(dict(GOOD, bezier_tol=0)).encode(), 400, "bezier_tol"),
+    (json.dumps(dict(GOOD, model="length", length=1.0)).encode(), 400, "at least the chord"),
+    (json.dumps(dict(GOOD, model="length")).encode(), 400, "length must be a number"),
     (json.dumps(dict(GOOD, pad="x" * (MAX_BODY + 1))).encode(), 413, "over"),
 ])
 def test_bad_requests_get_4xx_with_a_message(client, body, status, match):
@@ -103,8 +106,9 @@ def _fuzz(rng):
             p.pop(rng.choice(["x", "y", "theta"]))
         return p
 
-    req = {"start": pose(), "end": pose(), "model": rng.choice(["tension"] * 5 + ["scale_invariant"] * 3 + ["free"] * 2 + ["fixed", 3, None]),
+    req = {"start": pose(), "end": pose(), "model": rng.choice(["tension"] * 5 + ["scale_invariant"] * 3 + ["free"] * 2 + ["length"] * 2 + ["fixed", 3, None]),
            "sigma": number() if rng.random() < 0.1 else rng.uniform(0, 200),
+           "length": number() if rng.random() < 0.1 else rng.uniform(0.5, 8),
            "periods": rng.choice([1] * 8 + [2, 0, 65, 1.5, "1", None])}
     for k in list(req):
         if rng.random() < 0.03:
@@ -123,5 +127,5 @@ def test_fuzzed_requests_never_give_a_5xx(client):
         codes[r.status_code] = codes.get(r.status_code, 0) + 1
         assert r.status_code < 500, r.text
         assert ("error" in r.json()) == (r.status_code != 200)
-    assert codes.get(200, 0) > 300 and codes.get(400, 0) > 200
+    assert codes.get(200, 0) > 200 and codes.get(400, 0) > 200  # both paths well exercised
     assert client.get("/api/health").status_code == 200

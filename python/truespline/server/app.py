@@ -2,7 +2,8 @@
 
 ``POST /api/solve`` takes the ``problem`` object of ``truespline solve
 --json`` (``{"start": {"x", "y", "theta"}, "end": {...}, "model":
-"tension" | "free" | "scale_invariant", "sigma", "periods"}``, radians) and answers
+"tension" | "free" | "length" | "scale_invariant", "sigma", "length",
+"periods"}``, radians) and answers
 with the same JSON as the CLI, plus per solution what the editor draws:
 ``"samples"`` (``s, x, y, theta, kappa`` at ``samples`` points uniform in
 arc length: the drawn polyline, the curvature comb and the κ(s) plot) and,
@@ -34,11 +35,11 @@ from starlette.staticfiles import StaticFiles
 
 from truespline import __version__
 from truespline.compare import comparison_families
-from truespline.solve import solve_free, solve_scale_invariant, solve_tension
+from truespline.solve import solve_free, solve_length, solve_scale_invariant, solve_tension
 
 MAX_BODY = 64 * 1024
 TIME_LIMIT_S = 5.0
-MODELS = ("tension", "free", "scale_invariant")
+MODELS = ("tension", "free", "length", "scale_invariant")
 MAX_SAMPLES = 2000
 STATIC = os.path.join(os.path.dirname(__file__), "static")
 
@@ -94,6 +95,8 @@ def parse_problem(body: bytes) -> dict:
         out["sigma"] = _number(req, "sigma", "problem")
         if out["sigma"] < 0:
             raise BadRequest(f"sigma must be >= 0, got {out['sigma']}")
+    if model == "length":
+        out["length"] = _number(req, "length", "problem")
     out["compare"] = req.get("compare", False)
     if not isinstance(out["compare"], bool):
         raise BadRequest(f"compare must be true or false, got {json.dumps(out['compare'])}")
@@ -112,6 +115,8 @@ def solve_problem(p: dict) -> dict:
         res = solve_tension(p["start"], p["end"], p["sigma"], periods=p["periods"])
     elif p["model"] == "free":
         res = solve_free(p["start"], p["end"], periods=p["periods"])
+    elif p["model"] == "length":
+        res = solve_length(p["start"], p["end"], p["length"], periods=p["periods"])
     else:
         res = solve_scale_invariant(p["start"], p["end"], periods=p["periods"])
     out = res.to_json()

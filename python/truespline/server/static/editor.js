@@ -8,8 +8,8 @@ const COLORS = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9"
 const HANDLE = 0.6; // tangent handle distance from its end point (world units)
 const $ = (id) => document.getElementById(id);
 
-const state = { x0: -1, y0: 0, t0: 60, x1: 1, y1: 0, t1: -60, model: "tension", sigma: 2, periods: 1, compare: false };
-const MODELS = ["tension", "free", "scale_invariant"];
+const state = { x0: -1, y0: 0, t0: 60, x1: 1, y1: 0, t1: -60, model: "tension", sigma: 2, length: 3, periods: 1, compare: false };
+const MODELS = ["tension", "free", "length", "scale_invariant"];
 const FAMILY_COLORS = ["#888888", "#AA7744", "#7744AA"];
 let result = null;
 let selected = 0;
@@ -18,7 +18,7 @@ let pending = false;
 
 function readHash() {
   const q = new URLSearchParams(location.hash.slice(1));
-  for (const k of ["x0", "y0", "t0", "x1", "y1", "t1", "sigma", "periods"]) {
+  for (const k of ["x0", "y0", "t0", "x1", "y1", "t1", "sigma", "length", "periods"]) {
     const v = Number(q.get(k));
     if (q.has(k) && Number.isFinite(v)) state[k] = v;
   }
@@ -44,15 +44,18 @@ function problem() {
     compare: state.compare,
   };
   if (state.model === "tension") p.sigma = state.sigma;
+  if (state.model === "length") p.length = state.length;
   return p;
 }
 
 function syncFields() {
-  for (const k of ["x0", "y0", "t0", "x1", "y1", "t1", "sigma", "periods"]) {
+  for (const k of ["x0", "y0", "t0", "x1", "y1", "t1", "sigma", "length", "periods"]) {
     const el = $(k);
     if (document.activeElement !== el) el.value = +Number(state[k]).toPrecision(8);
   }
   $("sigma-slider").value = Math.min(state.sigma, 100);
+  $("length-slider").value = Math.min(state.length, 12);
+  for (const el of document.querySelectorAll(".length-only")) el.style.display = state.model === "length" ? "" : "none";
   $("model").value = state.model;
   $("compare").checked = state.compare;
   for (const el of document.querySelectorAll(".tension-only")) el.style.display = state.model === "tension" ? "" : "none";
@@ -245,7 +248,7 @@ function init() {
   makeDraggable("end1", (x, y) => Object.assign(state, { x1: x, y1: y }));
   makeDraggable("dir0", (x, y) => (state.t0 = deg(Math.atan2(y - state.y0, x - state.x0))));
   makeDraggable("dir1", (x, y) => (state.t1 = deg(Math.atan2(y - state.y1, x - state.x1))));
-  for (const k of ["x0", "y0", "t0", "x1", "y1", "t1", "sigma", "periods"]) {
+  for (const k of ["x0", "y0", "t0", "x1", "y1", "t1", "sigma", "length", "periods"]) {
     $(k).addEventListener("input", () => {
       const v = Number($(k).value);
       if ($(k).value !== "" && Number.isFinite(v)) {
@@ -256,6 +259,10 @@ function init() {
   }
   $("sigma-slider").addEventListener("input", () => {
     state.sigma = Number($("sigma-slider").value);
+    changed();
+  });
+  $("length-slider").addEventListener("input", () => {
+    state.length = Number($("length-slider").value);
     changed();
   });
   $("model").addEventListener("change", () => {
