@@ -202,3 +202,21 @@ def test_fast_path_is_a_stable_stationary_trajectory_and_usually_the_minimiser()
     assert same >= 36
     with pytest.raises(TypeError, match="fast"):
         ts.trajectory(10, 0.1, 0.2, fast="yes")
+
+
+def test_batch_fast_path_matches_single_calls():
+    rng = np.random.default_rng(2)
+    a, b = rng.uniform(-1.2, 1.2, (2, 40))
+    out = ts.trajectory_many(50, a, b)
+    assert out["psi"].shape == (40, 50) and out["points"].shape == (40, 51, 2)
+    for i in range(40):
+        one = ts.trajectory(50, a[i], b[i], fast=True)
+        assert out["found"][i] == (one.status == "ok")
+        if out["found"][i]:
+            assert np.array_equal(out["psi"][i], one.psi) and out["cost"][i] == one.cost
+            assert np.abs(out["points"][i] - one.points).max() < 1e-14
+    # A bad row reports its error without failing the batch.
+    bad = ts.trajectory_many(10, [0.1, math.nan], [0.2, 0.3])
+    assert bad["found"][0] and not bad["found"][1] and "finite" in bad["error"][1]
+    with pytest.raises(ValueError, match="one length"):
+        ts.trajectory_many(10, [0.1, 0.2], [0.3])

@@ -28,7 +28,7 @@ from truespline._core import (
     Solution,
 )
 from truespline.solve import SolveResult, solve_free, solve_length, solve_scale_invariant, solve_tension, solve_tension_many
-from truespline.trajectory import TrajectoryResult, trajectory
+from truespline.trajectory import TrajectoryResult, trajectory, trajectory_many
 from truespline.compare import CompareRow, compare, compare_json
 
 __all__ = [
@@ -46,6 +46,7 @@ __all__ = [
     "solve_free",
     "solve_length",
     "trajectory",
+    "trajectory_many",
     "compare",
     "CompareRow",
     "compare_json",

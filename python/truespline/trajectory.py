@@ -129,3 +129,26 @@ def trajectory(links: int, psi0: float, psiN: float, cost: str = "scale_invarian
     n_st = sum(s["stable"] for s in sols)
     return TrajectoryResult("ok", f"{len(sols)} stationary trajectories ({n_st} local minima); solution {best} is the minimiser",
                             sols, best)
+
+
+def trajectory_many(links: int, psi0, psiN, cost: str = "scale_invariant", weights=None, barrier=None) -> dict:
+    """Batch fast path: :func:`trajectory` with ``fast=True`` for every pair
+    ``(psi0[i], psiN[i])`` (radians; arrays of one length), parallel on all
+    cores with the GIL released. Returns arrays: ``psi`` (n, links; NaN rows
+    where no local minimum was reached), ``points`` (n, links + 1, 2; the
+    polylines scaled to ΔX = 1), ``lambda``, ``cost``, ``residual``,
+    ``found``; and ``error`` (a message per problem, empty where none).
+    """
+    if isinstance(links, bool) or not isinstance(links, numbers.Integral):
+        raise TypeError(f"links must be an integer >= 2, got {links!r}")
+    a = np.ascontiguousarray(np.asarray(psi0, dtype=float).ravel())
+    b = np.ascontiguousarray(np.asarray(psiN, dtype=float).ravel())
+    w = None if weights is None else np.asarray(weights, dtype=float).ravel().tolist()
+    bar = None if barrier is None else tuple(float(v) for v in barrier)
+    out = _core.trajectory_many_raw(int(links), a, b, cost, w, bar)
+    psi = out["psi"]
+    steps = np.stack([np.cos(psi), np.sin(psi)], axis=-1)
+    pts = np.concatenate([np.zeros((len(psi), 1, 2)), np.cumsum(steps, axis=1)], axis=1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        out["points"] = pts / pts[:, -1:, :1]
+    return out

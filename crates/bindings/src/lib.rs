@@ -818,6 +818,71 @@ fn kappa_m_bound(sigma: f64) -> PyResult<(f64, f64)> {
     Ok((b.kappa_m, b.epsilon))
 }
 
+/// The discrete cost from its Python description.
+fn parse_cost(cost: &str, weights: Option<Vec<f64>>, barrier: Option<(f64, f64)>) -> PyResult<truespline_solvers::Cost> {
+    use truespline_solvers::Cost;
+    Ok(match (cost, weights, barrier) {
+        (_, Some(_), Some(_)) => return Err(PyValueError::new_err("give weights or barrier, not both")),
+        ("scale_invariant", Some(w), None) => Cost::Weighted(w),
+        ("scale_invariant", None, Some((k, m))) => Cost::Barrier { k, m },
+        ("scale_invariant", None, None) => Cost::ScaleInvariant,
+        ("length", None, None) => Cost::Length,
+        ("length", _, _) => return Err(PyValueError::new_err("weights and barrier apply to the scale-invariant cost, not cost='length'")),
+        (other, _, _) => return Err(PyValueError::new_err(format!("cost must be 'scale_invariant' or 'length', got {other:?}"))),
+    })
+}
+
+/// Batch fast path over n problems with the same link count and cost:
+/// ``first_minimizer`` for each ``(psi0[i], psi_n[i])``, parallel on all
+/// cores with the GIL released. Returns a dict of arrays: ``psi`` (n, links;
+/// NaN rows where none was found), ``lambda``, ``cost``, ``residual``,
+/// ``found`` (bool); and ``error`` (one message per problem, empty if none).
+#[pyfunction]
+#[pyo3(signature = (links, psi0, psi_n, cost = "scale_invariant", weights = None, barrier = None))]
+fn trajectory_many_raw<'py>(
+    py: Python<'py>,
+    links: usize,
+    psi0: PyReadonlyArrayDyn<'py, f64>,
+    psi_n: PyReadonlyArrayDyn<'py, f64>,
+    cost: &str,
+    weights: Option<Vec<f64>>,
+    barrier: Option<(f64, f64)>,
+) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+    let c = parse_cost(cost, weights, barrier)?;
+    let (a, z) = (psi0.as_array(), psi_n.as_array());
+    if a.ndim() != 1 || a.shape() != z.shape() {
+        return Err(PyValueError::new_err(format!("psi0 and psiN must be 1-d arrays of one length; got shapes {:?} and {:?}", a.shape(), z.shape())));
+    }
+    if !(2..=truespline_solvers::MAX_LINKS).contains(&links) {
+        return Err(PyValueError::new_err(format!("links must be from 2 to {}, got {links}", truespline_solvers::MAX_LINKS)));
+    }
+    let pairs: Vec<(f64, f64)> = a.iter().zip(z.iter()).map(|(p, q)| (*p, *q)).collect();
+    let results: Vec<Result<Option<truespline_solvers::Trajectory>, String>> =
+        py.allow_threads(|| pairs.par_iter().map(|&(p, q)| truespline_solvers::first_minimizer(links, p, q, &c).map_err(|e| e.to_string())).collect());
+    let n = pairs.len();
+    let mut psi = vec![f64::NAN; n * links];
+    let (mut lam, mut cst, mut res) = (vec![f64::NAN; n], vec![f64::NAN; n], vec![f64::NAN; n]);
+    let (mut found, mut errors) = (vec![false; n], vec![String::new(); n]);
+    for (i, r) in results.into_iter().enumerate() {
+        match r {
+            Ok(Some(t)) => {
+                psi[i * links..(i + 1) * links].copy_from_slice(&t.psi);
+                (lam[i], cst[i], res[i], found[i]) = (t.lambda, t.cost, t.residual, true);
+            }
+            Ok(None) => {}
+            Err(e) => errors[i] = e,
+        }
+    }
+    let out = pyo3::types::PyDict::new(py);
+    out.set_item("psi", numpy::PyArrayMethods::reshape(&numpy::PyArray1::from_vec(py, psi), [n, links])?)?;
+    out.set_item("lambda", numpy::PyArray1::from_vec(py, lam))?;
+    out.set_item("cost", numpy::PyArray1::from_vec(py, cst))?;
+    out.set_item("residual", numpy::PyArray1::from_vec(py, res))?;
+    out.set_item("found", numpy::PyArray1::from_vec(py, found))?;
+    out.set_item("error", errors)?;
+    Ok(out)
+}
+
 /// Every stationary discrete trajectory (Bruckstein & Netravali sections
 /// 3–4), sorted by cost: a list of dicts with `psi`, `points`, `lambda`,
 /// `cost`, `residual`, `stable`, `delta_x` (numpy arrays for the sequences).
@@ -838,16 +903,7 @@ fn trajectory_raw<'py>(
     barrier: Option<(f64, f64)>,
     fast: bool,
 ) -> PyResult<Vec<Bound<'py, pyo3::types::PyDict>>> {
-    use truespline_solvers::Cost;
-    let c = match (cost, weights, barrier) {
-        (_, Some(_), Some(_)) => return Err(PyValueError::new_err("give weights or barrier, not both")),
-        ("scale_invariant", Some(w), None) => Cost::Weighted(w),
-        ("scale_invariant", None, Some((k, m))) => Cost::Barrier { k, m },
-        ("scale_invariant", None, None) => Cost::ScaleInvariant,
-        ("length", None, None) => Cost::Length,
-        ("length", _, _) => return Err(PyValueError::new_err("weights and barrier apply to the scale-invariant cost, not cost='length'")),
-        (other, _, _) => return Err(PyValueError::new_err(format!("cost must be 'scale_invariant' or 'length', got {other:?}"))),
-    };
+    let c = parse_cost(cost, weights, barrier)?;
     let sols = py
         .allow_threads(|| {
             if fast {
@@ -920,6 +976,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(horn_comparisons, m)?)?;
     m.add_function(wrap_pyfunction!(compare_families, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory_raw, m)?)?;
+    m.add_function(wrap_pyfunction!(trajectory_many_raw, m)?)?;
     m.add_function(wrap_pyfunction!(shoot_scale_invariant, m)?)?;
     m.add_function(wrap_pyfunction!(tension_analysis, m)?)?;
     m.add_function(wrap_pyfunction!(tension_objective, m)?)?;

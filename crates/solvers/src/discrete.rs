@@ -38,6 +38,8 @@ use truespline_core::Error;
 pub const MAX_LINKS: usize = 100_001;
 /// Newton iterations per start.
 const NEWTON_STEPS: usize = 100;
+/// Newton steps without a 1 % drop of the residual before a start is dropped.
+const STALL_STEPS: usize = 8;
 /// A stationary point: KKT residual (gradient and constraint) below this.
 pub const TRAJECTORY_TOL: f64 = 1e-10;
 /// Shooting sweeps (the paper's method) are run up to this many links.
@@ -200,13 +202,15 @@ fn kkt(psi: &[f64], lambda: f64, cost: &Cost, shift: f64, solve: bool) -> Kkt {
     let nn = psi.len() - 1; // N
     let n = nn - 1; // unknowns Ψ1 … ΨN−1
     let turns: Vec<(f64, f64, f64)> = (1..=nn).map(|i| turn(cost, i, psi[i] - psi[i - 1])).collect();
-    let g: f64 = psi.iter().map(|a| a.sin()).sum();
+    // (sin Ψi, cos Ψi), computed once.
+    let sc: Vec<(f64, f64)> = psi.iter().map(|a| a.sin_cos()).collect();
+    let g: f64 = sc.iter().map(|v| v.0).sum();
     // Gradient and tridiagonal Hessian of Σφ_i over the unknowns.
     let mut grad: Vec<f64> = (1..nn).map(|j| turns[j - 1].1 - turns[j].1).collect();
     let mut diag: Vec<f64> = (1..nn).map(|j| turns[j - 1].2 + turns[j].2).collect();
     let mut off: Vec<f64> = (1..nn.saturating_sub(1)).map(|j| -turns[j].2).collect();
     // Border columns B and block E of the augmented system [T B; Bᵀ E].
-    let a: Vec<f64> = (1..nn).map(|j| psi[j].cos()).collect();
+    let a: Vec<f64> = (1..nn).map(|j| sc[j].1).collect();
     let mut border = vec![a.clone()];
     let mut e = DMatrix::<f64>::zeros(1, 1);
     let mut aux_negative = 0;
@@ -214,12 +218,12 @@ fn kkt(psi: &[f64], lambda: f64, cost: &Cost, shift: f64, solve: bool) -> Kkt {
         // cost = S·C: ∇ = C∇S + S∇C, ∇² = C∇²S + S∇²C + ∇S∇Cᵀ + ∇C∇Sᵀ; the
         // rank-2 part goes to the border with z = M Uᵀ dy, M = [[0,1],[1,0]].
         let s: f64 = turns.iter().map(|t| t.0).sum();
-        let c: f64 = psi.iter().map(|x| x.cos()).sum();
+        let c: f64 = sc.iter().map(|v| v.1).sum();
         let gs = grad.clone();
-        let gc: Vec<f64> = (1..nn).map(|j| -psi[j].sin()).collect();
+        let gc: Vec<f64> = (1..nn).map(|j| -sc[j].0).collect();
         for j in 0..n {
             grad[j] = c * gs[j] + s * gc[j];
-            diag[j] = c * diag[j] - s * psi[j + 1].cos();
+            diag[j] = c * diag[j] - s * sc[j + 1].1;
         }
         for o in off.iter_mut() {
             *o *= c;
@@ -231,7 +235,7 @@ fn kkt(psi: &[f64], lambda: f64, cost: &Cost, shift: f64, solve: bool) -> Kkt {
     }
     for j in 0..n {
         grad[j] += lambda * a[j];
-        diag[j] += -lambda * psi[j + 1].sin() + shift;
+        diag[j] += -lambda * sc[j + 1].0 + shift;
     }
     let mut residual = grad.clone();
     residual.push(g);
@@ -270,9 +274,22 @@ fn norm_inf(v: &[f64]) -> f64 {
 /// with backtracking on the residual; `None` if it does not converge.
 fn newton(mut psi: Vec<f64>, mut lambda: f64, cost: &Cost) -> Option<Trajectory> {
     let nn = psi.len() - 1;
+    // The system at the current point (unshifted); an accepted trial's system
+    // is reused for the next step.
+    let mut sys = kkt(&psi, lambda, cost, 0.0, true);
+    // Residual at the last real progress (a 1 % drop) and steps since then.
+    let (mut best, mut stalled) = (f64::INFINITY, 0);
     for _ in 0..NEWTON_STEPS {
-        let mut sys = kkt(&psi, lambda, cost, 0.0, true);
         let r0 = norm_inf(&sys.residual);
+        if r0 < 0.99 * best {
+            (best, stalled) = (r0, 0);
+        } else {
+            stalled += 1;
+            // Stuck at a non-zero minimum of the residual: give up this start.
+            if stalled > STALL_STEPS {
+                return None;
+            }
+        }
         if r0 <= TRAJECTORY_TOL {
             let stable = sys.negative == Some(1);
             let delta_x: f64 = psi.iter().map(|a| a.cos()).sum();
@@ -282,12 +299,13 @@ fn newton(mut psi: Vec<f64>, mut lambda: f64, cost: &Cost) -> Option<Trajectory>
             return Some(Trajectory { cost: trajectory_cost(&psi, cost), psi, lambda, residual: r0, stable, delta_x });
         }
         // A singular Hessian: shift it (Levenberg) until the system solves.
+        let mut step = sys.step.take();
         let mut shift = 1e-8;
-        while sys.step.is_none() && shift < 1e8 {
-            sys = kkt(&psi, lambda, cost, shift, true);
+        while step.is_none() && shift < 1e8 {
+            step = kkt(&psi, lambda, cost, shift, true).step;
             shift *= 100.0;
         }
-        let (dy, dl) = sys.step?;
+        let (dy, dl) = step?;
         let mut t = 1.0;
         loop {
             let mut trial = psi.clone();
@@ -295,9 +313,9 @@ fn newton(mut psi: Vec<f64>, mut lambda: f64, cost: &Cost) -> Option<Trajectory>
                 trial[j] += t * dy[j - 1];
             }
             let tl = lambda + t * dl;
-            if norm_inf(&kkt(&trial, tl, cost, 0.0, false).residual) < r0 || t < 1e-4 {
-                psi = trial;
-                lambda = tl;
+            let next = kkt(&trial, tl, cost, 0.0, true);
+            if norm_inf(&next.residual) < r0 || t < 1e-4 {
+                (psi, lambda, sys) = (trial, tl, next);
                 break;
             }
             t *= 0.5;
@@ -387,7 +405,8 @@ pub fn first_minimizer(links: usize, psi0: f64, psi_n: f64, cost: &Cost) -> Resu
     if nn == 1 {
         return Ok(single_turn(psi0, psi_n, cost));
     }
-    Ok(newton_starts(nn, psi0, psi_n).into_iter().filter_map(|s| solve_from(s, psi0, psi_n, cost)).find(|t| t.stable))
+    // Starts built one at a time: the first usually suffices.
+    Ok((0..START_AMPLITUDES.len() + 1).filter_map(|k| solve_from(newton_start(nn, psi0, psi_n, k), psi0, psi_n, cost)).find(|t| t.stable))
 }
 
 /// Two links: no free angle; the data meet ΔY = 0 with ΔX > 0 or not.
@@ -398,15 +417,24 @@ fn single_turn(psi0: f64, psi_n: f64, cost: &Cost) -> Option<Trajectory> {
     (g.abs() <= TRAJECTORY_TOL && delta_x > 0.0).then(|| Trajectory { cost: trajectory_cost(&psi, cost), psi, lambda: 0.0, residual: g.abs(), stable: true, delta_x })
 }
 
-/// Newton starts: the linear interpolation of the angles and six
-/// sinusoidal detours of it.
+/// Amplitudes of the sinusoidal detours used as Newton starts.
+const START_AMPLITUDES: [f64; 6] = [-3.0, -1.5, -0.75, 0.75, 1.5, 3.0];
+
+/// Newton start `k`: the linear interpolation of the angles (k = 0) or its
+/// detour by `START_AMPLITUDES[k − 1]·sin(πi/N)`.
+fn newton_start(nn: usize, psi0: f64, psi_n: f64, k: usize) -> Vec<f64> {
+    let amp = if k == 0 { 0.0 } else { START_AMPLITUDES[k - 1] };
+    (0..=nn)
+        .map(|i| {
+            let t = i as f64 / nn as f64;
+            psi0 + (psi_n - psi0) * t + if amp == 0.0 { 0.0 } else { amp * (std::f64::consts::PI * t).sin() }
+        })
+        .collect()
+}
+
+/// All Newton starts (see [`newton_start`]).
 fn newton_starts(nn: usize, psi0: f64, psi_n: f64) -> Vec<Vec<f64>> {
-    let linear: Vec<f64> = (0..=nn).map(|i| psi0 + (psi_n - psi0) * i as f64 / nn as f64).collect();
-    let mut starts: Vec<Vec<f64>> = vec![linear.clone()];
-    for amp in [-3.0, -1.5, -0.75, 0.75, 1.5, 3.0] {
-        starts.push(linear.iter().enumerate().map(|(i, a)| a + amp * (std::f64::consts::PI * i as f64 / nn as f64).sin()).collect());
-    }
-    starts
+    (0..=START_AMPLITUDES.len()).map(|k| newton_start(nn, psi0, psi_n, k)).collect()
 }
 
 /// KKT Newton from the angle sequence `s`, with λ from least squares on the
