@@ -28,6 +28,11 @@ def _pose(name: str, value) -> tuple[float, float, float]:
     return x, y, t
 
 
+def _problem(a, b, model: str, **extra) -> dict:
+    """The ``problem`` object of the JSON (radians)."""
+    return {"start": {"x": a[0], "y": a[1], "theta": a[2]}, "end": {"x": b[0], "y": b[1], "theta": b[2]}, "model": model, **extra}
+
+
 def _periods(periods) -> int:
     if isinstance(periods, bool) or not isinstance(periods, numbers.Integral):
         raise TypeError(f"periods must be an integer from 1 to {_MAX_PERIODS}, got {periods!r}")
@@ -116,8 +121,7 @@ def solve_tension(start, end, sigma: float, periods: int = 1) -> SolveResult:
         raise TypeError(f"sigma must be a number >= 0, got {sigma!r}")
     n = _periods(periods)
     sols, status, message, case = _core.solve_tension_raw(a, b, float(sigma), n)
-    problem = {"start": {"x": a[0], "y": a[1], "theta": a[2]}, "end": {"x": b[0], "y": b[1], "theta": b[2]},
-               "model": "tension", "sigma": float(sigma), "periods": n}
+    problem = _problem(a, b, "tension", sigma=float(sigma), periods=n)
     return SolveResult(sols, status, message, problem, case)
 
 
@@ -139,8 +143,7 @@ def solve_free(start, end, periods: int = 1) -> SolveResult:
     a, b = _pose("start", start), _pose("end", end)
     n = _periods(periods)
     sols, status, message, best = _core.solve_free_raw(a, b, n)
-    problem = {"start": {"x": a[0], "y": a[1], "theta": a[2]}, "end": {"x": b[0], "y": b[1], "theta": b[2]},
-               "model": "free", "periods": n}
+    problem = _problem(a, b, "free", periods=n)
     return SolveResult(sols, status, message, problem, None, best)
 
 
@@ -163,8 +166,7 @@ def solve_length(start, end, length: float, periods: int = 1) -> SolveResult:
         raise TypeError(f"length must be a number >= the chord, got {length!r}")
     n = _periods(periods)
     sols, status, message, best = _core.solve_length_raw(a, b, float(length), n)
-    problem = {"start": {"x": a[0], "y": a[1], "theta": a[2]}, "end": {"x": b[0], "y": b[1], "theta": b[2]},
-               "model": "length", "length": float(length), "periods": n}
+    problem = _problem(a, b, "length", length=float(length), periods=n)
     return SolveResult(sols, status, message, problem, None, best)
 
 
@@ -183,8 +185,7 @@ def solve_scale_invariant(start, end, periods: int = 1) -> SolveResult:
     a, b = _pose("start", start), _pose("end", end)
     n = _periods(periods)
     sols, status, message = _core.solve_scale_invariant_raw(a, b, n)
-    problem = {"start": {"x": a[0], "y": a[1], "theta": a[2]}, "end": {"x": b[0], "y": b[1], "theta": b[2]},
-               "model": "scale_invariant", "periods": n}
+    problem = _problem(a, b, "scale_invariant", periods=n)
     return SolveResult(sols, status, message, problem, None)
 
 

@@ -18,7 +18,7 @@
 //! problem (equal links, both position constraints), dense, on two
 //! resolutions, Richardson-extrapolated as in [`crate::free`].
 
-use crate::free::DEGENERATE;
+use crate::free::{StationaryCurve, StationaryResult, DEGENERATE};
 use crate::tension::{dedupe_and_sort, solve_tension, Objective, TensionSolution, ACCEPT, MAX_PERIODS};
 use nalgebra::DMatrix;
 use std::f64::consts::{PI, TAU};
@@ -31,27 +31,6 @@ const NEWTON_STEPS: usize = 30;
 const MAX_STEPS: usize = 400;
 /// Links of the coarser of the two discretisations deciding stability.
 pub const LENGTH_STABILITY_LINKS: usize = 100;
-
-/// One stationary curve of the fixed-length problem.
-#[derive(Debug, Clone, Copy)]
-pub struct LengthSolution {
-    /// The elastica (σ is the multiplier of the length constraint).
-    pub solution: TensionSolution,
-    /// Strict local minimum among curves of the same length and ends (`None`: undecided).
-    pub stable: Option<bool>,
-    /// The extrapolated lowest mode of the second variation (scaled).
-    pub lowest_mode: f64,
-}
-
-/// All stationary curves found, sorted by `∫κ²`, and the minimiser (the
-/// stable one of least energy).
-#[derive(Debug, Clone)]
-pub struct LengthResult {
-    /// Stationary curves, sorted by bending energy.
-    pub solutions: Vec<LengthSolution>,
-    /// Index of the minimiser.
-    pub minimizer: Option<usize>,
-}
 
 /// The problem in the unit-chord frame: from `(0, 0, ψ0)` to `(1, 0, ψ1)`.
 struct Frame {
@@ -142,7 +121,7 @@ impl Frame {
 /// NaN/inf data, coincident points, `length` shorter than the chord (or
 /// equal to it where the end tangents are not along the chord), `periods`
 /// outside 1..=64.
-pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result<LengthResult, Error> {
+pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result<StationaryResult, Error> {
     if !length.is_finite() {
         return Err(Error::NonFinite { name: "length" });
     }
@@ -176,7 +155,7 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
             value: length,
             expected: "a length above the chord: a curve as long as its chord is the segment, and these end tangents are not along it",
         })?;
-        return Ok(LengthResult { solutions: vec![LengthSolution { solution: sol, stable: Some(true), lowest_mode: f64::INFINITY }], minimizer: Some(0) });
+        return Ok(StationaryResult { solutions: vec![StationaryCurve { solution: sol, stable: Some(true), lowest_mode: f64::INFINITY }], minimizer: Some(0) });
     }
     let (s_n, e_n) = (Pose::new(0.0, 0.0, frame.psi0), Pose::new(1.0, 0.0, frame.psi1));
     let mut found: Vec<TensionSolution> = Vec::new();
@@ -197,15 +176,7 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
         }
     }
     dedupe_and_sort(&mut found, periods, |s| s.curve.bending_energy());
-    let solutions: Vec<LengthSolution> = found
-        .into_iter()
-        .map(|s| {
-            let (stable, lowest_mode) = fixed_length_stability(&s.curve, LENGTH_STABILITY_LINKS);
-            LengthSolution { solution: s, stable, lowest_mode }
-        })
-        .collect();
-    let minimizer = solutions.iter().position(|s| s.stable == Some(true));
-    Ok(LengthResult { solutions, minimizer })
+    Ok(StationaryResult::classify(found, |c| fixed_length_stability(c, LENGTH_STABILITY_LINKS)))
 }
 
 /// Lowest eigenvalue of the reduced Hessian of the discretised fixed-length

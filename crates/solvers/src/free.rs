@@ -36,12 +36,13 @@ pub const SAME_CURVE: f64 = 0.05;
 /// 1.6e-2, 8.1e-3 on 100 … 1600 links).
 pub const DEGENERATE: f64 = 1e-2;
 
-/// One stationary curve of the free-length problem.
+/// One stationary curve of a variational problem with a stability verdict
+/// (free length here, fixed length in [`crate::solve_length`]).
 #[derive(Debug, Clone, Copy)]
-pub struct FreeSolution {
-    /// The σ = 0 elastica and how it was found.
+pub struct StationaryCurve {
+    /// The elastica and how it was found.
     pub solution: TensionSolution,
-    /// Strict local minimum of ∫κ² with free length (`None`: undecided).
+    /// Strict local minimum under admissible perturbations (`None`: undecided).
     pub stable: Option<bool>,
     /// The extrapolated lowest mode of the second variation (scaled; see
     /// [`free_length_lowest_mode`]): positive for a minimum.
@@ -50,14 +51,28 @@ pub struct FreeSolution {
 
 /// All stationary curves, sorted by bending energy, and the minimiser: the
 /// stable one of least energy (`None` where no curve is stable: then the
-/// energy has no minimiser near these curves, it decreases as the curve
-/// grows).
+/// energy has no minimiser near these curves).
 #[derive(Debug, Clone)]
-pub struct FreeResult {
+pub struct StationaryResult {
     /// Stationary curves, sorted by ∫κ².
-    pub solutions: Vec<FreeSolution>,
+    pub solutions: Vec<StationaryCurve>,
     /// Index of the minimiser in `solutions`.
     pub minimizer: Option<usize>,
+}
+
+impl StationaryResult {
+    /// Each curve with its verdict from `stability`, and the minimiser.
+    pub(crate) fn classify(found: Vec<TensionSolution>, stability: impl Fn(&Elastica) -> (Option<bool>, f64)) -> Self {
+        let solutions: Vec<StationaryCurve> = found
+            .into_iter()
+            .map(|s| {
+                let (stable, lowest_mode) = stability(&s.curve);
+                StationaryCurve { solution: s, stable, lowest_mode }
+            })
+            .collect();
+        let minimizer = solutions.iter().position(|s| s.stable == Some(true));
+        StationaryResult { solutions, minimizer }
+    }
 }
 
 /// Every stationary curve of `∫κ² ds` with free length from `start` to
@@ -66,18 +81,9 @@ pub struct FreeResult {
 ///
 /// # Errors
 /// As [`solve_tension`] (NaN/inf, coincident points, `periods` outside 1..=64).
-pub fn solve_free(start: Pose, end: Pose, periods: u32) -> Result<FreeResult, Error> {
+pub fn solve_free(start: Pose, end: Pose, periods: u32) -> Result<StationaryResult, Error> {
     let r = solve_tension(start, end, 0.0, periods)?;
-    let solutions: Vec<FreeSolution> = r
-        .solutions
-        .iter()
-        .map(|s| {
-            let (stable, lowest_mode) = free_length_stability(&s.curve, STABILITY_LINKS);
-            FreeSolution { solution: *s, stable, lowest_mode }
-        })
-        .collect();
-    let minimizer = solutions.iter().position(|s| s.stable == Some(true));
-    Ok(FreeResult { solutions, minimizer })
+    Ok(StationaryResult::classify(r.solutions, |c| free_length_stability(c, STABILITY_LINKS)))
 }
 
 /// The lowest eigenvalue of the second variation of `∫κ²` (free length,
