@@ -24,7 +24,7 @@ fn py_err(e: Error) -> PyErr {
     let msg = e.to_string();
     match e {
         Error::NonFinite { .. } => NonFiniteError::new_err(msg),
-        Error::OutOfRange { .. } => OutOfRangeError::new_err(msg),
+        Error::OutOfRange { .. } | Error::NoCurve(_) => OutOfRangeError::new_err(msg),
         _ => SpecialFunctionError::new_err(msg),
     }
 }

@@ -25,6 +25,8 @@ pub enum Error {
     /// A special-function routine of the `ellip` crate refused its input
     /// (a defect here, since arguments are checked before the call).
     Special(&'static str),
+    /// No curve of the asked-for kind joins the data; the text says why.
+    NoCurve(&'static str),
 }
 
 impl Error {
@@ -41,6 +43,7 @@ impl fmt::Display for Error {
                 write!(f, "{name} = {value} is out of range: expected {expected}")
             }
             Error::Special(msg) => write!(f, "special function failed: {msg}"),
+            Error::NoCurve(why) => write!(f, "{why}"),
         }
     }
 }

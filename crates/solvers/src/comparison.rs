@@ -363,7 +363,7 @@ pub fn min_energy_biarc(start: [f64; 3], end: [f64; 3]) -> Result<FamilyCurve, E
         return Ok(FamilyCurve { name: "biarc", energy: 0.0, length: l, params: vec![0.0, 0.5 * l, 0.0, 0.5 * l], points: arc_points(start, &[(0.0, l)]) });
     }
     if !e(best).is_finite() {
-        return Err(Error::OutOfRange { name: "data", value: f64::NAN, expected: "poses that a biarc with turns of at most pi per arc can join" });
+        return Err(Error::NoCurve("no biarc with turns of at most pi per arc joins these poses"));
     }
     let h = 2.0 * PI / n as f64;
     let t = golden_min(best - h, best + h, e);
@@ -456,7 +456,7 @@ pub fn clothoid_g1(start: [f64; 3], end: [f64; 3]) -> Result<FamilyCurve, Error>
             (best, best_e) = (Some((k0, dk, l)), e);
         }
     }
-    let (k0, dk, l) = best.ok_or(Error::OutOfRange { name: "data", value: f64::NAN, expected: "poses a clothoid with |A| <= 8 pi joins" })?;
+    let (k0, dk, l) = best.ok_or(Error::NoCurve("no clothoid with |A| <= 8 pi (curvature change times length squared over 2) joins these poses"))?;
     let energy = best_e;
     // Points: θ(s) = θ0 + κ0 s + κ' s²/2, positions by Simpson on each step.
     let mut points = vec![[start[0], start[1]]];
@@ -522,11 +522,9 @@ pub fn cubic_min_energy(start: [f64; 3], end: [f64; 3]) -> Result<FamilyCurve, E
     };
     let u = nelder_mead(f, [(1.0f64 / 3.0).ln(); 2], 0.5, 400);
     if u.iter().any(|v| (v - lo).abs() < 1e-3 || (v - hi).abs() < 1e-3) {
-        return Err(Error::OutOfRange {
-            name: "data",
-            value: f64::NAN,
-            expected: "poses for which the cubic has energy-optimal handles shorter than 4 chords (here the energy keeps falling as the handles grow)",
-        });
+        return Err(Error::NoCurve(
+            "no energy-optimal handles: the cubic's energy keeps falling as its handles grow (no minimum with handles up to 4 chords)",
+        ));
     }
     let (a, b) = (d * u[0].exp(), d * u[1].exp());
     let (energy, length) = cubic_energy(start, end, a, b);
