@@ -456,6 +456,13 @@ pub(crate) fn least_squares_lambda(psi: &[f64], cost: &Cost) -> f64 {
     if aa > 0.0 { -a.iter().zip(&sys.residual).map(|(p, q)| p * q).sum::<f64>() / aa } else { 0.0 }
 }
 
+/// Whether the Hessian of `cost + λΔY` on the tangent space of `ΔY = 0` at
+/// `psi` has an eigenvalue below `t` (one inertia count of the KKT matrix
+/// with Hessian `H − tI`); `None` on a singular factorisation.
+pub(crate) fn reduced_mode_below(psi: &[f64], lambda: f64, cost: &Cost, t: f64) -> Option<bool> {
+    kkt(psi, lambda, cost, -t, true).negative.map(|n| n > 1)
+}
+
 /// Lowest eigenvalue of the Hessian of `cost + λΔY` restricted to the
 /// tangent space of `ΔY = 0` at `psi` (ends fixed): the shift `t` at which
 /// the KKT matrix with Hessian `H + tI` gains a negative eigenvalue beyond

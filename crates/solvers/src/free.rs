@@ -17,10 +17,11 @@
 //! Hessian there is found by bisection on the inertia of the shifted KKT
 //! matrix; two resolutions extrapolate it to the continuum. Its sign is the
 //! verdict; near zero (a fold of the solution set, e.g. Horn's symmetric
-//! data) the verdict is `None`. tests/test_free.py checks the verdicts by
+//! data) the verdict is `None`. Where two inertia counts already show the
+//! mode far from zero the extrapolation is skipped. tests/test_free.py checks the verdicts by
 //! perturbing the continuous curves directly.
 
-use crate::discrete::{least_squares_lambda, lowest_reduced_eigenvalue, solve_from, Cost};
+use crate::discrete::{least_squares_lambda, lowest_reduced_eigenvalue, reduced_mode_below, solve_from, Cost};
 use crate::tension::{solve_tension, TensionSolution};
 use truespline_core::{Elastica, Error, Pose};
 
@@ -45,7 +46,8 @@ pub struct StationaryCurve {
     /// Strict local minimum under admissible perturbations (`None`: undecided).
     pub stable: Option<bool>,
     /// The extrapolated lowest mode of the second variation (scaled; see
-    /// [`free_length_lowest_mode`]): positive for a minimum.
+    /// [`free_length_lowest_mode`]): positive for a minimum; NaN where a
+    /// quick verdict (a mode beyond ±0.5) made it unnecessary.
     pub lowest_mode: f64,
 }
 
@@ -93,6 +95,15 @@ pub fn solve_free(start: Pose, end: Pose, periods: u32) -> Result<StationaryResu
 /// polygon, in units of the lowest eigenvalue `2C(π/N)²` of its bending
 /// part (C = Σ cos Ψi), so that it has a limit as `links` grows.
 pub fn free_length_lowest_mode(curve: &Elastica, links: usize) -> Option<f64> {
+    let (at, lam, unit) = discretised(curve, links, true)?;
+    Some(lowest_reduced_eigenvalue(&at, lam, &Cost::Length, unit, 1e-4)? / unit)
+}
+
+/// The curve's polygon on `links` links (tangent angles relative to the
+/// chord at the link midpoints, ends exact), polished to the discrete
+/// stationary point next to it when `polish` (and Newton settles within
+/// [`SAME_CURVE`]), with its multiplier λ and the mode unit `2C(π/N)²`.
+fn discretised(curve: &Elastica, links: usize, polish: bool) -> Option<(Vec<f64>, f64, f64)> {
     let a = curve.start();
     let b = curve.end();
     let (dx, dy) = (b.x - a.x, b.y - a.y);
@@ -101,29 +112,32 @@ pub fn free_length_lowest_mode(curve: &Elastica, links: usize) -> Option<f64> {
     }
     let phi = dy.atan2(dx);
     let h = curve.length() / links as f64;
-    // Tangent angles (unwrapped, relative to the chord) at the link midpoints.
     let mut psi = Vec::with_capacity(links);
     for i in 0..links {
         psi.push(curve.state((i as f64 + 0.5) * h).ok()?.theta - phi);
     }
     let (psi0, psi_n) = (a.theta - phi, b.theta - phi);
-    let guess = psi.clone();
-    let polished = solve_from(psi, psi0, psi_n, &Cost::Length)
-        .filter(|t| !t.psi.iter().zip(&guess).skip(1).take(links - 2).any(|(p, q)| (p - q).abs() > SAME_CURVE));
+    let polished = if polish {
+        solve_from(psi.clone(), psi0, psi_n, &Cost::Length).filter(|t| !t.psi.iter().zip(&psi).skip(1).take(links - 2).any(|(p, q)| (p - q).abs() > SAME_CURVE))
+    } else {
+        None
+    };
     let (at, lam) = match polished {
         Some(t) => (t.psi, t.lambda),
         None => {
-            let mut at = guess;
-            (at[0], at[links - 1]) = (psi0, psi_n);
-            let lam = least_squares_lambda(&at, &Cost::Length);
-            (at, lam)
+            (psi[0], psi[links - 1]) = (psi0, psi_n);
+            let lam = least_squares_lambda(&psi, &Cost::Length);
+            (psi, lam)
         }
     };
     let c: f64 = at.iter().map(|p| p.cos()).sum();
-    let unit = 2.0 * c * (std::f64::consts::PI / (links - 1) as f64).powi(2);
-    let mu = lowest_reduced_eigenvalue(&at, lam, &Cost::Length, unit, 1e-4)?;
-    Some(mu / unit)
+    Some((at, lam, 2.0 * c * (std::f64::consts::PI / (links - 1) as f64).powi(2)))
 }
+
+/// Quick verdicts: a mode this far from zero (in mode units) at `links`
+/// links, unpolished, decides without extrapolation (the discretisation
+/// moves it by about 0.07 at 200 links at Horn's fold, the worst case seen).
+const CLEAR_MODE: f64 = 0.5;
 
 /// Whether `curve` (a stationary curve of the free-length problem) is a
 /// strict local minimum of `∫κ²` under perturbations that keep its end
@@ -134,6 +148,16 @@ pub fn free_length_lowest_mode(curve: &Elastica, links: usize) -> Option<f64> {
 /// is degenerate: the test is undecided) or cannot be computed. Also
 /// returns the extrapolated mode.
 pub fn free_length_stability(curve: &Elastica, links: usize) -> (Option<bool>, f64) {
+    // Two inertia counts decide the clear cases (`lowest_mode` is then NaN).
+    if let Some((at, lam, unit)) = discretised(curve, links, false) {
+        let below = |t: f64| reduced_mode_below(&at, lam, &Cost::Length, t);
+        if below(CLEAR_MODE * unit) == Some(false) {
+            return (Some(true), f64::NAN);
+        }
+        if below(-CLEAR_MODE * unit) == Some(true) {
+            return (Some(false), f64::NAN);
+        }
+    }
     let (Some(m1), Some(m2)) = (free_length_lowest_mode(curve, links), free_length_lowest_mode(curve, 2 * links)) else {
         return (None, f64::NAN);
     };

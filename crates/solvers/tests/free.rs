@@ -22,3 +22,28 @@ fn verdicts_at_a_minimum_a_saddle_and_horns_fold() {
     assert_eq!(l.minimizer, Some(0));
     assert!(l.solutions[0].solution.curve.bending_energy() == 0.0);
 }
+
+#[test]
+fn quick_verdicts_agree_with_the_extrapolated_mode() {
+    // 150 random problems: wherever the quick inertia test decided, the
+    // Richardson-extrapolated lowest mode has the same sign.
+    let mut seed = 99u64;
+    let mut next = || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut checked = 0;
+    for _ in 0..150 {
+        let (a, b) = ((next() - 0.5) * 3.0, (next() - 0.5) * 3.0);
+        let r = solve_free(Pose::new(0.0, 0.0, a), Pose::new(1.0, 0.0, b), 1).unwrap();
+        for s in &r.solutions {
+            let c = &s.solution.curve;
+            let full = 2.0 * free_length_lowest_mode(c, 400).unwrap() - free_length_lowest_mode(c, 200).unwrap();
+            if full.abs() > DEGENERATE {
+                assert_eq!(s.stable, Some(full > 0.0), "data ({a}, {b}): mode {full}");
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 150, "{checked}");
+}
