@@ -179,3 +179,20 @@ def test_cli_free_json_contract(capsys):
 def test_bad_input(args, exc):
     with pytest.raises(exc):
         ts.solve_free(*args)
+
+
+@pytest.mark.parametrize("scale", [1e-6, 1e6])
+def test_scaling_free_length_and_scale_invariant(scale):
+    # Scaling the data by λ scales lengths by λ, ∫κ² by 1/λ, leaves L·∫κ²
+    # and the stability verdicts unchanged (free, fixed length, scale-invariant).
+    s, e = (0.2, -0.1, 0.3), (1.2, 0.1, -0.5)
+    S = lambda p: (p[0] * scale, p[1] * scale, p[2])
+    for base, big in [(ts.solve_free(s, e), ts.solve_free(S(s), S(e))),
+                      (ts.solve_length(s, e, 1.7), ts.solve_length(S(s), S(e), 1.7 * scale)),
+                      (ts.solve_scale_invariant(s, e), ts.solve_scale_invariant(S(s), S(e)))]:
+        assert len(base) == len(big) >= 1 and base.minimizer_index == big.minimizer_index
+        for a, b in zip(base, big):
+            assert b.length == pytest.approx(a.length * scale, rel=1e-9)
+            assert b.bending_energy == pytest.approx(a.bending_energy / scale, rel=1e-8)
+            assert b.scale_invariant_energy == pytest.approx(a.scale_invariant_energy, rel=1e-8)
+            assert b.stable == a.stable
