@@ -162,7 +162,7 @@ struct Kkt {
 /// solutions for each right-hand side and the number of negative pivots, or
 /// `None` on a (near) zero pivot. Written here: O(n), no library offers the
 /// inertia with it.
-fn tridiag(diag: &[f64], off: &[f64], rhs: &[Vec<f64>]) -> Option<(Vec<Vec<f64>>, usize)> {
+pub(crate) fn tridiag(diag: &[f64], off: &[f64], rhs: &[Vec<f64>]) -> Option<(Vec<Vec<f64>>, usize)> {
     let n = diag.len();
     let mut d = vec![0.0; n];
     let mut l = vec![0.0; n];
@@ -471,7 +471,15 @@ pub(crate) fn reduced_mode_below(psi: &[f64], lambda: f64, cost: &Cost, t: f64) 
 pub(crate) fn lowest_reduced_eigenvalue(psi: &[f64], lambda: f64, cost: &Cost, scale: f64, rel: f64) -> Option<f64> {
     // Shifts where the factorisation meets a zero pivot are moved slightly.
     let extra = |t: f64| (0..4).find_map(|k| kkt(psi, lambda, cost, t * (1.0 + 1e-9 * k as f64) + 1e-300, true).negative).map(|n| n > 1);
-    // Bracket [lo, hi] with extra(lo) and !extra(hi), growing from ±scale.
+    lowest_by_bisection(extra, scale, rel)
+}
+
+/// The shift `t*` where `extra(t)` ("the Hessian plus tI still has a
+/// negative eigenvalue on the constraints' tangent space") turns false,
+/// negated: the lowest reduced eigenvalue. Bracket grown from `±scale`,
+/// then bisection to `rel·scale`; `None` if `extra` fails or the bracket
+/// cannot be found in 400 steps.
+pub(crate) fn lowest_by_bisection(extra: impl Fn(f64) -> Option<bool>, scale: f64, rel: f64) -> Option<f64> {
     let (mut lo, mut hi) = (-scale, scale);
     let mut steps = 0;
     while extra(hi)? {
@@ -488,7 +496,6 @@ pub(crate) fn lowest_reduced_eigenvalue(psi: &[f64], lambda: f64, cost: &Cost, s
             return None;
         }
     }
-    // To `rel·scale`.
     while hi - lo > rel * scale && steps < 400 {
         let mid = 0.5 * (lo + hi);
         if extra(mid)? {

@@ -15,11 +15,13 @@
 //!
 //! Stability (a strict local minimum among curves of the same length and
 //! ends): the lowest eigenvalue of the reduced Hessian of the discretised
-//! problem (equal links, both position constraints), dense, on two
-//! resolutions, Richardson-extrapolated as in [`crate::free`].
+//! problem (equal links, both position constraints), from the inertia of
+//! its KKT matrix (tridiagonal plus a rank-2 border, O(N)), on two
+//! resolutions, Richardson-extrapolated as in `free`.
 
 use crate::free::{StationaryCurve, StationaryResult, DEGENERATE};
 use crate::tension::{dedupe_and_sort, solve_tension, Objective, TensionSolution, ACCEPT, MAX_PERIODS};
+use crate::discrete::{lowest_by_bisection, tridiag};
 use nalgebra::DMatrix;
 use std::f64::consts::{PI, TAU};
 use truespline_core::{Elastica, Error, Pose};
@@ -30,7 +32,7 @@ const SEED_SIGMAS: [f64; 9] = [0.0, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0
 const NEWTON_STEPS: usize = 30;
 const MAX_STEPS: usize = 400;
 /// Links of the coarser of the two discretisations deciding stability.
-pub const LENGTH_STABILITY_LINKS: usize = 100;
+pub const LENGTH_STABILITY_LINKS: usize = 200;
 
 /// The problem in the unit-chord frame: from `(0, 0, ψ0)` to `(1, 0, ψ1)`.
 struct Frame {
@@ -179,14 +181,20 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
     Ok(StationaryResult::classify(found, |c| fixed_length_stability(c, LENGTH_STABILITY_LINKS)))
 }
 
-/// Lowest eigenvalue of the reduced Hessian of the discretised fixed-length
-/// problem at `curve` on `links` equal links (angles `Ψi` of the links at
-/// their midpoints, ends fixed; cost `Σ(Ψi − Ψi−1)²/h`; constraints
-/// `h Σ cos Ψi = X`, `h Σ sin Ψi = Y`; multipliers by least squares), in
-/// units of the lowest eigenvalue `(2/h)(π/N)²` of its bending part. Dense:
-/// the Hessian projected on the constraints' null space, the two normal
-/// directions shifted far up.
-pub fn fixed_length_lowest_mode(curve: &Elastica, links: usize) -> Option<f64> {
+/// The discretised fixed-length problem at `curve` on `links` equal links:
+/// link angles `Ψi` at the link midpoints (ends exact), cost
+/// `Σ(Ψi − Ψi−1)²/h`, constraints `h Σ cos Ψi = X`, `h Σ sin Ψi = Y`,
+/// multipliers by least squares. Returns the Lagrangian's tridiagonal
+/// Hessian over the inner angles (diagonal, off-diagonal), the constraint
+/// gradients and the mode unit `(2/h)(π/N)²`.
+struct Discretised {
+    diag: Vec<f64>,
+    off: Vec<f64>,
+    grads: Vec<Vec<f64>>,
+    unit: f64,
+}
+
+fn discretised(curve: &Elastica, links: usize) -> Option<Discretised> {
     if links < 5 {
         return None;
     }
@@ -197,34 +205,62 @@ pub fn fixed_length_lowest_mode(curve: &Elastica, links: usize) -> Option<f64> {
     }
     (psi[0], psi[links - 1]) = (curve.start().theta, curve.end().theta);
     let n = links - 2;
-    // Gradient of the cost over the inner angles, and the constraint gradients.
     let grad: Vec<f64> = (1..=n).map(|j| 2.0 * (2.0 * psi[j] - psi[j - 1] - psi[j + 1]) / h).collect();
     let gx: Vec<f64> = (1..=n).map(|j| -h * psi[j].sin()).collect();
     let gy: Vec<f64> = (1..=n).map(|j| h * psi[j].cos()).collect();
-    // Multipliers μ minimising |∇F + μx ∇gx + μy ∇gy|.
-    let a = DMatrix::from_fn(n, 2, |i, j| if j == 0 { gx[i] } else { gy[i] });
-    let mu = a.clone().svd(true, true).solve(&nalgebra::DVector::from_iterator(n, grad.iter().map(|g| -g)), 1e-14).ok()?;
-    let mut hess = DMatrix::<f64>::zeros(n, n);
-    for j in 0..n {
-        hess[(j, j)] = 4.0 / h - mu[0] * h * psi[j + 1].cos() - mu[1] * h * psi[j + 1].sin();
-        if j + 1 < n {
-            hess[(j, j + 1)] = -2.0 / h;
-            hess[(j + 1, j)] = -2.0 / h;
-        }
+    // Multipliers μ minimising |∇F + μx ∇gx + μy ∇gy| (2×2 normal equations).
+    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    let (axx, axy, ayy) = (dot(&gx, &gx), dot(&gx, &gy), dot(&gy, &gy));
+    let (bx, by) = (-dot(&gx, &grad), -dot(&gy, &grad));
+    let det = axx * ayy - axy * axy;
+    if !(det.abs() > 0.0) {
+        return None;
     }
-    // Orthonormal basis q of the constraint normals; P = I − qqᵀ.
-    let q = a.qr().q();
-    let p = DMatrix::<f64>::identity(n, n) - &q * q.transpose();
-    let unit = 2.0 / h * (PI / (links - 1) as f64).powi(2);
-    let reduced = &p * hess * &p + &q * q.transpose() * (1e6 * 4.0 / h);
-    let low = reduced.symmetric_eigenvalues().iter().copied().fold(f64::INFINITY, f64::min);
-    Some(low / unit)
+    let (mx, my) = ((bx * ayy - by * axy) / det, (axx * by - axy * bx) / det);
+    let diag = (1..=n).map(|j| 4.0 / h - mx * h * psi[j].cos() - my * h * psi[j].sin()).collect();
+    Some(Discretised { diag, off: vec![-2.0 / h; n - 1], grads: vec![gx, gy], unit: 2.0 / h * (PI / (links - 1) as f64).powi(2) })
 }
 
-/// Stability verdict for a fixed-length stationary curve: the sign of the
-/// lowest mode extrapolated from `links` and `2·links` (see
-/// [`crate::free_length_stability`]), `None` within [`DEGENERATE`] of zero.
+impl Discretised {
+    /// Whether the Hessian restricted to the constraints' tangent space has
+    /// an eigenvalue below `−t`: by Haynsworth, the KKT matrix of `H + tI`
+    /// has `neg(H + tI) + neg(−Jᵀ(H + tI)⁻¹J)` negative eigenvalues, two of
+    /// them the constraints'. O(N) (tridiagonal LDLᵀ and a 2×2 Schur block).
+    fn extra(&self, t: f64) -> Option<bool> {
+        let d: Vec<f64> = self.diag.iter().map(|x| x + t).collect();
+        let (sol, neg) = tridiag(&d, &self.off, &self.grads)?;
+        let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+        let s = [[-dot(&self.grads[0], &sol[0]), -dot(&self.grads[0], &sol[1])], [-dot(&self.grads[1], &sol[0]), -dot(&self.grads[1], &sol[1])]];
+        // Negative eigenvalues of the symmetric 2×2 block.
+        let (tr, det) = (s[0][0] + s[1][1], s[0][0] * s[1][1] - 0.25 * (s[0][1] + s[1][0]).powi(2));
+        let neg_s = if det < 0.0 { 1 } else if tr < 0.0 { 2 } else { 0 };
+        Some(neg + neg_s > 2)
+    }
+}
+
+/// Lowest eigenvalue of the reduced Hessian of the discretised fixed-length
+/// problem at `curve` on `links` links (see [`Discretised`]), in units of the
+/// lowest eigenvalue `(2/h)(π/N)²` of its bending part, by bisection on the
+/// inertia.
+pub fn fixed_length_lowest_mode(curve: &Elastica, links: usize) -> Option<f64> {
+    let d = discretised(curve, links)?;
+    let extra = |t: f64| (0..4).find_map(|k| d.extra(t * (1.0 + 1e-9 * k as f64) + 1e-300));
+    Some(lowest_by_bisection(extra, d.unit, 1e-4)? / d.unit)
+}
+
+/// Stability verdict for a fixed-length stationary curve: two inertia
+/// counts decide where the mode is beyond ±0.5 units (then `NaN` is
+/// returned for it); else the sign of the lowest mode extrapolated from
+/// `links` and `2·links` (Richardson), `None` within [`DEGENERATE`] of zero.
 pub fn fixed_length_stability(curve: &Elastica, links: usize) -> (Option<bool>, f64) {
+    if let Some(d) = discretised(curve, links) {
+        if d.extra(-0.5 * d.unit) == Some(false) {
+            return (Some(true), f64::NAN);
+        }
+        if d.extra(0.5 * d.unit) == Some(true) {
+            return (Some(false), f64::NAN);
+        }
+    }
     let (Some(m1), Some(m2)) = (fixed_length_lowest_mode(curve, links), fixed_length_lowest_mode(curve, 2 * links)) else {
         return (None, f64::NAN);
     };
