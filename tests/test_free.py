@@ -196,3 +196,29 @@ def test_scaling_free_length_and_scale_invariant(scale):
             assert b.bending_energy == pytest.approx(a.bending_energy / scale, rel=1e-8)
             assert b.scale_invariant_energy == pytest.approx(a.scale_invariant_energy, rel=1e-8)
             assert b.stable == a.stable
+
+
+@pytest.mark.parametrize("model", ["free", "length", "scale_invariant"])
+def test_batch_matches_single_calls(model):
+    rng = np.random.default_rng(4)
+    n = 30
+    starts = np.column_stack([rng.uniform(-1, 1, n), rng.uniform(-1, 1, n), rng.uniform(-3, 3, n)])
+    ends = starts + np.column_stack([rng.uniform(0.5, 1.5, n), rng.uniform(-0.5, 0.5, n), rng.uniform(-2, 2, n)])
+    ends[3] = starts[3]  # a bad row: coincident points
+    lengths = 2.0 * np.hypot(*(ends - starts)[:, :2].T) + 0.1
+    out = ts.solve_many(model, starts, ends, length=lengths if model == "length" else None)
+    assert out["count"][3] == -1 and "different from the start" in out["error"][3]
+    for i in range(n):
+        if i == 3:
+            continue
+        single = {"free": lambda: ts.solve_free(starts[i], ends[i]), "length": lambda: ts.solve_length(starts[i], ends[i], lengths[i]),
+                  "scale_invariant": lambda: ts.solve_scale_invariant(starts[i], ends[i])}[model]()
+        rows = np.flatnonzero(out["problem"] == i)
+        assert out["count"][i] == len(single) == len(rows)
+        for r, s in zip(rows, single):
+            assert out["kappa0"][r] == s.kappa0 and out["length"][r] == s.length
+            assert out["stable"][r] == {True: 1, False: 0, None: -1}[s.stable]
+    with pytest.raises(ValueError, match="needs length"):
+        ts.solve_many("length", starts, ends)
+    with pytest.raises(ValueError, match="model"):
+        ts.solve_many("tension", starts, ends)

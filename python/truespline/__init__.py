@@ -27,7 +27,7 @@ from truespline._core import (
     kappa_m_bound,
     Solution,
 )
-from truespline.solve import SolveResult, solve_free, solve_length, solve_scale_invariant, solve_tension, solve_tension_many
+from truespline.solve import SolveResult, solve_free, solve_length, solve_many, solve_scale_invariant, solve_tension, solve_tension_many
 from truespline.trajectory import TrajectoryResult, trajectory, trajectory_many
 from truespline.compare import CompareRow, compare, compare_json
 
@@ -45,6 +45,7 @@ __all__ = [
     "solve_scale_invariant",
     "solve_free",
     "solve_length",
+    "solve_many",
     "trajectory",
     "trajectory_many",
     "compare",

@@ -205,3 +205,28 @@ def solve_tension_many(starts, ends, sigma, periods: int = 1) -> dict:
         raise ValueError(f"starts and ends must both have shape (n, 3); got {s.shape} and {e.shape}")
     g = np.broadcast_to(np.asarray(sigma, dtype=float), (s.shape[0],)).copy()
     return _core.solve_tension_many_raw(s, e, g, _periods(periods))
+
+
+def solve_many(model: str, starts, ends, length=None, periods: int = 1) -> dict:
+    """Batch :func:`solve_free` (``model="free"``), :func:`solve_length`
+    (``"length"``, ``length`` a scalar or (n,) array) or
+    :func:`solve_scale_invariant` (``"scale_invariant"``) over n problems,
+    parallel on all cores with the GIL released. ``starts``, ``ends``: (n, 3)
+    arrays (radians). Returns the flat arrays of :func:`solve_tension_many`
+    plus ``stable`` per row (1 true, 0 false, −1 undecided or not asked);
+    rows of one problem are sorted by the model's energy.
+    """
+    s = np.ascontiguousarray(np.asarray(starts, dtype=float))
+    e = np.ascontiguousarray(np.asarray(ends, dtype=float))
+    if s.ndim != 2 or s.shape[1:] != (3,) or e.shape != s.shape:
+        raise ValueError(f"starts and ends must both have shape (n, 3); got {s.shape} and {e.shape}")
+    if model not in ("free", "length", "scale_invariant"):
+        raise ValueError(f"model must be 'free', 'length' or 'scale_invariant', got {model!r}")
+    lengths = None
+    if model == "length":
+        if length is None:
+            raise ValueError("model 'length' needs length (a scalar or one per problem)")
+        lengths = np.broadcast_to(np.asarray(length, dtype=float), (s.shape[0],)).copy()
+    elif length is not None:
+        raise ValueError("length applies to model 'length' only")
+    return _core.solve_many_raw(model, s, e, lengths, _periods(periods))

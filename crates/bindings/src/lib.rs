@@ -704,49 +704,37 @@ fn compare_families<'py>(py: Python<'py>, start: (f64, f64, f64), end: (f64, f64
         .collect()
 }
 
-/// Batch version over ``n`` problems, parallel on all cores with the GIL
-/// released. ``starts``, ``ends``: (n, 3) arrays; ``sigma``: (n,) array.
-/// Returns flat arrays (one row per solution) and per-problem counts and
-/// errors (a failing problem does not stop the batch).
-#[pyfunction]
-#[pyo3(signature = (starts, ends, sigma, periods = 1))]
-fn solve_tension_many_raw<'py>(
-    py: Python<'py>,
-    starts: PyReadonlyArrayDyn<'py, f64>,
-    ends: PyReadonlyArrayDyn<'py, f64>,
-    sigma: PyReadonlyArrayDyn<'py, f64>,
-    periods: u32,
-) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
-    let (sa, ea, ga) = (starts.as_array(), ends.as_array(), sigma.as_array());
-    let n = ga.len();
+/// Solutions of one batch problem (with a stability verdict for the free-
+/// and fixed-length models), or its error message.
+type BatchRow = Result<Vec<(truespline_solvers::TensionSolution, Option<bool>)>, String>;
+
+/// The (n, 3) pose arrays of a batch call as poses, with `n` checked.
+fn batch_poses(starts: &PyReadonlyArrayDyn<'_, f64>, ends: &PyReadonlyArrayDyn<'_, f64>, n: usize) -> PyResult<Vec<(Pose, Pose)>> {
+    let (sa, ea) = (starts.as_array(), ends.as_array());
     if sa.shape() != [n, 3] || ea.shape() != [n, 3] {
-        return Err(PyValueError::new_err(format!(
-            "starts and ends must have shape (n, 3) with n = len(sigma) = {n}; got {:?} and {:?}",
-            sa.shape(),
-            ea.shape()
-        )));
+        return Err(PyValueError::new_err(format!("starts and ends must have shape (n, 3) with n = {n}; got {:?} and {:?}", sa.shape(), ea.shape())));
     }
-    let probs: Vec<(Pose, Pose, f64)> = (0..n)
-        .map(|i| (Pose::new(sa[[i, 0]], sa[[i, 1]], sa[[i, 2]]), Pose::new(ea[[i, 0]], ea[[i, 1]], ea[[i, 2]]), ga[[i]]))
-        .collect();
-    let results: Vec<Result<Vec<truespline_solvers::TensionSolution>, String>> = py.allow_threads(|| {
-        probs
-            .par_iter()
-            .map(|(a, b, s)| truespline_solvers::solve_tension(*a, *b, *s, periods).map(|r| r.solutions).map_err(|e| e.to_string()))
-            .collect()
-    });
+    Ok((0..n).map(|i| (Pose::new(sa[[i, 0]], sa[[i, 1]], sa[[i, 2]]), Pose::new(ea[[i, 0]], ea[[i, 1]], ea[[i, 2]]))).collect())
+}
+
+/// Flat arrays of a batch: one row per solution (``problem`` index, σ, κ0,
+/// κ0', length, energies, periods, end error, inflectional, ``stable`` as
+/// 1/0/−1 for true/false/undecided-or-not-asked) and per problem ``count``
+/// (−1 on error) and ``error``.
+fn batch_dict<'py>(py: Python<'py>, results: &[BatchRow]) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
     let out = pyo3::types::PyDict::new(py);
     let mut cols: Vec<Vec<f64>> = vec![Vec::new(); 8];
-    let (mut index, mut infl, mut counts, mut errors) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let (mut index, mut infl, mut stable, mut counts, mut errors) = (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for (i, r) in results.iter().enumerate() {
         match r {
             Ok(sols) => {
                 counts.push(sols.len() as i64);
                 errors.push(String::new());
-                for s in sols {
+                for (s, st) in sols {
                     let c = s.curve;
                     index.push(i as i64);
                     infl.push(c.is_inflectional());
+                    stable.push(st.map_or(-1i8, i8::from));
                     for (col, v) in cols.iter_mut().zip([c.sigma(), c.kappa0(), c.dkappa0(), c.length(), c.bending_energy(), c.total_energy(), c.periods(), s.end_error]) {
                         col.push(v);
                     }
@@ -763,9 +751,80 @@ fn solve_tension_many_raw<'py>(
     }
     out.set_item("problem", numpy::PyArray1::from_vec(py, index))?;
     out.set_item("inflectional", numpy::PyArray1::from_vec(py, infl))?;
+    out.set_item("stable", numpy::PyArray1::from_vec(py, stable))?;
     out.set_item("count", numpy::PyArray1::from_vec(py, counts))?;
     out.set_item("error", errors)?;
     Ok(out)
+}
+
+/// Batch version over ``n`` problems, parallel on all cores with the GIL
+/// released. ``starts``, ``ends``: (n, 3) arrays; ``sigma``: (n,) array.
+/// Returns flat arrays (one row per solution) and per-problem counts and
+/// errors (a failing problem does not stop the batch).
+#[pyfunction]
+#[pyo3(signature = (starts, ends, sigma, periods = 1))]
+fn solve_tension_many_raw<'py>(
+    py: Python<'py>,
+    starts: PyReadonlyArrayDyn<'py, f64>,
+    ends: PyReadonlyArrayDyn<'py, f64>,
+    sigma: PyReadonlyArrayDyn<'py, f64>,
+    periods: u32,
+) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+    let ga = sigma.as_array();
+    let probs = batch_poses(&starts, &ends, ga.len())?;
+    let sig: Vec<f64> = ga.iter().copied().collect();
+    let results: Vec<BatchRow> = py.allow_threads(|| {
+        probs
+            .par_iter()
+            .zip(sig.par_iter())
+            .map(|((a, b), s)| {
+                truespline_solvers::solve_tension(*a, *b, *s, periods).map(|r| r.solutions.into_iter().map(|s| (s, None)).collect()).map_err(|e| e.to_string())
+            })
+            .collect()
+    });
+    batch_dict(py, &results)
+}
+
+/// Batch versions of ``solve_free`` (``model="free"``), ``solve_length``
+/// (``model="length"``, ``length``: (n,) array) and
+/// ``solve_scale_invariant`` (``model="scale_invariant"``) over (n, 3)
+/// arrays, parallel on all cores with the GIL released; the same flat
+/// arrays as ``solve_tension_many_raw`` with ``stable`` filled in.
+#[pyfunction]
+#[pyo3(signature = (model, starts, ends, length = None, periods = 1))]
+fn solve_many_raw<'py>(
+    py: Python<'py>,
+    model: &str,
+    starts: PyReadonlyArrayDyn<'py, f64>,
+    ends: PyReadonlyArrayDyn<'py, f64>,
+    length: Option<PyReadonlyArrayDyn<'py, f64>>,
+    periods: u32,
+) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+    let n = starts.as_array().shape().first().copied().unwrap_or(0);
+    let probs = batch_poses(&starts, &ends, n)?;
+    let lengths: Vec<f64> = match (model, &length) {
+        ("length", Some(l)) if l.as_array().len() == n => l.as_array().iter().copied().collect(),
+        ("length", _) => return Err(PyValueError::new_err(format!("model 'length' needs length, an array of n = {n} lengths"))),
+        ("free" | "scale_invariant", None) => vec![0.0; n],
+        ("free" | "scale_invariant", Some(_)) => return Err(PyValueError::new_err("length applies to model 'length' only")),
+        (other, _) => return Err(PyValueError::new_err(format!("model must be 'free', 'length' or 'scale_invariant', got {other:?}"))),
+    };
+    let stationary = |r: truespline_solvers::StationaryResult| r.solutions.into_iter().map(|s| (s.solution, s.stable)).collect::<Vec<_>>();
+    let results: Vec<BatchRow> = py.allow_threads(|| {
+        probs
+            .par_iter()
+            .zip(lengths.par_iter())
+            .map(|((a, b), l)| {
+                let r = match model {
+                    "free" => truespline_solvers::solve_free(*a, *b, periods).map(stationary),
+                    "length" => truespline_solvers::solve_length(*a, *b, *l, periods).map(stationary),
+                    _ => truespline_solvers::solve_scale_invariant(*a, *b, periods).map(|r| r.solutions.into_iter().map(|s| (s, None)).collect()),
+                };
+                r.map_err(|e| e.to_string())
+            })
+            .collect()
+    });
+    batch_dict(py, &results)
 }
 
 /// Brunnett–Wendt's analysis of one problem in its normalised frame, for
@@ -970,6 +1029,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PySolution>()?;
     m.add_function(wrap_pyfunction!(solve_tension_raw, m)?)?;
     m.add_function(wrap_pyfunction!(solve_tension_many_raw, m)?)?;
+    m.add_function(wrap_pyfunction!(solve_many_raw, m)?)?;
     m.add_function(wrap_pyfunction!(solve_scale_invariant_raw, m)?)?;
     m.add_function(wrap_pyfunction!(solve_free_raw, m)?)?;
     m.add_function(wrap_pyfunction!(solve_length_raw, m)?)?;
