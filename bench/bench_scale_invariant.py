@@ -12,9 +12,9 @@ import time
 
 import numpy as np
 from scipy.integrate import solve_bvp
-from scipy.optimize import minimize
 
 import truespline as ts
+from bench_trajectory import rate, slsqp  # the same SLSQP baseline: (2.8) as the discrete C*_D
 
 
 def bvp(p0, p1):
@@ -23,21 +23,6 @@ def bvp(p0, p1):
     y = np.vstack([p0 + (p1 - p0) * s, np.full_like(s, p1 - p0), np.zeros_like(s)])
     return solve_bvp(lambda s, y, p: np.vstack([y[1], 0.5 * p[0] * np.cos(y[0]), np.sin(y[0])]),
                      lambda ya, yb, p: np.array([ya[0] - p0, yb[0] - p1, ya[2], yb[2]]), s, y, p=[0.0], tol=1e-8)
-
-
-def slsqp(p0, p1, links=100):
-    # (2.8)-(2.9) discretised: minimise Σ(ΔΨ)² (unit links) under Σ sin Ψ = 0, the SLSQP baseline.
-    full = lambda x: np.concatenate([[p0], x, [p1]])
-    return minimize(lambda x: float(np.sum(np.diff(full(x)) ** 2)), np.linspace(p0, p1, links)[1:-1], method="SLSQP",
-                    constraints=[{"type": "eq", "fun": lambda x: np.sum(np.sin(full(x)))}], options={"maxiter": 500})
-
-
-def rate(fn, problems, budget=5.0):
-    t, k = time.perf_counter(), 0
-    while k < len(problems) and time.perf_counter() - t < budget:
-        fn(*problems[k])
-        k += 1
-    return k / (time.perf_counter() - t)
 
 
 def main():
@@ -53,8 +38,8 @@ def main():
         ok[0] += 1
         ok[1] += bvp(s[2], e[2]).success
 
-    sp = rate(scipy_one, probs)
-    sq = rate(lambda s, e: slsqp(s[2], e[2]), probs)
+    sp = rate(scipy_one, probs, budget=5.0)
+    sq = rate(lambda s, e: slsqp(100, s[2], e[2]), probs, budget=5.0)
     print(f"truespline solve_scale_invariant, 1 core  {ours:10.1f} problems/s  ({n} solutions, {n / len(probs):.2f} per problem)")
     print(f"SciPy solve_bvp (2.10), linear start      {sp:10.1f} problems/s  (one solution; converged on {ok[1]} of {ok[0]})")
     print(f"SciPy SLSQP, (2.8) on 100 links           {sq:10.1f} problems/s  (one discretised minimum)")
