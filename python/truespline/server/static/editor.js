@@ -158,6 +158,7 @@ function drawComb(s) {
   comb.replaceChildren();
   const plot = $("kplot");
   plot.replaceChildren();
+  $("kplot-range").textContent = "";
   if (!s) return;
   const { x, y, theta, kappa } = s.samples;
   const kmax = Math.max(...kappa.map(Math.abs), 1e-12);
@@ -175,9 +176,8 @@ function drawComb(s) {
   const pts = s.samples.s.map((v, i) => `${(600 * v) / smax},${70 - (60 * kappa[i]) / kmax}`).join(" ");
   plot.appendChild(setAttrs(document.createElementNS(NS, "line"), { x1: 0, y1: 70, x2: 600, y2: 70, stroke: "#ccc" }));
   plot.appendChild(setAttrs(document.createElementNS(NS, "polyline"), { points: pts, fill: "none", stroke: COLORS[selected % COLORS.length], "stroke-width": 2 }));
-  const label = setAttrs(document.createElementNS(NS, "text"), { x: 4, y: 14, "font-size": 12, fill: "#555" });
-  label.textContent = `κ in [${fmt(Math.min(...kappa))}, ${fmt(Math.max(...kappa))}], s in [0, ${fmt(smax)}]`;
-  plot.appendChild(label);
+  // The plot is stretched to its box, so its range is written beside it.
+  $("kplot-range").textContent = `κ in [${fmt(Math.min(...kappa))}, ${fmt(Math.max(...kappa))}], s in [0, ${fmt(smax)}]`;
 }
 
 async function solve() {
