@@ -67,6 +67,18 @@ impl Problem {
     /// the end data with κ1 of sign `s1`, plus `j` periods; `None` where the
     /// end angle is not on its orbit or the length is not unique.
     fn curve(&mut self, u: f64, s1: f64, j: u32) -> Option<Elastica> {
+        let (probe, l) = self.probe(u, s1, j)?;
+        probe.with_length(l).ok()
+    }
+
+    /// `y(L)`, the objective, without copying the curve (the search's hot path).
+    fn objective(&mut self, u: f64, s1: f64, j: u32) -> Option<f64> {
+        let (probe, l) = self.probe(u, s1, j)?;
+        probe.state(l).ok().map(|e| e.y)
+    }
+
+    /// The curve of parameter u (any length) and its length L (+ j periods).
+    fn probe(&mut self, u: f64, s1: f64, j: u32) -> Option<(Elastica, f64)> {
         self.evaluations += 1;
         let (k0, cu) = u.sin_cos();
         let a = cu * cu.abs();
@@ -83,7 +95,7 @@ impl Problem {
         let l0 = probe.length_to(k1, a * cos1, ORBIT_TOL)?;
         let t = probe.period();
         let l = if j == 0 { l0 } else if t.is_finite() { l0 + j as f64 * t } else { return None };
-        probe.with_length(l).ok()
+        Some((probe, l))
     }
 
     /// The curve scaled and placed in the caller's frame, if it meets the data.
@@ -171,7 +183,7 @@ pub fn solve_scale_invariant(start: Pose, end: Pose, periods: u32) -> Result<Sca
         for s1 in [1.0, -1.0] {
             for w in cuts.windows(2) {
                 let n = ((4.85 * CELLS as f64 * (w[1] - w[0]) / TAU).ceil() as usize).max(MIN_CELLS);
-                let zeros = zeros_between(&mut |u| pb.curve(u, s1, j).map(|c| [c.end().y; 2]), w[0], w[1], n);
+                let zeros = zeros_between(&mut |u| pb.objective(u, s1, j).map(|y| [y; 2]), w[0], w[1], n);
                 for u in zeros {
                     if let Some(sol) = pb.curve(u, s1, j).and_then(|c| pb.verify(&c, Objective::ScaleInvariant, j)) {
                         found.push(sol);

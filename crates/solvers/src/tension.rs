@@ -238,15 +238,29 @@ impl Search {
 
     /// Both end-coordinate residuals `(x¹(L) − P¹, x²(L) − P²)` and the curve.
     fn eval_both(&mut self, obj: Objective, j: u32, t: f64) -> Option<([f64; 2], Elastica)> {
+        let (probe, l) = self.probe(obj, j, t)?;
+        let c = probe.with_length(l).ok()?;
+        let e = c.end();
+        Some(([e.x - self.norm.p[0], e.y - self.norm.p[1]], c))
+    }
+
+    /// The residuals only: the search's hot path (no copy of the curve).
+    fn eval_f(&mut self, obj: Objective, j: u32, t: f64) -> Option<[f64; 2]> {
+        let (probe, l) = self.probe(obj, j, t)?;
+        let e = probe.state(l).ok()?;
+        Some([e.x - self.norm.p[0], e.y - self.norm.p[1]])
+    }
+
+    /// The normalised curve of parameter t (any length) and Theorem 7's L
+    /// for it, plus `j` periods.
+    fn probe(&mut self, obj: Objective, j: u32, t: f64) -> Option<(Elastica, f64)> {
         self.evaluations += 1;
         let (k0, dk0, k1, dk1) = self.norm.curvature_data(obj, t, &self.case3_k0)?;
         let probe = Elastica::new(Pose::new(0.0, 0.0, FRAC_PI_2), self.norm.sigma, k0, dk0, 1.0).ok()?;
         let l0 = probe.length_to(k1, dk1, ORBIT_TOL)?;
         let t_period = probe.period();
         let l = if j == 0 { l0 } else if t_period.is_finite() { l0 + j as f64 * t_period } else { return None };
-        let c = probe.with_length(l).ok()?;
-        let e = c.end();
-        Some(([e.x - self.norm.p[0], e.y - self.norm.p[1]], c))
+        Some((probe, l))
     }
 
     /// The candidate in the caller's frame, if it meets the end conditions.
@@ -458,7 +472,7 @@ fn find_zeros(search: &mut Search, obj: Objective, j: u32, lo: f64, hi: f64, bre
         // The middle spacing of n tanh-sinh cells on [a, b] is about
         // 4.85·(b − a)/n: as fine as `cells` uniform cells across `width`.
         let n = ((4.85 * cells as f64 * (w[1] - w[0]) / width).ceil() as usize).max(MIN_CELLS);
-        out.extend(zeros_between(&mut |t| search.eval_both(obj, j, t).map(|r| r.0), w[0], w[1], n));
+        out.extend(zeros_between(&mut |t| search.eval_f(obj, j, t), w[0], w[1], n));
     }
     out
 }
