@@ -27,10 +27,10 @@ use std::f64::consts::{PI, TAU};
 use truespline_core::{Elastica, Error, Pose};
 
 /// Tensions (at unit chord) whose tension-problem solutions seed the search.
-const SEED_SIGMAS: [f64; 14] = [0.0, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 60.0, 100.0, 200.0, 300.0, 600.0, 1000.0, 2000.0];
+const SEED_SIGMAS: [f64; 9] = [0.0, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0];
 /// Newton iterations per solve; continuation steps per seed.
 const NEWTON_STEPS: usize = 30;
-const MAX_STEPS: usize = 2000;
+const MAX_STEPS: usize = 400;
 /// Links of the coarser of the two discretisations deciding stability.
 pub const LENGTH_STABILITY_LINKS: usize = 200;
 
@@ -87,40 +87,20 @@ impl Frame {
         (norm(r) < 1e-13).then_some(u)
     }
 
-    /// Continue a solution `u` of length `l0` to length `l1`. `careful`:
-    /// steps in the length of at most 5 % (halved on failure), a secant
-    /// predictor from the last two points, and a guard against jumping to a
-    /// neighbouring branch (the corrected point must stay near the predicted
-    /// one). Otherwise: steps from 10 % growing by half, no predictor and no
-    /// guard, which crosses near-folds the careful mode stops at. The solver
-    /// runs the careful mode where the fast one fails or repeats a curve
-    /// (in a brute-force comparison each mode alone missed curves).
-    fn continue_to(&self, mut u: [f64; 3], l0: f64, l1: f64, careful: bool) -> Option<[f64; 3]> {
+    /// Continue a solution `u` of length `l0` to length `l1` (natural
+    /// continuation in the length, steps of at most 10 %, halved on failure).
+    fn continue_to(&self, mut u: [f64; 3], l0: f64, l1: f64) -> Option<[f64; 3]> {
         let mut l = l0;
-        let mut prev: Option<([f64; 3], f64)> = None;
-        let mut step = if careful { 0.02 * l0 } else { (0.1 * l0).max(1e-3) };
+        let mut step = (0.1 * l0).max(1e-3);
         for _ in 0..MAX_STEPS {
             if l == l1 {
                 return Some(u);
             }
             let next = if (l1 - l).abs() <= step { l1 } else { l + step * (l1 - l).signum() };
-            let pred = match prev.filter(|_| careful) {
-                Some((up, lp)) => {
-                    let f = (next - l) / (l - lp);
-                    [u[0] + f * (u[0] - up[0]), u[1] + f * (u[1] - up[1]), u[2] + f * (u[2] - up[2])]
-                }
-                None => u,
-            };
-            let scale = 1.0 + u[0].abs() + u[1].abs().sqrt() + u[2].abs().sqrt();
-            let near = |v: &[f64; 3]| {
-                let d = (v[0] - pred[0]).abs() + (v[1] - pred[1]).abs().sqrt() + (v[2] - pred[2]).abs().sqrt();
-                !careful || d <= 0.25 * scale
-            };
-            match self.newton(pred, next).filter(near) {
+            match self.newton(u, next) {
                 Some(v) => {
-                    prev = Some((u, l));
                     (u, l) = (v, next);
-                    step = if careful { (step * 1.3).min(0.05 * l1.max(l0)) } else { step * 1.5 };
+                    step *= 1.5;
                 }
                 None => {
                     step *= 0.5;
@@ -181,24 +161,12 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
     }
     let (s_n, e_n) = (Pose::new(0.0, 0.0, frame.psi0), Pose::new(1.0, 0.0, frame.psi1));
     let mut found: Vec<TensionSolution> = Vec::new();
-    // Unit-frame solutions reached so far.
-    let mut reached: Vec<[f64; 3]> = Vec::new();
     for &sigma in &SEED_SIGMAS {
         let Ok(r) = solve_tension(s_n, e_n, sigma, periods) else { continue };
         for s in &r.solutions {
             let c = s.curve;
             let u0 = [c.kappa0(), c.dkappa0(), c.sigma()];
-            // The fast continuation first; the careful one where the fast one
-            // fails or lands on a curve already found (it may have jumped from
-            // its own branch to a neighbour's).
-            let fast = frame.continue_to(u0, c.length(), lstar, false);
-            let seen = |u: &[f64; 3]| reached.iter().any(|r: &[f64; 3]| (0..3).all(|i| (r[i] - u[i]).abs() <= 1e-7 * (1.0 + r[i].abs())));
-            let u = match fast {
-                Some(u) if !seen(&u) => Some(u),
-                _ => frame.continue_to(u0, c.length(), lstar, true),
-            };
-            let Some(u) = u else { continue };
-            reached.push(u);
+            let Some(u) = frame.continue_to(u0, c.length(), lstar) else { continue };
             let Ok(unit) = Elastica::new(s_n, u[2], u[0], u[1], lstar) else { continue };
             if unit.period().is_finite() && lstar > periods as f64 * unit.period() * (1.0 + 1e-9) {
                 continue;
