@@ -3,15 +3,17 @@
 //! The length constraint's Lagrange multiplier is the tension: stationary
 //! curves are elastic curves (BW eq. 3) with σ unknown, of any sign.
 //!
-//! Method (ours): in the unit-chord frame, each solution of the tension
-//! problem (complete, [`solve_tension`]) at a grid of σ ≥ 0 is a point on a
-//! branch of elastica through the data; each is continued in its length to
-//! L by Newton's method on the end conditions in `(κ0, κ0', σ)` (closed-form
-//! curves, finite-difference Jacobian, adaptive steps), so branches that
-//! reach L at negative σ are followed there. Every result is verified in
-//! the caller's frame. This is not proven complete (a branch whose every
-//! grid point lies beyond a fold in L is not reached); the tests compare it
-//! with a direct discretised minimisation.
+//! Method (ours): in the unit-chord frame the elastica through the data
+//! form curves (branches) in `(κ0, κ0', σ, L)`. Every solution of the
+//! tension problem (complete, [`solve_tension`]) at a grid of σ ≥ 0 is a
+//! point on one; each branch is followed both ways by pseudo-arclength
+//! continuation (closed-form curves, so it passes folds in L and in σ and
+//! goes on to negative σ), and wherever it crosses L the crossing is solved
+//! by Newton's method at that length. A branch passing another grid point
+//! is not traced again from it. Every result is verified in the caller's
+//! frame. This is not proven complete (a branch that meets no grid tension
+//! within one period is not reached); a test compares it with multi-start
+//! shooting.
 //!
 //! Stability (a strict local minimum among curves of the same length and
 //! ends): the lowest eigenvalue of the reduced Hessian of the discretised
@@ -22,96 +24,178 @@
 use crate::free::{StationaryCurve, StationaryResult, DEGENERATE};
 use crate::tension::{dedupe_and_sort, solve_tension, Objective, TensionSolution, ACCEPT, MAX_PERIODS};
 use crate::discrete::{lowest_by_bisection, tridiag};
-use nalgebra::DMatrix;
+use nalgebra::{Matrix4, Vector4};
 use std::f64::consts::{PI, TAU};
 use truespline_core::{Elastica, Error, Pose};
 
 /// Tensions (at unit chord) whose tension-problem solutions seed the search.
 const SEED_SIGMAS: [f64; 9] = [0.0, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0];
-/// Newton iterations per solve; continuation steps per seed.
-const NEWTON_STEPS: usize = 30;
-const MAX_STEPS: usize = 400;
+/// Newton iterations per correction; accepted steps per traced direction.
+const NEWTON_STEPS: usize = 12;
+const TRACE_STEPS: usize = 300;
+/// Largest and smallest step along a branch (scaled units, see `Frame::scale`).
+const STEP_MAX: f64 = 0.25;
+const STEP_MIN: f64 = 1e-7;
 /// Links of the coarser of the two discretisations deciding stability.
 pub const LENGTH_STABILITY_LINKS: usize = 200;
+
+/// A point of a branch of elastica through the data, in the unit-chord
+/// frame: `(κ0, κ0', σ, L)`.
+type Point = [f64; 4];
+const LEN: usize = 3;
+const SIG: usize = 2;
+
+fn dot4(a: &Point, b: &Point) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
 
 /// The problem in the unit-chord frame: from `(0, 0, ψ0)` to `(1, 0, ψ1)`.
 struct Frame {
     psi0: f64,
     psi1: f64,
+    periods: u32,
 }
 
 impl Frame {
-    fn residual(&self, u: [f64; 3], l: f64) -> Option<[f64; 3]> {
-        let c = Elastica::new(Pose::new(0.0, 0.0, self.psi0), u[2], u[0], u[1], l).ok()?;
-        let e = c.end();
+    fn curve(&self, p: &Point) -> Option<Elastica> {
+        Elastica::new(Pose::new(0.0, 0.0, self.psi0), p[SIG], p[0], p[1], p[LEN]).ok()
+    }
+
+    /// End conditions: end point minus (1, 0), end angle minus ψ1 (mod 2π).
+    fn residual(&self, p: &Point) -> Option<[f64; 3]> {
+        let e = self.curve(p)?.end();
         let dth = e.theta - self.psi1;
         Some([e.x - 1.0, e.y, dth - TAU * (dth / TAU).round()])
     }
 
-    /// Newton's method for the end conditions at length `l` from `u`
-    /// (unknowns κ0, κ0', σ), with halving of steps that do not reduce the
-    /// residual; `None` if it does not converge to 1e-13.
-    fn newton(&self, mut u: [f64; 3], l: f64) -> Option<[f64; 3]> {
-        let norm = |r: [f64; 3]| r.iter().fold(0.0f64, |a, x| a.max(x.abs()));
-        let mut r = self.residual(u, l)?;
+    /// The residual's 3×4 Jacobian (forward differences in κ0, κ0', σ; the
+    /// L column exactly: the end moves along its tangent and turns by κ1).
+    fn jacobian(&self, p: &Point, r: &[f64; 3]) -> Option<[[f64; 4]; 3]> {
+        let mut jac = [[0.0; 4]; 3];
+        for j in 0..3 {
+            let h = 1e-7 * (1.0 + p[j].abs());
+            let mut q = *p;
+            q[j] += h;
+            let rq = self.residual(&q)?;
+            for i in 0..3 {
+                jac[i][j] = (rq[i] - r[i]) / h;
+            }
+        }
+        let e = self.curve(p)?.end();
+        (jac[0][LEN], jac[1][LEN], jac[2][LEN]) = (e.theta.cos(), e.theta.sin(), e.kappa);
+        Some(jac)
+    }
+
+    /// Newton's method for `residual(p) = 0` with the linear condition
+    /// `c·p = v` (4 equations), halving steps that do not reduce the
+    /// residual; `None` unless it converges to 1e-13.
+    fn correct(&self, mut p: Point, c: &Point, v: f64) -> Option<Point> {
+        let cn = dot4(c, c).sqrt();
+        let merit = |p: &Point, r: &[f64; 3]| r.iter().fold((dot4(c, p) - v).abs() / cn, |a, x| a.max(x.abs()));
+        let mut r = self.residual(&p)?;
         for _ in 0..NEWTON_STEPS {
-            if norm(r) < 1e-13 {
-                return Some(u);
+            let m = merit(&p, &r);
+            if m < 1e-13 {
+                return Some(p);
             }
-            let mut jac = DMatrix::<f64>::zeros(3, 3);
-            for j in 0..3 {
-                let h = 1e-7 * (1.0 + u[j].abs());
-                let mut v = u;
-                v[j] += h;
-                let rv = self.residual(v, l)?;
-                for i in 0..3 {
-                    jac[(i, j)] = (rv[i] - r[i]) / h;
-                }
-            }
-            let step = jac.lu().solve(&nalgebra::DVector::from_row_slice(&r))?;
+            let jac = self.jacobian(&p, &r)?;
+            let a = Matrix4::from_fn(|i, j| if i < 3 { jac[i][j] } else { c[j] });
+            let step = a.lu().solve(&Vector4::new(r[0], r[1], r[2], dot4(c, &p) - v))?;
             let mut t = 1.0;
             loop {
-                let v = [u[0] - t * step[0], u[1] - t * step[1], u[2] - t * step[2]];
-                if let Some(rv) = self.residual(v, l) {
-                    if norm(rv) < norm(r) {
-                        (u, r) = (v, rv);
+                let q = [p[0] - t * step[0], p[1] - t * step[1], p[2] - t * step[2], p[3] - t * step[3]];
+                if let Some(rq) = (q[LEN] > 0.0).then(|| self.residual(&q)).flatten() {
+                    if merit(&q, &rq) < m {
+                        (p, r) = (q, rq);
                         break;
                     }
                 }
                 t *= 0.5;
-                if t < 1e-6 {
+                if t < 1e-4 {
                     return None;
                 }
             }
         }
-        (norm(r) < 1e-13).then_some(u)
+        (merit(&p, &r) < 1e-13).then_some(p)
     }
 
-    /// Continue a solution `u` of length `l0` to length `l1` (natural
-    /// continuation in the length, steps of at most 10 %, halved on failure).
-    fn continue_to(&self, mut u: [f64; 3], l0: f64, l1: f64) -> Option<[f64; 3]> {
-        let mut l = l0;
-        let mut step = (0.1 * l0).max(1e-3);
-        for _ in 0..MAX_STEPS {
-            if l == l1 {
-                return Some(u);
-            }
-            let next = if (l1 - l).abs() <= step { l1 } else { l + step * (l1 - l).signum() };
-            match self.newton(u, next) {
-                Some(v) => {
-                    (u, l) = (v, next);
-                    step *= 1.5;
+    /// Scales of the unknowns near `p`, so that a step of 0.1 is a small
+    /// change of the curve in every coordinate.
+    fn scale(p: &Point) -> Point {
+        [1.0 + p[0].abs(), 1.0 + p[1].abs(), 1.0 + p[SIG].abs(), p[LEN]]
+    }
+
+    /// Unit tangent of the branch at `p` in scaled coordinates (the null
+    /// vector of the scaled Jacobian, by signed 3×3 minors).
+    fn tangent(&self, p: &Point) -> Option<Point> {
+        let w = Self::scale(p);
+        let jac = self.jacobian(p, &self.residual(p)?)?;
+        let m = |skip: usize| {
+            let cols: Vec<usize> = (0..4).filter(|&j| j != skip).collect();
+            nalgebra::Matrix3::from_fn(|i, k| jac[i][cols[k]] * w[cols[k]]).determinant()
+        };
+        let t = [m(0), -m(1), m(2), -m(3)];
+        let n = dot4(&t, &t).sqrt();
+        (n > 0.0 && n.is_finite()).then(|| t.map(|x| x / n))
+    }
+
+    /// Follow the branch through `seed` by pseudo-arclength continuation
+    /// (tangent predictor, corrector orthogonal to it; a step is refused
+    /// where the corrector lands far from the prediction or the tangent
+    /// turns sharply, which keeps it from jumping to a neighbouring branch),
+    /// starting in direction `dir` of L. Where it crosses `lstar` the
+    /// crossing is solved at L = `lstar` and pushed to `hits`; where it
+    /// crosses a seed tension, the point there is pushed to `passed`. Stops
+    /// after [`TRACE_STEPS`], beyond `periods + 1` periods, or when the
+    /// length leaves `[0, lmax]`.
+    fn trace(&self, seed: Point, dir: f64, lstar: f64, lmax: f64, hits: &mut Vec<Point>, passed: &mut Vec<Point>) {
+        let Some(mut t) = self.tangent(&seed) else { return };
+        if t[LEN] * dir < 0.0 {
+            t = t.map(|x| -x);
+        }
+        let (mut p, mut h) = (seed, 0.02);
+        for _ in 0..TRACE_STEPS {
+            let w = Self::scale(&p);
+            let pred: Point = std::array::from_fn(|i| p[i] + h * w[i] * t[i]);
+            let c: Point = std::array::from_fn(|i| t[i] / w[i]);
+            let next = self.correct(pred, &c, dot4(&c, &pred)).and_then(|q| {
+                let dist = (0..4).map(|i| ((q[i] - pred[i]) / w[i]).powi(2)).sum::<f64>().sqrt();
+                let tq = self.tangent(&q)?;
+                let turn = dot4(&tq, &t);
+                (dist <= 0.3 * h && turn.abs() >= 0.9).then(|| (q, if turn < 0.0 { tq.map(|x| -x) } else { tq }))
+            });
+            let Some((q, tq)) = next else {
+                h *= 0.5;
+                if h < STEP_MIN {
+                    return;
                 }
-                None => {
-                    step *= 0.5;
-                    if step < 1e-7 * l1 {
-                        return None;
+                continue;
+            };
+            let cross = |k: usize, v: f64, out: &mut Vec<Point>| {
+                if (p[k] - v) * (q[k] - v) <= 0.0 && p[k] != q[k] {
+                    let f = (v - p[k]) / (q[k] - p[k]);
+                    let mut e = [0.0; 4];
+                    e[k] = 1.0;
+                    if let Some(x) = self.correct(std::array::from_fn(|i| p[i] + f * (q[i] - p[i])), &e, v) {
+                        out.push(x);
                     }
                 }
+            };
+            cross(LEN, lstar, hits);
+            for &s in &SEED_SIGMAS {
+                cross(SIG, s, passed);
+            }
+            (p, t, h) = (q, tq, (1.5 * h).min(STEP_MAX));
+            let beyond = self.curve(&p).is_none_or(|c| c.periods() > self.periods as f64 + 1.0);
+            if beyond || p[LEN] > lmax {
+                return;
             }
         }
-        None
     }
+}
+
+fn same(a: &Point, b: &Point) -> bool {
+    (0..4).all(|i| (a[i] - b[i]).abs() <= 1e-7 * (1.0 + a[i].abs()))
 }
 
 /// Every stationary curve found of `∫κ²` among curves of length `length`
@@ -138,7 +222,7 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
         let w = (t - phi).rem_euclid(TAU);
         if w > PI { w - TAU } else { w }
     };
-    let frame = Frame { psi0: wrap(start.theta), psi1: wrap(end.theta) };
+    let frame = Frame { psi0: wrap(start.theta), psi1: wrap(end.theta), periods };
     let check = |c: Elastica| -> Option<TensionSolution> {
         let e = c.end();
         let dpos = (e.x - end.x).hypot(e.y - end.y) / d;
@@ -160,21 +244,33 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
         return Ok(StationaryResult { solutions: vec![StationaryCurve { solution: sol, stable: Some(true), lowest_mode: f64::INFINITY }], minimizer: Some(0) });
     }
     let (s_n, e_n) = (Pose::new(0.0, 0.0, frame.psi0), Pose::new(1.0, 0.0, frame.psi1));
-    let mut found: Vec<TensionSolution> = Vec::new();
+    // Seeds: every tension solution at the seed tensions; each branch is
+    // traced both ways from its first seed, and seeds it passes are skipped.
+    let mut seeds: Vec<Point> = Vec::new();
     for &sigma in &SEED_SIGMAS {
         let Ok(r) = solve_tension(s_n, e_n, sigma, periods) else { continue };
-        for s in &r.solutions {
-            let c = s.curve;
-            let u0 = [c.kappa0(), c.dkappa0(), c.sigma()];
-            let Some(u) = frame.continue_to(u0, c.length(), lstar) else { continue };
-            let Ok(unit) = Elastica::new(s_n, u[2], u[0], u[1], lstar) else { continue };
-            if unit.period().is_finite() && lstar > periods as f64 * unit.period() * (1.0 + 1e-9) {
-                continue;
-            }
-            // In the caller's frame.
-            if let Some(sol) = Elastica::new(start, u[2] / (d * d), u[0] / d, u[1] / (d * d), length).ok().and_then(check) {
-                found.push(sol);
-            }
+        seeds.extend(r.solutions.iter().map(|s| [s.curve.kappa0(), s.curve.dkappa0(), sigma, s.curve.length()]));
+    }
+    let lmax = 4.0 * lstar.max(seeds.iter().fold(1.0, |a, s| a.max(s[LEN])));
+    let (mut hits, mut passed) = (Vec::new(), Vec::new());
+    for seed in &seeds {
+        if passed.iter().any(|p| same(p, seed)) {
+            continue;
+        }
+        passed.push(*seed);
+        for dir in [1.0, -1.0] {
+            frame.trace(*seed, dir, lstar, lmax, &mut hits, &mut passed);
+        }
+    }
+    let mut found: Vec<TensionSolution> = Vec::new();
+    for u in hits {
+        let Some(unit) = frame.curve(&u) else { continue };
+        if unit.period().is_finite() && lstar > periods as f64 * unit.period() * (1.0 + 1e-9) {
+            continue;
+        }
+        // In the caller's frame.
+        if let Some(sol) = Elastica::new(start, u[SIG] / (d * d), u[0] / d, u[1] / (d * d), length).ok().and_then(check) {
+            found.push(sol);
         }
     }
     dedupe_and_sort(&mut found, periods, |s| s.curve.bending_energy());

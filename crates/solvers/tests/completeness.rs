@@ -9,93 +9,8 @@ use std::f64::consts::{FRAC_PI_2, PI, TAU};
 use truespline_core::{Elastica, Pose};
 use truespline_solvers::{kappa_m_bound, solve_tension, solve_tension_sampled, CELLS};
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545F4914F6CDD1D) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
-/// State y = (x, y, θ, κ, κ') and its derivatives w.r.t. (κ0, κ0', L):
-/// 5 + 15 numbers. The ODE is integrated on τ ∈ [0, 1] with s = Lτ.
-fn shoot(sigma: f64, k0: f64, dk0: f64, l: f64, steps: usize) -> ([f64; 5], [[f64; 3]; 5]) {
-    // z[0..5] state, z[5..20] sensitivities J[i][j] = ∂y_i/∂p_j at index 5 + 3i + j.
-    let rhs = |z: &[f64; 20]| -> [f64; 20] {
-        let (th, k, dk) = (z[2], z[3], z[4]);
-        let f = [th.cos(), th.sin(), k, dk, -0.5 * k * k * k + 0.5 * sigma * k];
-        let mut out = [0.0; 20];
-        for i in 0..5 {
-            out[i] = l * f[i];
-        }
-        // d/dτ J = L·(∂f/∂y)·J + (∂f/∂L)·e_L, with ∂(L f)/∂L = f.
-        for j in 0..3 {
-            let jt = z[5 + 6 + j];
-            let jk = z[5 + 9 + j];
-            let jdk = z[5 + 12 + j];
-            let d = [-th.sin() * jt, th.cos() * jt, jk, jdk, (-1.5 * k * k + 0.5 * sigma) * jk];
-            for i in 0..5 {
-                out[5 + 3 * i + j] = l * d[i] + if j == 2 { f[i] } else { 0.0 };
-            }
-        }
-        out
-    };
-    let mut z = [0.0; 20];
-    z[2] = FRAC_PI_2;
-    z[3] = k0;
-    z[4] = dk0;
-    z[5 + 9] = 1.0; // ∂κ/∂κ0
-    z[5 + 12 + 1] = 1.0; // ∂κ'/∂κ0'
-    let h = 1.0 / steps as f64;
-    for _ in 0..steps {
-        let a = rhs(&z);
-        let mut t = z;
-        for i in 0..20 {
-            t[i] = z[i] + 0.5 * h * a[i];
-        }
-        let b = rhs(&t);
-        for i in 0..20 {
-            t[i] = z[i] + 0.5 * h * b[i];
-        }
-        let c = rhs(&t);
-        for i in 0..20 {
-            t[i] = z[i] + h * c[i];
-        }
-        let d = rhs(&t);
-        for i in 0..20 {
-            z[i] += h / 6.0 * (a[i] + 2.0 * b[i] + 2.0 * c[i] + d[i]);
-        }
-    }
-    let mut jac = [[0.0; 3]; 5];
-    for i in 0..5 {
-        for j in 0..3 {
-            jac[i][j] = z[5 + 3 * i + j];
-        }
-    }
-    ([z[0], z[1], z[2], z[3], z[4]], jac)
-}
-
-fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
-    let det = |m: [[f64; 3]; 3]| {
-        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
-    };
-    let d = det(a);
-    if d.abs() < 1e-300 || !d.is_finite() {
-        return None;
-    }
-    let mut x = [0.0; 3];
-    for k in 0..3 {
-        let mut m = a;
-        for i in 0..3 {
-            m[i][k] = b[i];
-        }
-        x[k] = det(m) / d;
-    }
-    Some(x)
-}
+mod common;
+use common::{shoot, solve3, Rng};
 
 /// Newton on F(κ0, κ0', L) = (x − P¹, y − P², θ − θ1 mod 2π) from one
 /// start, then again with 16 times the integration steps: near-singular
@@ -110,14 +25,14 @@ fn newton_at(sigma: f64, p: [f64; 2], theta1: f64, mut u: [f64; 3], bound: f64, 
     for _ in 0..iters {
         let omega = u[0].abs() + u[1].abs().sqrt() + sigma.sqrt() + 1.0;
         let steps = ((per * omega * u[2]) as usize).clamp(200, max_steps);
-        let (y, j) = shoot(sigma, u[0], u[1], u[2], steps);
+        let (y, j) = shoot(FRAC_PI_2, sigma, u[0], u[1], u[2], steps);
         let dth = y[2] - theta1;
         let f = [y[0] - p[0], y[1] - p[1], dth - TAU * (dth / TAU).round()];
         let norm = f.iter().map(|v| v.abs()).fold(0.0, f64::max);
         if norm < 1e-11 {
             return Some(u);
         }
-        let a = [j[0], j[1], j[2]];
+        let a = [0, 1, 2].map(|i| [j[i][0], j[i][1], j[i][3]]);
         let step = solve3(a, [-f[0], -f[1], -f[2]])?;
         // Damped: limit the step to keep the iteration inside the search box.
         let scale = step.iter().zip([bound, bound * bound, 1.0]).map(|(s, b)| s.abs() / b).fold(0.0, f64::max);

@@ -2,8 +2,10 @@
 //! eigen-decomposition of the same reduced Hessian, and basic verdicts
 //! (the direct checks against SciPy are in tests/test_length.py).
 
+mod common;
+
 use nalgebra::DMatrix;
-use std::f64::consts::PI;
+use std::f64::consts::{PI, TAU};
 use truespline_core::{Elastica, Pose};
 use truespline_solvers::{fixed_length_lowest_mode, solve_length};
 
@@ -42,4 +44,87 @@ fn inertia_bisection_matches_the_dense_reduced_hessian() {
         }
     }
     assert!(checked >= 6);
+}
+
+/// Newton on the end conditions in (κ0, κ0', σ) at length `l`, RK4 shooting
+/// with `per` steps per unit of ω·L: `None` unless it converges to `tol`.
+fn shoot_newton(psi: [f64; 2], l: f64, mut u: [f64; 3], per: f64, iters: usize, tol: f64) -> Option<[f64; 3]> {
+    for _ in 0..iters {
+        let omega = u[0].abs() + u[1].abs().sqrt() + u[2].abs().sqrt() + 1.0;
+        let steps = ((per * omega * l) as usize).clamp(100, 200_000);
+        let (y, j) = common::shoot(psi[0], u[2], u[0], u[1], l, steps);
+        let dth = y[2] - psi[1];
+        let f = [y[0] - 1.0, y[1], dth - TAU * (dth / TAU).round()];
+        if f.iter().all(|v| v.abs() < tol) {
+            return Some(u);
+        }
+        let a = [0, 1, 2].map(|i| [j[i][0], j[i][1], j[i][2]]);
+        let step = common::solve3(a, [-f[0], -f[1], -f[2]])?;
+        // Damped to stay within the search region's scales.
+        let size = step[0].abs() / 2.0 + step[1].abs() / 8.0 + step[2].abs() / 50.0;
+        let damp = if size > 1.0 { 1.0 / size } else { 1.0 };
+        for k in 0..3 {
+            u[k] += damp * step[k];
+        }
+        if !u.iter().all(|v| v.is_finite()) || u[0].abs() > 200.0 || u[2].abs() > 1e5 {
+            return None;
+        }
+    }
+    None
+}
+
+/// Completeness against an independent brute force: multi-start Newton
+/// shooting on (κ0, κ0', σ) at the given length (RK4 with variational
+/// equations, 5 × 5 × 13 starts with σ from −1000 to 1000), coarse then
+/// fine, on 24 random problems (all end directions, L/chord in [1.1, 3]).
+/// Every shooting solution of at most one period (borderline ones aside)
+/// must be among solve_length's, to 1e-6. (The natural continuation in L
+/// used before missed 2 of these 50 curves.)
+#[test]
+fn no_stationary_curve_found_by_multistart_shooting_is_missed() {
+    use rayon::prelude::*;
+    let sigmas = [-1000.0, -300.0, -100.0, -30.0, -10.0, -3.0, 0.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0];
+    let results: Vec<(Vec<String>, usize)> = (0..24u64)
+        .into_par_iter()
+        .map(|i| {
+            let mut rng = common::Rng(0x5EED_F1ED ^ i.wrapping_mul(0x9E3779B97F4A7C15));
+            let psi = [TAU * rng.next() - PI, TAU * rng.next() - PI];
+            let l = 1.1 + 1.9 * rng.next();
+            let ours = solve_length(Pose::new(0.0, 0.0, psi[0]), Pose::new(1.0, 0.0, psi[1]), l, 1).unwrap();
+            let mut shot: Vec<[f64; 3]> = Vec::new();
+            for a in 0..5 {
+                for b in 0..5 {
+                    for &s in &sigmas {
+                        let u0 = [4.0 * (a as f64 - 2.0), 15.0 * (b as f64 - 2.0), s];
+                        let Some(u) = shoot_newton(psi, l, u0, 12.0, 40, 1e-7).and_then(|u| shoot_newton(psi, l, u, 400.0, 10, 1e-11)) else { continue };
+                        if !shot.iter().any(|v| (0..3).all(|k| (v[k] - u[k]).abs() < 1e-6 * (1.0 + u[k].abs()))) {
+                            shot.push(u);
+                        }
+                    }
+                }
+            }
+            let (mut missed, mut checked) = (Vec::new(), 0);
+            for u in shot {
+                let c = Elastica::new(Pose::new(0.0, 0.0, psi[0]), u[2], u[0], u[1], l).unwrap();
+                if c.periods() > 1.0 - 1e-6 {
+                    continue; // beyond one period, or borderline
+                }
+                checked += 1;
+                let hit = ours.solutions.iter().any(|s| {
+                    let c = &s.solution.curve;
+                    [c.kappa0(), c.dkappa0(), c.sigma()].iter().zip(u).all(|(x, y)| (x - y).abs() < 1e-6 * (1.0 + y.abs()))
+                });
+                if !hit {
+                    let have: Vec<[f64; 2]> = ours.solutions.iter().map(|s| [s.solution.curve.kappa0(), s.solution.curve.sigma()]).collect();
+                    missed.push(format!("problem {i} (psi {psi:?}, L {l}): shooting found kappa0={}, dkappa0={}, sigma={}; solver has {have:?}", u[0], u[1], u[2]));
+                }
+            }
+            (missed, checked)
+        })
+        .collect();
+    let missed: Vec<&String> = results.iter().flat_map(|r| &r.0).collect();
+    let checked: usize = results.iter().map(|r| r.1).sum();
+    assert!(missed.is_empty(), "{} missed:\n{}", missed.len(), missed.iter().map(|s| s.as_str()).collect::<Vec<_>>().join("\n"));
+    assert!(checked >= 40, "shooting found only {checked} curves");
+    println!("{checked} shooting solutions on 24 problems, all found by solve_length");
 }
