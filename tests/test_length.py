@@ -5,6 +5,7 @@ discretisation), bad input and the CLI."""
 
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -131,3 +132,24 @@ def test_cli_length_json(capsys):
     assert [s["minimizer"] for s in out["solutions"]].count(True) == 1
     assert main(["solve", "--start", "0,0,0", "--end", "1,0,0", "--length", "0.5"]) == 2
     assert "chord" in capsys.readouterr().err
+
+
+def test_near_chord_lengths_say_the_end_layers_cannot_be_resolved():
+    # An end turning by ψ towards the chord direction on the loop soliton
+    # θ = 4 arctan(exp(−a(s − s0))) adds ∫(1 − cos θ) ds = (4/a) sin²(ψ/4).
+    from scipy.integrate import quad
+
+    a, psi = 7.0, 1.9
+    s0 = math.log(math.tan(psi / 4)) / a
+    excess = quad(lambda s: 1 - math.cos(4 * math.atan(math.exp(-a * (s - s0)))), 0, 60 / a, epsabs=1e-13)[0]
+    assert excess == pytest.approx(4 / a * math.sin(psi / 4) ** 2, rel=1e-10)
+    # Length 1% above the chord with both ends turned by about 1.9: the
+    # end-layer tension is far above what double precision resolves.
+    p0, p1, length = 1.916, 1.935, 1.01073
+    res = ts.solve_length((0, 0, p0), (1, 0, p1), length)
+    t = 2 * (4 * (math.sin(p0 / 4) ** 2 + math.sin(p1 / 4) ** 2) / (length - 1)) ** 2
+    said = re.search(r"tension about ([0-9.e+-]+)/chord", res.message)
+    assert res.status == "no_solution" and said and float(said.group(1)) == pytest.approx(t, rel=1e-3) and "cannot be computed" in res.message
+    # Aligned tangents: the buckled strips (σ < 0) are found and no layer is needed.
+    res = ts.solve_length((0, 0, 0), (1, 0, 0), 1.01)
+    assert res.status == "ok" and all(s.sigma < 0 for s in res) and "layers" not in res.message

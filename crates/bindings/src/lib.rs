@@ -634,10 +634,16 @@ fn solve_length_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64)
     let r = py.allow_threads(|| truespline_solvers::solve_length(a, b, length, periods)).map_err(py_err)?;
     let sols: Vec<PySolution> = r.solutions.iter().map(|s| PySolution { inner: s.solution, stable: s.stable }).collect();
     let (status, msg) = match (sols.len(), r.minimizer) {
-        (0, _) => (
-            "no_solution",
-            format!("no stationary curve of length {length} and at most {periods} period(s) of its curvature was found between these poses"),
-        ),
+        (0, _) => {
+            let mut m = format!("no stationary curve of length {length} and at most {periods} period(s) of its curvature was found between these poses");
+            if let Some(t) = truespline_solvers::end_layer_tension(a, b, length).filter(|t| *t > truespline_solvers::RESOLVABLE_TENSION) {
+                m += &format!(
+                    "; this length is so near the chord that such curves turn at the ends in layers of tension about {t:.3e}/chord^2, above the {} that double precision resolves, so curves may exist that cannot be computed",
+                    truespline_solvers::RESOLVABLE_TENSION
+                );
+            }
+            ("no_solution", m)
+        }
         (n, None) => ("no_stable_minimizer", format!("no stable minimiser: none of the {n} stationary curve(s) of length {length} is a strict local minimum")),
         (n, Some(i)) => ("ok", format!("{n} stationary curve(s) of length {length}; solution {i} is the minimiser: the stable one of least energy")),
     };

@@ -28,20 +28,32 @@ use nalgebra::{Matrix4, Vector4};
 use std::f64::consts::{PI, TAU};
 use truespline_core::{Elastica, Error, Pose};
 
-/// Tensions (at unit chord) whose tension-problem solutions seed the search.
-const SEED_SIGMAS: [f64; 9] = [0.0, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0];
-/// Newton iterations per correction; accepted steps per traced direction.
+/// Tensions (at unit chord) whose tension-problem solutions seed the search
+/// (dense up to 2000: at large σ branches are many and tracing is hard).
+const SEED_SIGMAS: [f64; 13] = [0.0, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 200.0, 300.0, 500.0, 1000.0, 2000.0];
+/// Newton iterations for a crossing and for a continuation step (a step
+/// needing more is refused and halved); steps tried per traced direction.
 const NEWTON_STEPS: usize = 12;
+const STEP_NEWTON: usize = 6;
 const TRACE_STEPS: usize = 300;
 /// Largest and smallest step along a branch (scaled units, see `Frame::scale`).
 const STEP_MAX: f64 = 0.25;
 const STEP_MIN: f64 = 1e-7;
+/// Largest end residual accepted where rounding stops Newton's method (the
+/// closed form loses digits at large σ); the results are verified again.
+const FLOOR: f64 = 1e-11;
 /// Links of the coarser of the two discretisations deciding stability.
 pub const LENGTH_STABILITY_LINKS: usize = 200;
 
 /// A point of a branch of elastica through the data, in the unit-chord
 /// frame: `(κ0, κ0', σ, L)`.
 type Point = [f64; 4];
+/// ∂(residual)/∂(κ0, κ0', σ, L).
+type Jacobian = [[f64; 4]; 3];
+struct Residual {
+    r: [f64; 3],
+    dl: [f64; 3],
+}
 const LEN: usize = 3;
 const SIG: usize = 2;
 
@@ -61,62 +73,92 @@ impl Frame {
         Elastica::new(Pose::new(0.0, 0.0, self.psi0), p[SIG], p[0], p[1], p[LEN]).ok()
     }
 
-    /// End conditions: end point minus (1, 0), end angle minus ψ1 (mod 2π).
-    fn residual(&self, p: &Point) -> Option<[f64; 3]> {
+    /// End conditions: end point minus (1, 0), end angle minus ψ1 (mod 2π);
+    /// with their exact derivative in L (the end moves along its tangent and
+    /// turns by κ1).
+    fn residual(&self, p: &Point) -> Option<Residual> {
         let e = self.curve(p)?.end();
         let dth = e.theta - self.psi1;
-        Some([e.x - 1.0, e.y, dth - TAU * (dth / TAU).round()])
+        Some(Residual { r: [e.x - 1.0, e.y, dth - TAU * (dth / TAU).round()], dl: [e.theta.cos(), e.theta.sin(), e.kappa] })
     }
 
-    /// The residual's 3×4 Jacobian (forward differences in κ0, κ0', σ; the
-    /// L column exactly: the end moves along its tangent and turns by κ1).
-    fn jacobian(&self, p: &Point, r: &[f64; 3]) -> Option<[[f64; 4]; 3]> {
+    /// The residual's 3×4 Jacobian at `p` (central differences in κ0, κ0',
+    /// σ: at large σ the end depends on them almost through one combination,
+    /// the tangent comes from near-cancelling minors, and forward
+    /// differences lost branches there).
+    fn jacobian(&self, p: &Point, at: &Residual) -> Option<Jacobian> {
         let mut jac = [[0.0; 4]; 3];
         for j in 0..3 {
-            let h = 1e-7 * (1.0 + p[j].abs());
-            let mut q = *p;
-            q[j] += h;
-            let rq = self.residual(&q)?;
+            let h = 1e-8 * (1.0 + p[j].abs());
+            let (mut a, mut b) = (*p, *p);
+            a[j] += h;
+            b[j] -= h;
+            let (ra, rb) = (self.residual(&a)?.r, self.residual(&b)?.r);
             for i in 0..3 {
-                jac[i][j] = (rq[i] - r[i]) / h;
+                jac[i][j] = (ra[i] - rb[i]) / (2.0 * h);
             }
         }
-        let e = self.curve(p)?.end();
-        (jac[0][LEN], jac[1][LEN], jac[2][LEN]) = (e.theta.cos(), e.theta.sin(), e.kappa);
+        for i in 0..3 {
+            jac[i][LEN] = at.dl[i];
+        }
         Some(jac)
     }
 
     /// Newton's method for `residual(p) = 0` with the linear condition
     /// `c·p = v` (4 equations), halving steps that do not reduce the
-    /// residual; `None` unless it converges to 1e-13.
-    fn correct(&self, mut p: Point, c: &Point, v: f64) -> Option<Point> {
+    /// residual. Converged at a residual below 1e-13, or below
+    /// [`FLOOR`] where rounding stops the descent (the step is negligible or
+    /// no fraction of it helps); otherwise `None`. Also returns the Jacobian
+    /// of the last iteration (at the solution to within its last step, good
+    /// enough for a tangent).
+    fn correct(&self, mut p: Point, c: &Point, v: f64, iters: usize) -> Option<(Point, Jacobian)> {
         let cn = dot4(c, c).sqrt();
         let merit = |p: &Point, r: &[f64; 3]| r.iter().fold((dot4(c, p) - v).abs() / cn, |a, x| a.max(x.abs()));
-        let mut r = self.residual(&p)?;
-        for _ in 0..NEWTON_STEPS {
-            let m = merit(&p, &r);
+        let w = Self::scale(&p);
+        let mut at = self.residual(&p)?;
+        let mut jac = None;
+        let mut done = false;
+        for _ in 0..iters {
+            let m = merit(&p, &at.r);
             if m < 1e-13 {
-                return Some(p);
+                done = true;
+                break;
             }
-            let jac = self.jacobian(&p, &r)?;
-            let a = Matrix4::from_fn(|i, j| if i < 3 { jac[i][j] } else { c[j] });
-            let step = a.lu().solve(&Vector4::new(r[0], r[1], r[2], dot4(c, &p) - v))?;
+            let j = self.jacobian(&p, &at)?;
+            jac = Some(j);
+            let a = Matrix4::from_fn(|i, k| if i < 3 { j[i][k] } else { c[k] });
+            let step = a.lu().solve(&Vector4::new(at.r[0], at.r[1], at.r[2], dot4(c, &p) - v))?;
+            if m < FLOOR && (0..4).all(|i| step[i].abs() <= 1e-12 * w[i]) {
+                done = true;
+                break;
+            }
             let mut t = 1.0;
             loop {
                 let q = [p[0] - t * step[0], p[1] - t * step[1], p[2] - t * step[2], p[3] - t * step[3]];
                 if let Some(rq) = (q[LEN] > 0.0).then(|| self.residual(&q)).flatten() {
-                    if merit(&q, &rq) < m {
-                        (p, r) = (q, rq);
+                    if merit(&q, &rq.r) < m {
+                        (p, at) = (q, rq);
                         break;
                     }
                 }
                 t *= 0.5;
                 if t < 1e-4 {
-                    return None;
+                    done = m < FLOOR;
+                    break;
                 }
             }
+            if t < 1e-4 {
+                break;
+            }
         }
-        (merit(&p, &r) < 1e-13).then_some(p)
+        if !done {
+            return None;
+        }
+        let jac = match jac {
+            Some(j) => j,
+            None => self.jacobian(&p, &at)?,
+        };
+        Some((p, jac))
     }
 
     /// Scales of the unknowns near `p`, so that a step of 0.1 is a small
@@ -126,10 +168,9 @@ impl Frame {
     }
 
     /// Unit tangent of the branch at `p` in scaled coordinates (the null
-    /// vector of the scaled Jacobian, by signed 3×3 minors).
-    fn tangent(&self, p: &Point) -> Option<Point> {
+    /// vector of the scaled Jacobian `jac`, by signed 3×3 minors).
+    fn tangent(p: &Point, jac: &Jacobian) -> Option<Point> {
         let w = Self::scale(p);
-        let jac = self.jacobian(p, &self.residual(p)?)?;
         let m = |skip: usize| {
             let cols: Vec<usize> = (0..4).filter(|&j| j != skip).collect();
             nalgebra::Matrix3::from_fn(|i, k| jac[i][cols[k]] * w[cols[k]]).determinant()
@@ -146,10 +187,11 @@ impl Frame {
     /// starting in direction `dir` of L. Where it crosses `lstar` the
     /// crossing is solved at L = `lstar` and pushed to `hits`; where it
     /// crosses a seed tension, the point there is pushed to `passed`. Stops
-    /// after [`TRACE_STEPS`], beyond `periods + 1` periods, or when the
-    /// length leaves `[0, lmax]`.
-    fn trace(&self, seed: Point, dir: f64, lstar: f64, lmax: f64, hits: &mut Vec<Point>, passed: &mut Vec<Point>) {
-        let Some(mut t) = self.tangent(&seed) else { return };
+    /// after [`TRACE_STEPS`], beyond `periods + 1` periods, above `lmax` in
+    /// length or `sigma_max` in tension, or where no step down to
+    /// [`STEP_MIN`] is accepted.
+    fn trace(&self, seed: Point, dir: f64, sigmas: &[f64], [lstar, lmax, sigma_max]: [f64; 3], hits: &mut Vec<Point>, passed: &mut Vec<Point>) {
+        let Some(mut t) = self.residual(&seed).and_then(|at| self.jacobian(&seed, &at)).and_then(|j| Self::tangent(&seed, &j)) else { return };
         if t[LEN] * dir < 0.0 {
             t = t.map(|x| -x);
         }
@@ -158,9 +200,9 @@ impl Frame {
             let w = Self::scale(&p);
             let pred: Point = std::array::from_fn(|i| p[i] + h * w[i] * t[i]);
             let c: Point = std::array::from_fn(|i| t[i] / w[i]);
-            let next = self.correct(pred, &c, dot4(&c, &pred)).and_then(|q| {
+            let next = self.correct(pred, &c, dot4(&c, &pred), STEP_NEWTON).and_then(|(q, jac)| {
                 let dist = (0..4).map(|i| ((q[i] - pred[i]) / w[i]).powi(2)).sum::<f64>().sqrt();
-                let tq = self.tangent(&q)?;
+                let tq = Self::tangent(&q, &jac)?;
                 let turn = dot4(&tq, &t);
                 (dist <= 0.3 * h && turn.abs() >= 0.9).then(|| (q, if turn < 0.0 { tq.map(|x| -x) } else { tq }))
             });
@@ -176,18 +218,18 @@ impl Frame {
                     let f = (v - p[k]) / (q[k] - p[k]);
                     let mut e = [0.0; 4];
                     e[k] = 1.0;
-                    if let Some(x) = self.correct(std::array::from_fn(|i| p[i] + f * (q[i] - p[i])), &e, v) {
+                    if let Some((x, _)) = self.correct(std::array::from_fn(|i| p[i] + f * (q[i] - p[i])), &e, v, NEWTON_STEPS) {
                         out.push(x);
                     }
                 }
             };
             cross(LEN, lstar, hits);
-            for &s in &SEED_SIGMAS {
+            for &s in sigmas {
                 cross(SIG, s, passed);
             }
             (p, t, h) = (q, tq, (1.5 * h).min(STEP_MAX));
             let beyond = self.curve(&p).is_none_or(|c| c.periods() > self.periods as f64 + 1.0);
-            if beyond || p[LEN] > lmax {
+            if beyond || p[LEN] > lmax || p[SIG] > sigma_max {
                 return;
             }
         }
@@ -196,6 +238,23 @@ impl Frame {
 
 fn same(a: &Point, b: &Point) -> bool {
     (0..4).all(|i| (a[i] - b[i]).abs() <= 1e-7 * (1.0 + a[i].abs()))
+}
+
+/// Tension `σ·d²` (d the chord) of the curves of length `length` made of
+/// the chord and two end layers, the least over the ways each end can turn:
+/// at large σ an end turning by ψ adds `(4/a)·sin²(ψ/4)` to the length,
+/// `a = sqrt(σ/2)` (the loop soliton, see `solve_length`). Where this is
+/// above [`crate::RESOLVABLE_TENSION`] such curves cannot be resolved in
+/// double precision. `None` for bad data.
+pub fn end_layer_tension(start: Pose, end: Pose, length: f64) -> Option<f64> {
+    let n = crate::tension::Normalized::new(start, end, 0.0).ok()?;
+    let phi = (end.y - start.y).atan2(end.x - start.x);
+    let turn = |t: f64| {
+        let w = (t - phi).rem_euclid(TAU);
+        [w, TAU - w].map(|q| (q / 4.0).sin().powi(2)).into_iter().fold(f64::INFINITY, f64::min)
+    };
+    let a = 4.0 * (turn(start.theta) + turn(end.theta)) / (length / n.chord - 1.0);
+    (a.is_finite() && a > 0.0).then(|| 2.0 * a * a)
 }
 
 /// Every stationary curve found of `∫κ²` among curves of length `length`
@@ -244,10 +303,17 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
         return Ok(StationaryResult { solutions: vec![StationaryCurve { solution: sol, stable: Some(true), lowest_mode: f64::INFINITY }], minimizer: Some(0) });
     }
     let (s_n, e_n) = (Pose::new(0.0, 0.0, frame.psi0), Pose::new(1.0, 0.0, frame.psi1));
+    // At large σ a curve is the chord plus end layers and loops of width
+    // 1/a, a = sqrt(σ/2): a loop (at most periods + 1) adds 4/a to the
+    // length, an end at most 2/a. So L − 1 ≤ 4(periods + 2)/a bounds σ
+    // (taken 4 times over).
+    let excess = lstar - 1.0;
+    let sigma_max = (4.0 * 32.0 * (periods as f64 + 2.0).powi(2) / excess.powi(2)).max(4.0 * SEED_SIGMAS[SEED_SIGMAS.len() - 1]);
+    let sigmas = SEED_SIGMAS;
     // Seeds: every tension solution at the seed tensions; each branch is
     // traced both ways from its first seed, and seeds it passes are skipped.
     let mut seeds: Vec<Point> = Vec::new();
-    for &sigma in &SEED_SIGMAS {
+    for &sigma in &sigmas {
         let Ok(r) = solve_tension(s_n, e_n, sigma, periods) else { continue };
         seeds.extend(r.solutions.iter().map(|s| [s.curve.kappa0(), s.curve.dkappa0(), sigma, s.curve.length()]));
     }
@@ -259,7 +325,7 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
         }
         passed.push(*seed);
         for dir in [1.0, -1.0] {
-            frame.trace(*seed, dir, lstar, lmax, &mut hits, &mut passed);
+            frame.trace(*seed, dir, &sigmas, [lstar, lmax, sigma_max], &mut hits, &mut passed);
         }
     }
     let mut found: Vec<TensionSolution> = Vec::new();
@@ -363,3 +429,4 @@ pub fn fixed_length_stability(curve: &Elastica, links: usize) -> (Option<bool>, 
     let mu = 2.0 * m2 - m1;
     ((mu.abs() > DEGENERATE).then_some(mu > 0.0), mu)
 }
+

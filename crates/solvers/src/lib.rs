@@ -22,7 +22,7 @@ mod tension;
 pub use bounds::{kappa_m_bound, KappaBound};
 pub use comparison::{best_ellipse, clothoid_g1, cornu, cubic_min_energy, fresnel, min_energy_biarc, multi_arc, semicircle, two_arc, Comparison, FamilyCurve};
 pub use discrete::{first_minimizer, shoot, trajectories, trajectory_cost, Cost, Trajectory, MAX_LINKS, TRAJECTORY_TOL};
-pub use fixed_length::{fixed_length_lowest_mode, fixed_length_stability, solve_length, LENGTH_STABILITY_LINKS};
+pub use fixed_length::{end_layer_tension, fixed_length_lowest_mode, fixed_length_stability, solve_length, LENGTH_STABILITY_LINKS};
 pub use free::{free_length_lowest_mode, free_length_stability, solve_free, StationaryCurve, StationaryResult, DEGENERATE, SAME_CURVE, STABILITY_LINKS};
 pub use scale_invariant::{solve_scale_invariant, ScaleInvariantResult};
 pub use supplement::supplement_length;

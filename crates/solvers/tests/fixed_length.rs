@@ -73,58 +73,87 @@ fn shoot_newton(psi: [f64; 2], l: f64, mut u: [f64; 3], per: f64, iters: usize, 
     None
 }
 
-/// Completeness against an independent brute force: multi-start Newton
-/// shooting on (κ0, κ0', σ) at the given length (RK4 with variational
-/// equations, 5 × 5 × 13 starts with σ from −1000 to 1000), coarse then
-/// fine, on 24 random problems (all end directions, L/chord in [1.1, 3]).
-/// Every shooting solution of at most one period (borderline ones aside)
-/// must be among solve_length's, to 1e-6. (The natural continuation in L
-/// used before missed 2 of these 50 curves.)
+/// Shooting solutions of at most one period (borderline ones aside) for
+/// the data (0, 0, ψ0) → (1, 0, ψ1), length `l`, that solve_length does not
+/// list (κ0, κ0', σ to 1e-6), and the number checked. Multi-start Newton
+/// on (κ0, κ0', σ): 5 × 5 × 13 starts with σ from −1000 to 1000, coarse
+/// then fine.
+fn brute_force_misses(psi: [f64; 2], l: f64, label: &str) -> (Vec<String>, usize) {
+    let sigmas = [-1000.0, -300.0, -100.0, -30.0, -10.0, -3.0, 0.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0];
+    let ours = solve_length(Pose::new(0.0, 0.0, psi[0]), Pose::new(1.0, 0.0, psi[1]), l, 1).unwrap();
+    let mut shot: Vec<[f64; 3]> = Vec::new();
+    for a in 0..5 {
+        for b in 0..5 {
+            for &s in &sigmas {
+                let u0 = [4.0 * (a as f64 - 2.0), 15.0 * (b as f64 - 2.0), s];
+                let Some(u) = shoot_newton(psi, l, u0, 12.0, 40, 1e-7).and_then(|u| shoot_newton(psi, l, u, 400.0, 10, 1e-11)) else { continue };
+                if !shot.iter().any(|v| (0..3).all(|k| (v[k] - u[k]).abs() < 1e-6 * (1.0 + u[k].abs()))) {
+                    shot.push(u);
+                }
+            }
+        }
+    }
+    let (mut missed, mut checked) = (Vec::new(), 0);
+    for u in shot {
+        let c = Elastica::new(Pose::new(0.0, 0.0, psi[0]), u[2], u[0], u[1], l).unwrap();
+        if c.periods() > 1.0 - 1e-6 {
+            continue; // beyond one period, or borderline
+        }
+        checked += 1;
+        let hit = ours.solutions.iter().any(|s| {
+            let c = &s.solution.curve;
+            [c.kappa0(), c.dkappa0(), c.sigma()].iter().zip(u).all(|(x, y)| (x - y).abs() < 1e-6 * (1.0 + y.abs()))
+        });
+        if !hit {
+            let have: Vec<[f64; 2]> = ours.solutions.iter().map(|s| [s.solution.curve.kappa0(), s.solution.curve.sigma()]).collect();
+            missed.push(format!("{label} (psi {psi:?}, L {l}): shooting found kappa0={}, dkappa0={}, sigma={}; solver has {have:?}", u[0], u[1], u[2]));
+        }
+    }
+    (missed, checked)
+}
+
+fn assert_none_missed(results: &[(Vec<String>, usize)], at_least: usize) {
+    let missed: Vec<&String> = results.iter().flat_map(|r| &r.0).collect();
+    let checked: usize = results.iter().map(|r| r.1).sum();
+    assert!(missed.is_empty(), "{} missed:\n{}", missed.len(), missed.iter().map(|s| s.as_str()).collect::<Vec<_>>().join("\n"));
+    assert!(checked >= at_least, "shooting found only {checked} curves");
+    println!("{checked} shooting solutions on {} problems, all found by solve_length", results.len());
+}
+
+/// Completeness against the brute force on 24 random problems (all end
+/// directions, L/chord in [1.1, 3]). (Natural continuation in L, used
+/// before, missed 2 of these 50 curves.)
 #[test]
 fn no_stationary_curve_found_by_multistart_shooting_is_missed() {
     use rayon::prelude::*;
-    let sigmas = [-1000.0, -300.0, -100.0, -30.0, -10.0, -3.0, 0.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0];
     let results: Vec<(Vec<String>, usize)> = (0..24u64)
         .into_par_iter()
         .map(|i| {
             let mut rng = common::Rng(0x5EED_F1ED ^ i.wrapping_mul(0x9E3779B97F4A7C15));
             let psi = [TAU * rng.next() - PI, TAU * rng.next() - PI];
-            let l = 1.1 + 1.9 * rng.next();
-            let ours = solve_length(Pose::new(0.0, 0.0, psi[0]), Pose::new(1.0, 0.0, psi[1]), l, 1).unwrap();
-            let mut shot: Vec<[f64; 3]> = Vec::new();
-            for a in 0..5 {
-                for b in 0..5 {
-                    for &s in &sigmas {
-                        let u0 = [4.0 * (a as f64 - 2.0), 15.0 * (b as f64 - 2.0), s];
-                        let Some(u) = shoot_newton(psi, l, u0, 12.0, 40, 1e-7).and_then(|u| shoot_newton(psi, l, u, 400.0, 10, 1e-11)) else { continue };
-                        if !shot.iter().any(|v| (0..3).all(|k| (v[k] - u[k]).abs() < 1e-6 * (1.0 + u[k].abs()))) {
-                            shot.push(u);
-                        }
-                    }
-                }
-            }
-            let (mut missed, mut checked) = (Vec::new(), 0);
-            for u in shot {
-                let c = Elastica::new(Pose::new(0.0, 0.0, psi[0]), u[2], u[0], u[1], l).unwrap();
-                if c.periods() > 1.0 - 1e-6 {
-                    continue; // beyond one period, or borderline
-                }
-                checked += 1;
-                let hit = ours.solutions.iter().any(|s| {
-                    let c = &s.solution.curve;
-                    [c.kappa0(), c.dkappa0(), c.sigma()].iter().zip(u).all(|(x, y)| (x - y).abs() < 1e-6 * (1.0 + y.abs()))
-                });
-                if !hit {
-                    let have: Vec<[f64; 2]> = ours.solutions.iter().map(|s| [s.solution.curve.kappa0(), s.solution.curve.sigma()]).collect();
-                    missed.push(format!("problem {i} (psi {psi:?}, L {l}): shooting found kappa0={}, dkappa0={}, sigma={}; solver has {have:?}", u[0], u[1], u[2]));
-                }
-            }
-            (missed, checked)
+            brute_force_misses(psi, 1.1 + 1.9 * rng.next(), &format!("problem {i}"))
         })
         .collect();
-    let missed: Vec<&String> = results.iter().flat_map(|r| &r.0).collect();
-    let checked: usize = results.iter().map(|r| r.1).sum();
-    assert!(missed.is_empty(), "{} missed:\n{}", missed.len(), missed.iter().map(|s| s.as_str()).collect::<Vec<_>>().join("\n"));
-    assert!(checked >= 40, "shooting found only {checked} curves");
-    println!("{checked} shooting solutions on 24 problems, all found by solve_length");
+    assert_none_missed(&results, 40);
+}
+
+/// Problems with stationary curves at large tension (σ from 150 to 430 at
+/// unit chord) that were lost by tracing with a forward-difference Jacobian
+/// (there the end conditions depend on (κ0, κ0', σ) almost through one
+/// combination) and, two of them, with seeds only up to σ = 300.
+#[test]
+fn large_tension_curves_are_not_missed() {
+    use rayon::prelude::*;
+    let cases = [
+        [0.8404592323410889, -0.16527484391408565, 1.286646256217056],
+        [1.149042149244712, -0.36550376267058615, 1.3040027221632577],
+        [-0.8648186170220422, 0.6556210150317185, 1.4145105666253566],
+        [-0.33154674857096456, -0.8030919838702743, 1.273394177994997],
+        [0.7866422842241279, 0.43859980811473287, 1.4520906913732146],
+        [-0.9796581032900081, -0.047008632202317546, 1.3995373406248974],
+        [0.17476833915391832, 0.9770136157240763, 1.5330998817551564],
+        [0.5573514030146085, 0.43189072203541623, 1.6105254380600946],
+    ];
+    let results: Vec<(Vec<String>, usize)> = cases.par_iter().enumerate().map(|(i, c)| brute_force_misses([c[0], c[1]], c[2], &format!("case {i}"))).collect();
+    assert_none_missed(&results, 12);
 }
