@@ -600,26 +600,15 @@ fn solve_scale_invariant_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, 
 fn solve_free_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64), periods: u32) -> PyResult<(Vec<PySolution>, &'static str, String, Option<usize>)> {
     let (a, b) = (Pose::new(start.0, start.1, start.2), Pose::new(end.0, end.1, end.2));
     let r = py.allow_threads(|| truespline_solvers::solve_free(a, b, periods)).map_err(py_err)?;
-    let sols: Vec<PySolution> = r.solutions.iter().map(|s| PySolution { inner: s.solution, stable: s.stable }).collect();
-    let undecided = r.solutions.iter().filter(|s| s.stable.is_none()).count();
-    let (status, msg) = match (sols.len(), r.minimizer) {
-        (0, _) => (
-            "no_solution",
-            format!(
-                "no stationary curve of the free-length energy int(kappa^2) (a sigma = 0 elastica) of at most {periods} period(s) of its \
-                 curvature joins these poses, so there is no curve of least energy among such curves"
-            ),
-        ),
-        (n, None) => (
-            "no_stable_minimizer",
-            format!(
-                "no stable minimiser: none of the {n} stationary curve(s) is a strict local minimum ({undecided} with a degenerate second \
-                 variation, the rest unstable); the energy decreases as the curve grows without bound"
-            ),
-        ),
-        (n, Some(i)) => ("ok", format!("{n} stationary curve(s); solution {i} is the minimiser: the stable one of least energy")),
-    };
-    Ok((sols, status, msg, r.minimizer))
+    let none = format!(
+        "no stationary curve of the free-length energy int(kappa^2) (a sigma = 0 elastica) of at most {periods} period(s) of its \
+         curvature joins these poses, so there is no curve of least energy among such curves"
+    );
+    // With the length free the infimum of int(kappa^2) is 0 (a curve of
+    // length L turning by a bounded angle can have energy O(1/L)), attained
+    // only by straight data: without a local minimum the energy falls as the
+    // curve grows.
+    Ok(stationary_out(&r, none, String::new(), "; the energy decreases as the curve grows without bound"))
 }
 
 /// Kallay's fixed-length problem: the stationary curves of ``∫κ²`` among
@@ -632,22 +621,31 @@ fn solve_free_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64), 
 fn solve_length_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64), length: f64, periods: u32) -> PyResult<(Vec<PySolution>, &'static str, String, Option<usize>)> {
     let (a, b) = (Pose::new(start.0, start.1, start.2), Pose::new(end.0, end.1, end.2));
     let r = py.allow_threads(|| truespline_solvers::solve_length(a, b, length, periods)).map_err(py_err)?;
+    let mut none = format!("no stationary curve of length {length} and at most {periods} period(s) of its curvature was found between these poses");
+    if let Some(t) = truespline_solvers::end_layer_tension(a, b, length).filter(|t| *t > truespline_solvers::RESOLVABLE_TENSION) {
+        none += &format!(
+            "; this length is so near the chord that such curves turn at the ends in layers of tension about {t:.3e}/chord^2, above the {} that double precision resolves, so curves may exist that cannot be computed",
+            truespline_solvers::RESOLVABLE_TENSION
+        );
+    }
+    Ok(stationary_out(&r, none, format!(" of length {length}"), ""))
+}
+
+/// Solutions, status, message and minimiser of a free- or fixed-length
+/// result: `none` is the message when there is no curve, `what` qualifies
+/// "stationary curve(s)", `unstable` ends the no-stable-minimiser message.
+fn stationary_out(r: &truespline_solvers::StationaryResult, none: String, what: String, unstable: &str) -> (Vec<PySolution>, &'static str, String, Option<usize>) {
     let sols: Vec<PySolution> = r.solutions.iter().map(|s| PySolution { inner: s.solution, stable: s.stable }).collect();
+    let undecided = r.solutions.iter().filter(|s| s.stable.is_none()).count();
     let (status, msg) = match (sols.len(), r.minimizer) {
-        (0, _) => {
-            let mut m = format!("no stationary curve of length {length} and at most {periods} period(s) of its curvature was found between these poses");
-            if let Some(t) = truespline_solvers::end_layer_tension(a, b, length).filter(|t| *t > truespline_solvers::RESOLVABLE_TENSION) {
-                m += &format!(
-                    "; this length is so near the chord that such curves turn at the ends in layers of tension about {t:.3e}/chord^2, above the {} that double precision resolves, so curves may exist that cannot be computed",
-                    truespline_solvers::RESOLVABLE_TENSION
-                );
-            }
-            ("no_solution", m)
-        }
-        (n, None) => ("no_stable_minimizer", format!("no stable minimiser: none of the {n} stationary curve(s) of length {length} is a strict local minimum")),
-        (n, Some(i)) => ("ok", format!("{n} stationary curve(s) of length {length}; solution {i} is the minimiser: the stable one of least energy")),
+        (0, _) => ("no_solution", none),
+        (n, None) => (
+            "no_stable_minimizer",
+            format!("no stable minimiser: none of the {n} stationary curve(s){what} is a strict local minimum ({undecided} with a degenerate second variation, the rest unstable){unstable}"),
+        ),
+        (n, Some(i)) => ("ok", format!("{n} stationary curve(s){what}; solution {i} is the minimiser: the stable one of least energy")),
     };
-    Ok((sols, status, msg, r.minimizer))
+    (sols, status, msg, r.minimizer)
 }
 
 /// Horn's comparison curves for his symmetric problem (one quadrant, width

@@ -22,7 +22,7 @@
 //! resolutions, Richardson-extrapolated as in `free`.
 
 use crate::free::{StationaryCurve, StationaryResult, DEGENERATE};
-use crate::tension::{dedupe_and_sort, solve_tension, Objective, TensionSolution, ACCEPT, MAX_PERIODS};
+use crate::tension::{dedupe_and_sort, solve_tension, Objective, TensionSolution, MAX_PERIODS};
 use crate::discrete::{lowest_by_bisection, tridiag};
 use nalgebra::{Matrix4, Vector4};
 use std::f64::consts::{PI, TAU};
@@ -282,13 +282,7 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
         if w > PI { w - TAU } else { w }
     };
     let frame = Frame { psi0: wrap(start.theta), psi1: wrap(end.theta), periods };
-    let check = |c: Elastica| -> Option<TensionSolution> {
-        let e = c.end();
-        let dpos = (e.x - end.x).hypot(e.y - end.y) / d;
-        let dang = e.theta - end.theta;
-        let err = dpos.max((dang - TAU * (dang / TAU).round()).abs());
-        (err <= ACCEPT).then_some(TensionSolution { curve: c, objective: Objective::FixedLength, extra_periods: 0, end_error: err })
-    };
+    let check = |c: Elastica| TensionSolution::verified(c, end, d, Objective::FixedLength, 0);
     if lstar < 1.0 - 1e-12 {
         return Err(Error::OutOfRange { name: "length", value: length, expected: "a length of at least the chord |end - start|" });
     }

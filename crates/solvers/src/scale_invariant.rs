@@ -29,7 +29,7 @@
 //! checked directly. Each curve is then scaled to the caller's chord.
 
 use crate::roots::zeros_between;
-use crate::tension::{dedupe_and_sort, Objective, TensionSolution, ACCEPT, CELLS, MAX_PERIODS};
+use crate::tension::{dedupe_and_sort, Objective, TensionSolution, CELLS, MAX_PERIODS};
 use std::f64::consts::{PI, TAU};
 use truespline_core::{Elastica, Error, Pose};
 
@@ -114,11 +114,7 @@ impl Problem {
         if !(curve.length() > 0.0) {
             return None;
         }
-        let end = curve.end();
-        let dpos = (end.x - self.end.x).hypot(end.y - self.end.y) / self.chord;
-        let dang = end.theta - self.end.theta;
-        let err = dpos.max((dang - TAU * (dang / TAU).round()).abs());
-        (err <= ACCEPT).then_some(TensionSolution { curve, objective: obj, extra_periods: j, end_error: err })
+        TensionSolution::verified(curve, self.end, self.chord, obj, j)
     }
 }
 

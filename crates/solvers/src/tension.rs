@@ -110,6 +110,17 @@ pub struct TensionSolution {
 }
 
 impl TensionSolution {
+    /// `curve` as a solution for the end pose `end` (chord `chord`), if its
+    /// end misses by at most [`ACCEPT`]: the one verification every solver
+    /// applies in the caller's frame.
+    pub(crate) fn verified(curve: Elastica, end: Pose, chord: f64, objective: Objective, extra_periods: u32) -> Option<Self> {
+        let e = curve.end();
+        let dpos = (e.x - end.x).hypot(e.y - end.y) / chord;
+        let dang = e.theta - end.theta;
+        let end_error = dpos.max((dang - TAU * (dang / TAU).round()).abs());
+        (end_error <= ACCEPT).then_some(TensionSolution { curve, objective, extra_periods, end_error })
+    }
+
     /// Total energy ∫(κ² + σ) ds.
     pub fn total_energy(&self) -> f64 {
         self.curve.total_energy()
@@ -267,12 +278,7 @@ impl Search {
     fn verify(&self, c: &Elastica, obj: Objective, j: u32) -> Option<TensionSolution> {
         let d = self.norm.chord;
         let curve = Elastica::new(self.start, self.sigma, c.kappa0() / d, c.dkappa0() / (d * d), c.length() * d).ok()?;
-        let e = curve.end();
-        let dpos = (e.x - self.end.x).hypot(e.y - self.end.y) / d;
-        let dang = e.theta - self.end.theta;
-        let dang = (dang - TAU * (dang / TAU).round()).abs();
-        let err = dpos.max(dang);
-        (err <= ACCEPT).then_some(TensionSolution { curve, objective: obj, extra_periods: j, end_error: err })
+        TensionSolution::verified(curve, self.end, d, obj, j)
     }
 }
 
