@@ -248,6 +248,10 @@ fn probe_minimum(f: &mut dyn FnMut(f64) -> Option<[f64; 2]>, coord: usize, a: f6
     let (Some(mut f1), Some(mut f2)) = (at(f, coord, x1), at(f, coord, x2)) else { return vec![] };
     let Some(fa) = at(f, coord, a) else { return vec![] };
     for _ in 0..GOLDEN_STEPS {
+        // Done at the rounding level of f or of the parameter.
+        if f1.abs().min(f2.abs()) <= NOISE || hi - lo <= 1e-13 * scale {
+            break;
+        }
         for (x, fx) in [(x1, f1), (x2, f2)] {
             if fx * fa < 0.0 {
                 // A close pair of zeros: one on each side of x.

@@ -41,8 +41,9 @@ use truespline_core::{Elastica, Error, Pose, Regime};
 /// Sampling density: the tanh-sinh points of each subinterval are spaced in
 /// its middle as `CELLS` uniform cells would be across the whole search
 /// range (see `zeros_between`). In the cross-check against 8 times as many
-/// (tests/completeness.rs) a third of this density already lost nothing.
-pub const CELLS: usize = 25;
+/// (tests/completeness.rs) a third of 25 already lost nothing; 16 finds the
+/// same 66,609 solutions as 25 on 20,000 random problems, 35 % faster.
+pub const CELLS: usize = 16;
 /// At least this many tanh-sinh cells per subinterval.
 const MIN_CELLS: usize = 8;
 /// A candidate is a solution when its end point misses by at most this
