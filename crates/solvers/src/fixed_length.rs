@@ -12,8 +12,12 @@
 //! by Newton's method at that length. A branch passing another grid point
 //! is not traced again from it. Every result is verified in the caller's
 //! frame. This is not proven complete (a branch that meets no grid tension
-//! within one period is not reached); a test compares it with multi-start
-//! shooting.
+//! within one period is not reached); tests compare it with multi-start
+//! shooting. Where L is within a few per cent of the chord and the end
+//! tangents are not along it, the curves turn in end layers whose tension
+//! ([`end_layer_tension`]) exceeds what double precision resolves
+//! ([`crate::RESOLVABLE_TENSION`]); none is then found, and the no-solution
+//! message of the bindings says why.
 //!
 //! Stability (a strict local minimum among curves of the same length and
 //! ends): the lowest eigenvalue of the reduced Hessian of the discretised
