@@ -399,7 +399,7 @@ impl Discretised {
 }
 
 /// Lowest eigenvalue of the reduced Hessian of the discretised fixed-length
-/// problem at `curve` on `links` links (see [`Discretised`]), in units of the
+/// problem at `curve` on `links` links (see `Discretised`), in units of the
 /// lowest eigenvalue `(2/h)(π/N)²` of its bending part, by bisection on the
 /// inertia.
 pub fn fixed_length_lowest_mode(curve: &Elastica, links: usize) -> Option<f64> {
