@@ -51,3 +51,18 @@ def test_barrier_pushes_the_largest_turn_below_k():
     largest = [float(np.abs(np.diff(ts.trajectory(100, math.pi / 2, 0.0, barrier=(k, m)).psi)).max()) for m in (2, 4, 8, 16)]
     assert largest == sorted(largest, reverse=True)
     assert largest[0] > k and all(x < k for x in largest[1:])
+
+
+def test_fixed_length_branch_through_horns_data_has_an_inflection_at_his_length():
+    # The report's claim: along the fixed-length minimiser σ ≥ 0 on both
+    # sides of Horn's length and 0 there, so E(L) falls through it (dE/dL = −σ).
+    import numpy as np
+
+    from truespline.report.horn import fixed_length_branch
+
+    g = math.gamma(0.25)
+    horn = g**4 / (2 * math.pi) ** 2
+    rows = fixed_length_branch([horn - 0.4, horn - 0.1, horn, horn + 0.1, horn + 0.4])
+    assert abs(rows[2, 2]) < 1e-9 and rows[2, 1] == pytest.approx(2 * (2 * math.pi) ** 3 / g**4, rel=1e-12)
+    assert np.all(rows[[0, 1, 3, 4], 2] > 1e-6)
+    assert np.all(np.diff(rows[:, 1]) < 0)

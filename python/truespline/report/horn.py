@@ -2,7 +2,8 @@
 Horn's closed forms and printed digits; his comparison curves (semicircle,
 two arcs, ellipse, n arcs, Cornu spiral) next to his numbers; the
 stationary family of his figure 6; the fold at his data (his curve is not a
-strict local minimum); and a map of where a stable minimiser exists."""
+strict local minimum); a map of where a stable minimiser exists; and
+Kallay's fixed-length minimisers through his data as the length varies."""
 
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ import os
 import numpy as np
 
 from truespline import _core
-from truespline.solve import solve_free, solve_tension
+from truespline.solve import solve_free, solve_length, solve_tension
 
 PRINTED = {"c": "0.8346268416…", "H": "1.669253683…", "L": "2.188439615…", "E": "1.435540022…", "E·L": "π"}
 # Horn's printed numbers for the comparison curves: (E, L, H, parameter).
@@ -178,6 +179,51 @@ def _stability_map(out_dir):
     )
 
 
+def fixed_length_branch(lengths):
+    """The fixed-length minimiser through Horn's data (full curve, chord 2)
+    at each length: rows (L, E, σ) of its bending energy and multiplier,
+    NaN where there is none."""
+    rows = []
+    for length in lengths:
+        best = solve_length(*DATA, float(length)).minimizer
+        rows.append((length, best.bending_energy, best.sigma) if best else (length, math.nan, math.nan))
+    return np.array(rows)
+
+
+def _fixed_length(out_dir, horn_length):
+    plt = _plt()
+    branch = fixed_length_branch(np.linspace(2.1, 9.0, 70))
+    fig, ax = plt.subplots(1, 3, figsize=(16, 5))
+    ax[0].plot(branch[:, 0], branch[:, 1], "k")
+    ax[1].plot(branch[:, 0], branch[:, 2], "k")
+    for a, lab in ((ax[0], "∫κ² of the minimiser"), (ax[1], "σ, the multiplier (dE/dL = −σ)")):
+        a.axvline(horn_length, color="#D55E00", ls=":", label="Horn's length")
+        a.set_xlabel("length L (chord 2)")
+        a.set_ylabel(lab)
+        a.legend(fontsize=8)
+    ax[1].set_yscale("symlog", linthresh=1e-2)
+    ax[0].set_title("fixed length: energy of the minimiser")
+    ax[1].set_title("σ ≥ 0 on both sides, 0 only at Horn's length")
+    for length in (2.5, 3.5, horn_length, 6.0, 9.0):
+        best = solve_length(*DATA, float(length)).minimizer
+        smp = best.curve.sample(600)
+        ax[2].plot(smp.x, smp.y, lw=2 if length == horn_length else 1, label=f"L = {length:.3f}, σ = {best.sigma:.3g}")
+    ax[2].set_aspect("equal")
+    ax[2].legend(fontsize=8)
+    ax[2].set_title("minimisers through Horn's data")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "horn_fixed_length.svg"))
+    plt.close(fig)
+    return (
+        "<h3>Kallay's fixed-length curves through Horn's data</h3><p>The stable fixed-length minimiser "
+        "(<code>solve_length</code>) for L from 2.1 to 9 (chord 2; nearer the chord the end layers are beyond double "
+        "precision, and the solver says so). Along this branch dE/dL = −σ. σ vanishes only at Horn's length "
+        f"{horn_length:.6f}, where the curve is Horn's, and is positive on both sides. So E(L) has a horizontal "
+        "inflection there, not a minimum: lengthening Horn's curve and re-optimising lowers the energy, the same "
+        "fold seen above from the free-length side.</p><img src='horn_fixed_length.svg' alt='fixed-length branch'>"
+    )
+
+
 def build(out_dir: str) -> str:
     from truespline.report import table
 
@@ -206,4 +252,5 @@ def build(out_dir: str) -> str:
         + _comparison(cur, out_dir)
         + _family_and_fold(out_dir)
         + _stability_map(out_dir)
+        + _fixed_length(out_dir, 2 * closed["L"])
     )
