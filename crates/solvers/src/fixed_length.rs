@@ -194,7 +194,7 @@ impl Frame {
     /// after [`TRACE_STEPS`], beyond `periods + 1` periods, above `lmax` in
     /// length or `sigma_max` in tension, or where no step down to
     /// [`STEP_MIN`] is accepted.
-    fn trace(&self, seed: Point, dir: f64, sigmas: &[f64], [lstar, lmax, sigma_max]: [f64; 3], hits: &mut Vec<Point>, passed: &mut Vec<Point>) {
+    fn trace(&self, seed: Point, dir: f64, [lstar, lmax, sigma_max]: [f64; 3], hits: &mut Vec<Point>, passed: &mut Vec<Point>) {
         let Some(mut t) = self.residual(&seed).and_then(|at| self.jacobian(&seed, &at)).and_then(|j| Self::tangent(&seed, &j)) else { return };
         if t[LEN] * dir < 0.0 {
             t = t.map(|x| -x);
@@ -228,7 +228,7 @@ impl Frame {
                 }
             };
             cross(LEN, lstar, hits);
-            for &s in sigmas {
+            for &s in &SEED_SIGMAS {
                 cross(SIG, s, passed);
             }
             (p, t, h) = (q, tq, (1.5 * h).min(STEP_MAX));
@@ -307,11 +307,10 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
     // (taken 4 times over).
     let excess = lstar - 1.0;
     let sigma_max = (4.0 * 32.0 * (periods as f64 + 2.0).powi(2) / excess.powi(2)).max(4.0 * SEED_SIGMAS[SEED_SIGMAS.len() - 1]);
-    let sigmas = SEED_SIGMAS;
     // Seeds: every tension solution at the seed tensions; each branch is
     // traced both ways from its first seed, and seeds it passes are skipped.
     let mut seeds: Vec<Point> = Vec::new();
-    for &sigma in &sigmas {
+    for &sigma in &SEED_SIGMAS {
         let Ok(r) = solve_tension(s_n, e_n, sigma, periods) else { continue };
         seeds.extend(r.solutions.iter().map(|s| [s.curve.kappa0(), s.curve.dkappa0(), sigma, s.curve.length()]));
     }
@@ -323,7 +322,7 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
         }
         passed.push(*seed);
         for dir in [1.0, -1.0] {
-            frame.trace(*seed, dir, &sigmas, [lstar, lmax, sigma_max], &mut hits, &mut passed);
+            frame.trace(*seed, dir, [lstar, lmax, sigma_max], &mut hits, &mut passed);
         }
     }
     let mut found: Vec<TensionSolution> = Vec::new();
