@@ -32,9 +32,21 @@ use nalgebra::{Matrix4, Vector4};
 use std::f64::consts::{PI, TAU};
 use truespline_core::{Elastica, Error, Pose};
 
-/// Tensions (at unit chord) whose tension-problem solutions seed the search
-/// (dense up to 2000: at large σ branches are many and tracing is hard).
-const SEED_SIGMAS: [f64; 13] = [0.0, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 200.0, 300.0, 500.0, 1000.0, 2000.0];
+/// Tensions (at unit chord) whose tension-problem solutions seed the search:
+/// 0 and 0.1·1.5^k, k = 0..24 (up to 1683). Branches can be closed loops within a factor
+/// 2 of σ (met with 2 periods between σ = 3.5 and 5.7), and at large σ they
+/// are many and hard to trace.
+const SEED_SIGMAS: [f64; 26] = {
+    let mut s = [0.0; 26];
+    let mut k = 1;
+    let mut v = 0.1;
+    while k < 26 {
+        s[k] = v;
+        v *= 1.5;
+        k += 1;
+    }
+    s
+};
 /// Newton iterations for a crossing and for a continuation step (a step
 /// needing more is refused and halved); steps tried per traced direction.
 const NEWTON_STEPS: usize = 12;

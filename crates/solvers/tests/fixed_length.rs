@@ -73,14 +73,14 @@ fn shoot_newton(psi: [f64; 2], l: f64, mut u: [f64; 3], per: f64, iters: usize, 
     None
 }
 
-/// Shooting solutions of at most one period (borderline ones aside) for
-/// the data (0, 0, ψ0) → (1, 0, ψ1), length `l`, that solve_length does not
-/// list (κ0, κ0', σ to 1e-6), and the number checked. Multi-start Newton
+/// Shooting solutions of at most `periods` periods (borderline ones aside)
+/// for the data (0, 0, ψ0) → (1, 0, ψ1), length `l`, that solve_length does
+/// not list (κ0, κ0', σ to 1e-6), and the number checked. Multi-start Newton
 /// on (κ0, κ0', σ): 5 × 5 × 13 starts with σ from −1000 to 1000, coarse
 /// then fine.
-fn brute_force_misses(psi: [f64; 2], l: f64, label: &str) -> (Vec<String>, usize) {
+fn brute_force_misses(psi: [f64; 2], l: f64, periods: u32, label: &str) -> (Vec<String>, usize) {
     let sigmas = [-1000.0, -300.0, -100.0, -30.0, -10.0, -3.0, 0.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0];
-    let ours = solve_length(Pose::new(0.0, 0.0, psi[0]), Pose::new(1.0, 0.0, psi[1]), l, 1).unwrap();
+    let ours = solve_length(Pose::new(0.0, 0.0, psi[0]), Pose::new(1.0, 0.0, psi[1]), l, periods).unwrap();
     let mut shot: Vec<[f64; 3]> = Vec::new();
     for a in 0..5 {
         for b in 0..5 {
@@ -96,8 +96,8 @@ fn brute_force_misses(psi: [f64; 2], l: f64, label: &str) -> (Vec<String>, usize
     let (mut missed, mut checked) = (Vec::new(), 0);
     for u in shot {
         let c = Elastica::new(Pose::new(0.0, 0.0, psi[0]), u[2], u[0], u[1], l).unwrap();
-        if c.periods() > 1.0 - 1e-6 {
-            continue; // beyond one period, or borderline
+        if c.periods() > periods as f64 - 1e-6 {
+            continue; // beyond the periods asked for, or borderline
         }
         checked += 1;
         let hit = ours.solutions.iter().any(|s| {
@@ -131,7 +131,7 @@ fn no_stationary_curve_found_by_multistart_shooting_is_missed() {
         .map(|i| {
             let mut rng = common::Rng(0x5EED_F1ED ^ i.wrapping_mul(0x9E3779B97F4A7C15));
             let psi = [TAU * rng.next() - PI, TAU * rng.next() - PI];
-            brute_force_misses(psi, 1.1 + 1.9 * rng.next(), &format!("problem {i}"))
+            brute_force_misses(psi, 1.1 + 1.9 * rng.next(), 1, &format!("problem {i}"))
         })
         .collect();
     assert_none_missed(&results, 40);
@@ -154,6 +154,23 @@ fn large_tension_curves_are_not_missed() {
         [0.17476833915391832, 0.9770136157240763, 1.5330998817551564],
         [0.5573514030146085, 0.43189072203541623, 1.6105254380600946],
     ];
-    let results: Vec<(Vec<String>, usize)> = cases.par_iter().enumerate().map(|(i, c)| brute_force_misses([c[0], c[1]], c[2], &format!("case {i}"))).collect();
+    let results: Vec<(Vec<String>, usize)> = cases.par_iter().enumerate().map(|(i, c)| brute_force_misses([c[0], c[1]], c[2], 1, &format!("case {i}"))).collect();
     assert_none_missed(&results, 12);
+}
+
+/// Up to two periods, 16 random problems. Problem 6 has two curves on a
+/// branch that is a closed loop between σ = 3.5 and 5.7: seeds 3 and 10
+/// apart lost them, seeds a factor 1.5 apart do not.
+#[test]
+fn two_periods_lose_no_curve() {
+    use rayon::prelude::*;
+    let results: Vec<(Vec<String>, usize)> = (0..16u64)
+        .into_par_iter()
+        .map(|i| {
+            let mut rng = common::Rng(0x77 ^ i.wrapping_mul(0x9E3779B97F4A7C15));
+            let psi = [TAU * rng.next() - PI, TAU * rng.next() - PI];
+            brute_force_misses(psi, 1.1 + 1.9 * rng.next(), 2, &format!("problem {i}"))
+        })
+        .collect();
+    assert_none_missed(&results, 60);
 }
