@@ -66,12 +66,14 @@ pub const LENGTH_STABILITY_LINKS: usize = 200;
 type Point = [f64; 4];
 /// ∂(residual)/∂(κ0, κ0', σ, L).
 type Jacobian = [[f64; 4]; 3];
+/// The end residual `r` and its derivative `dl` in L.
 struct Residual {
     r: [f64; 3],
     dl: [f64; 3],
 }
-const LEN: usize = 3;
+/// Indices of σ and L in a [`Point`].
 const SIG: usize = 2;
+const LEN: usize = 3;
 
 fn dot4(a: &Point, b: &Point) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
