@@ -39,6 +39,9 @@ const SLOPE_SAFETY: f64 = 4.0;
 /// Below this |f| (chord units) the objective is at its rounding level: no
 /// further bisection, one golden-section probe per run of such cells.
 pub(crate) const FLAT: f64 = 1e-9;
+/// |f| (chord units) beyond which a monotone run of samples is taken as
+/// zero-free cell by cell (see `open_cell`).
+const FAR: f64 = 1e3;
 /// Rounding level of an objective value (chord units): Brent stops there.
 const NOISE: f64 = 1e-14;
 
@@ -169,7 +172,15 @@ fn open_cell(pts: &[Sample], i: usize, coord: usize) -> bool {
         }
         _ => false,
     };
-    if monotone {
+    // Far from zero at both samples and monotone over the four around
+    // (where L grows without bound as κ0 → 0 at σ = 0, f runs like 1/κ0 and
+    // the slope test cannot certify it at any depth): a zero inside would
+    // need f to turn twice within the cell.
+    let far = i > 0 && fa.abs().min(fb.abs()) > FAR && match (f(i - 1), f(i + 2)) {
+        (Some(f0), Some(f3)) => (fa - f0) * (fb - fa) > 0.0 && (fb - fa) * (f3 - fb) > 0.0,
+        _ => false,
+    };
+    if monotone || far {
         return false;
     }
     let near = slope(i + 1).max(if i > 0 { slope(i - 1) } else { 0.0 });
