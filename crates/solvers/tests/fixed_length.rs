@@ -125,16 +125,21 @@ fn assert_none_missed(results: &[(Vec<String>, usize)], at_least: usize) {
 /// before, missed 2 of these 50 curves.)
 #[test]
 fn no_stationary_curve_found_by_multistart_shooting_is_missed() {
+    assert_none_missed(&random_problems(0x5EED_F1ED, 24, 1), 40);
+}
+
+/// The brute force on `n` random problems (end directions uniform, L/chord
+/// uniform in [1.1, 3]) of at most `periods` periods, in parallel.
+fn random_problems(seed: u64, n: u64, periods: u32) -> Vec<(Vec<String>, usize)> {
     use rayon::prelude::*;
-    let results: Vec<(Vec<String>, usize)> = (0..24u64)
+    (0..n)
         .into_par_iter()
         .map(|i| {
-            let mut rng = common::Rng(0x5EED_F1ED ^ i.wrapping_mul(0x9E3779B97F4A7C15));
+            let mut rng = common::Rng(seed ^ i.wrapping_mul(0x9E3779B97F4A7C15));
             let psi = [TAU * rng.next() - PI, TAU * rng.next() - PI];
-            brute_force_misses(psi, 1.1 + 1.9 * rng.next(), 1, &format!("problem {i}"))
+            brute_force_misses(psi, 1.1 + 1.9 * rng.next(), periods, &format!("problem {i}"))
         })
-        .collect();
-    assert_none_missed(&results, 40);
+        .collect()
 }
 
 /// Problems with stationary curves at large tension (σ from 150 to 430 at
@@ -163,14 +168,5 @@ fn large_tension_curves_are_not_missed() {
 /// apart lost them, seeds a factor 1.5 apart do not.
 #[test]
 fn two_periods_lose_no_curve() {
-    use rayon::prelude::*;
-    let results: Vec<(Vec<String>, usize)> = (0..16u64)
-        .into_par_iter()
-        .map(|i| {
-            let mut rng = common::Rng(0x77 ^ i.wrapping_mul(0x9E3779B97F4A7C15));
-            let psi = [TAU * rng.next() - PI, TAU * rng.next() - PI];
-            brute_force_misses(psi, 1.1 + 1.9 * rng.next(), 2, &format!("problem {i}"))
-        })
-        .collect();
-    assert_none_missed(&results, 60);
+    assert_none_missed(&random_problems(0x77, 16, 2), 60);
 }
