@@ -49,8 +49,8 @@ const SEED_SIGMAS: [f64; 26] = {
 };
 /// Newton iterations for a crossing and for a continuation step (a step
 /// needing more is refused and halved); steps tried per traced direction.
-const NEWTON_STEPS: usize = 12;
-const STEP_NEWTON: usize = 6;
+const CROSSING_ITERS: usize = 12;
+const STEP_ITERS: usize = 6;
 const TRACE_STEPS: usize = 300;
 /// Largest and smallest step along a branch (scaled units, see `Frame::scale`).
 const STEP_MAX: f64 = 0.25;
@@ -218,7 +218,7 @@ impl Frame {
             let w = Self::scale(&p);
             let pred: Point = std::array::from_fn(|i| p[i] + h * w[i] * t[i]);
             let c: Point = std::array::from_fn(|i| t[i] / w[i]);
-            let next = self.correct(pred, &c, dot4(&c, &pred), STEP_NEWTON).and_then(|(q, jac)| {
+            let next = self.correct(pred, &c, dot4(&c, &pred), STEP_ITERS).and_then(|(q, jac)| {
                 let dist = (0..4).map(|i| ((q[i] - pred[i]) / w[i]).powi(2)).sum::<f64>().sqrt();
                 let tq = Self::tangent(&q, &jac)?;
                 let turn = dot4(&tq, &t);
@@ -236,7 +236,7 @@ impl Frame {
                     let f = (v - p[k]) / (q[k] - p[k]);
                     let mut e = [0.0; 4];
                     e[k] = 1.0;
-                    if let Some((x, _)) = self.correct(std::array::from_fn(|i| p[i] + f * (q[i] - p[i])), &e, v, NEWTON_STEPS) {
+                    if let Some((x, _)) = self.correct(std::array::from_fn(|i| p[i] + f * (q[i] - p[i])), &e, v, CROSSING_ITERS) {
                         out.push(x);
                     }
                 }
@@ -259,20 +259,28 @@ fn same(a: &Point, b: &Point) -> bool {
 }
 
 /// Tension `σ·d²` (d the chord) of the curves of length `length` made of
-/// the chord and two end layers, the least over the ways each end can turn:
-/// at large σ an end turning by ψ adds `(4/a)·sin²(ψ/4)` to the length,
-/// `a = sqrt(σ/2)` (the loop soliton, see `solve_length`). Where this is
+/// the chord and two end layers, each turning the shorter way: at large σ
+/// an end turning by ψ adds `(4/a)·sin²(ψ/4)` to the length, `a =
+/// sqrt(σ/2)` (the loop soliton, see `solve_length`). Where this is
 /// above [`crate::RESOLVABLE_TENSION`] such curves cannot be resolved in
 /// double precision. `None` for bad data.
 pub fn end_layer_tension(start: Pose, end: Pose, length: f64) -> Option<f64> {
-    let n = crate::tension::Normalized::new(start, end, 0.0).ok()?;
-    let phi = (end.y - start.y).atan2(end.x - start.x);
-    let turn = |t: f64| {
-        let w = (t - phi).rem_euclid(TAU);
-        [w, TAU - w].map(|q| (q / 4.0).sin().powi(2)).into_iter().fold(f64::INFINITY, f64::min)
-    };
-    let a = 4.0 * (turn(start.theta) + turn(end.theta)) / (length / n.chord - 1.0);
+    let (d, psi0, psi1) = chord_frame(start, end).ok()?;
+    // The shorter way round: |ψ| ≤ π.
+    let turn = |p: f64| (0.25 * p.abs()).sin().powi(2);
+    let a = 4.0 * (turn(psi0) + turn(psi1)) / (length / d - 1.0);
     (a.is_finite() && a > 0.0).then(|| 2.0 * a * a)
+}
+
+/// The chord `d` and the end tangent angles relative to it, in (−π, π].
+fn chord_frame(start: Pose, end: Pose) -> Result<(f64, f64, f64), Error> {
+    let d = crate::tension::Normalized::new(start, end, 0.0)?.chord;
+    let phi = (end.y - start.y).atan2(end.x - start.x);
+    let wrap = |t: f64| {
+        let w = (t - phi).rem_euclid(TAU);
+        if w > PI { w - TAU } else { w }
+    };
+    Ok((d, wrap(start.theta), wrap(end.theta)))
 }
 
 /// Every stationary curve found of `∫κ²` among curves of length `length`
@@ -291,15 +299,9 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
     if !(1..=MAX_PERIODS).contains(&periods) {
         return Err(Error::OutOfRange { name: "periods", value: periods as f64, expected: "1 <= periods <= 64" });
     }
-    let norm = crate::tension::Normalized::new(start, end, 0.0)?;
-    let d = norm.chord;
+    let (d, psi0, psi1) = chord_frame(start, end)?;
     let lstar = length / d;
-    let phi = (end.y - start.y).atan2(end.x - start.x);
-    let wrap = |t: f64| {
-        let w = (t - phi).rem_euclid(TAU);
-        if w > PI { w - TAU } else { w }
-    };
-    let frame = Frame { psi0: wrap(start.theta), psi1: wrap(end.theta), periods };
+    let frame = Frame { psi0, psi1, periods };
     let check = |c: Elastica| TensionSolution::verified(c, end, d, Objective::FixedLength, 0);
     if lstar < 1.0 - 1e-12 {
         return Err(Error::OutOfRange { name: "length", value: length, expected: "a length of at least the chord |end - start|" });
