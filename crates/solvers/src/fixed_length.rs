@@ -48,9 +48,15 @@ const SEED_SIGMAS: [f64; 26] = {
     s
 };
 /// Newton iterations for a crossing and for a continuation step (a step
-/// needing more is refused and halved); steps tried per traced direction.
+/// needing more is refused and halved).
 const CROSSING_ITERS: usize = 12;
-const STEP_ITERS: usize = 6;
+const STEP_ITERS: usize = 8;
+/// Residual at which a point of a trace is taken, and where it stalls (at
+/// large σ the closed form's rounding is amplified): crossings are solved
+/// to full precision from there.
+const TRACE_TOL: f64 = 1e-10;
+const TRACE_FLOOR: f64 = 1e-8;
+/// Steps tried per traced direction.
 const TRACE_STEPS: usize = 300;
 /// Largest and smallest step along a branch (scaled units, see `Frame::scale`).
 const STEP_MAX: f64 = 0.25;
@@ -198,54 +204,114 @@ impl Frame {
         (n > 0.0 && n.is_finite()).then(|| t.map(|x| x / n))
     }
 
+    /// Corrector of a continuation step: Newton's method for `residual(p) =
+    /// 0`, `c·p = v` that keeps the Jacobian `jac` of a nearby point (the
+    /// previous point of the trace) while it contracts the residual four
+    /// times per iteration, and takes a new one where it does not (at large
+    /// σ the Jacobian turns fast along a branch). Converged at a residual
+    /// below [`TRACE_TOL`], or below [`TRACE_FLOOR`] where it stalls; `None`
+    /// where a Newton step fails to halve the residual or after
+    /// [`STEP_ITERS`] (the step is then too long). Also says whether a new
+    /// Jacobian was needed.
+    fn chord(&self, mut p: Point, c: &Point, v: f64, jac: &Jacobian) -> Option<(Point, Residual, bool)> {
+        let cn = dot4(c, c).sqrt();
+        let factor = |j: &Jacobian| Matrix4::from_fn(|i, k| if i < 3 { j[i][k] } else { c[k] }).lu();
+        let mut lu = factor(jac);
+        let mut at = self.residual(&p)?;
+        // `fresh`: the last iteration was a Newton step.
+        let (mut last, mut fresh, mut slow) = (f64::INFINITY, false, false);
+        for _ in 0..STEP_ITERS {
+            let m = at.r.iter().fold((dot4(c, &p) - v).abs() / cn, |a, x| a.max(x.abs()));
+            if m < TRACE_TOL {
+                return Some((p, at, slow));
+            }
+            fresh = if m <= 0.25 * last {
+                false
+            } else if m < TRACE_FLOOR {
+                return Some((p, at, slow));
+            } else if fresh && m > 0.5 * last {
+                return None;
+            } else {
+                lu = factor(&self.jacobian(&p, &at)?);
+                slow = true;
+                true
+            };
+            last = m;
+            let step = lu.solve(&Vector4::new(at.r[0], at.r[1], at.r[2], dot4(c, &p) - v))?;
+            p = std::array::from_fn(|i| p[i] - step[i]);
+            if !(p[LEN] > 0.0) {
+                return None;
+            }
+            at = self.residual(&p)?;
+        }
+        None
+    }
+
     /// Follow the branch through `seed` by pseudo-arclength continuation
-    /// (tangent predictor, corrector orthogonal to it; a step is refused
-    /// where the corrector lands far from the prediction or the tangent
-    /// turns sharply, which keeps it from jumping to a neighbouring branch),
-    /// starting in direction `dir` of L. Where it crosses `lstar` the
-    /// crossing is solved at L = `lstar` and pushed to `hits`; where it
-    /// crosses a seed tension, the point there is pushed to `passed`. Stops
-    /// after [`TRACE_STEPS`], beyond `periods + 1` periods, above `lmax` in
-    /// length or `sigma_max` in tension, or where no step down to
-    /// [`STEP_MIN`] is accepted.
-    fn trace(&self, seed: Point, dir: f64, [lstar, lmax, sigma_max]: [f64; 3], hits: &mut Vec<Point>, passed: &mut Vec<Point>) {
-        let Some(mut t) = self.residual(&seed).and_then(|at| self.jacobian(&seed, &at)).and_then(|j| Self::tangent(&seed, &j)) else { return };
+    /// (tangent predictor, [`chord`](Self::chord) corrector orthogonal to
+    /// it; a step is refused where the corrector fails, lands far from the
+    /// prediction or the tangent turns sharply, which keeps it from jumping
+    /// to a neighbouring branch), starting in direction `dir` of L. The
+    /// next step is sized so that the prediction misses by about a tenth of
+    /// it, and does not grow after a refused step or a new Jacobian in the
+    /// corrector. Where the branch crosses `lstar` the crossing is solved at L =
+    /// `lstar` and pushed to `hits`; where it passes near a seed not yet
+    /// reached (in `seeds`), the point at the seed's tension is pushed to
+    /// `passed`. Stops after [`TRACE_STEPS`], beyond `periods + 1` periods,
+    /// above `lmax` in length or `sigma_max` in tension, or where no step
+    /// down to [`STEP_MIN`] is accepted.
+    fn trace(&self, seed: Point, dir: f64, [lstar, lmax, sigma_max]: [f64; 3], seeds: &[Point], hits: &mut Vec<Point>, passed: &mut Vec<Point>) {
+        let Some(mut jac) = self.residual(&seed).and_then(|at| self.jacobian(&seed, &at)) else { return };
+        let Some(mut t) = Self::tangent(&seed, &jac) else { return };
         if t[LEN] * dir < 0.0 {
             t = t.map(|x| -x);
         }
-        let (mut p, mut h) = (seed, 0.02);
+        let (mut p, mut h, mut refused) = (seed, 0.02, false);
         for _ in 0..TRACE_STEPS {
             let w = Self::scale(&p);
             let pred: Point = std::array::from_fn(|i| p[i] + h * w[i] * t[i]);
             let c: Point = std::array::from_fn(|i| t[i] / w[i]);
-            let next = self.correct(pred, &c, dot4(&c, &pred), STEP_ITERS).and_then(|(q, jac)| {
+            let next = self.chord(pred, &c, dot4(&c, &pred), &jac).and_then(|(q, at, slow)| {
                 let dist = (0..4).map(|i| ((q[i] - pred[i]) / w[i]).powi(2)).sum::<f64>().sqrt();
-                let tq = Self::tangent(&q, &jac)?;
+                if dist > 0.3 * h {
+                    return None;
+                }
+                let jq = self.jacobian(&q, &at)?;
+                let tq = Self::tangent(&q, &jq)?;
                 let turn = dot4(&tq, &t);
-                (dist <= 0.3 * h && turn.abs() >= 0.9).then(|| (q, if turn < 0.0 { tq.map(|x| -x) } else { tq }))
+                (turn.abs() >= 0.9).then(|| (q, if turn < 0.0 { tq.map(|x| -x) } else { tq }, jq, dist, slow))
             });
-            let Some((q, tq)) = next else {
+            let Some((q, tq, jq, dist, slow)) = next else {
+                refused = true;
                 h *= 0.5;
                 if h < STEP_MIN {
                     return;
                 }
                 continue;
             };
-            let cross = |k: usize, v: f64, out: &mut Vec<Point>| {
-                if (p[k] - v) * (q[k] - v) <= 0.0 && p[k] != q[k] {
-                    let f = (v - p[k]) / (q[k] - p[k]);
-                    let mut e = [0.0; 4];
-                    e[k] = 1.0;
-                    if let Some((x, _)) = self.correct(std::array::from_fn(|i| p[i] + f * (q[i] - p[i])), &e, v, CROSSING_ITERS) {
-                        out.push(x);
-                    }
-                }
+            // Where the branch crosses coordinate k = v, the point there.
+            let solve_at = |k: usize, v: f64| {
+                let f = (v - p[k]) / (q[k] - p[k]);
+                let mut e = [0.0; 4];
+                e[k] = 1.0;
+                self.correct(std::array::from_fn(|i| p[i] + f * (q[i] - p[i])), &e, v, CROSSING_ITERS).map(|(x, _)| x)
             };
-            cross(LEN, lstar, hits);
-            for &s in &SEED_SIGMAS {
-                cross(SIG, s, passed);
+            let crosses = |k: usize, v: f64| (p[k] - v) * (q[k] - v) <= 0.0 && p[k] != q[k];
+            if crosses(LEN, lstar) {
+                hits.extend(solve_at(LEN, lstar));
             }
-            (p, t, h) = (q, tq, (1.5 * h).min(STEP_MAX));
+            for &s in &SEED_SIGMAS {
+                // Only where a seed not yet reached lies near the step.
+                let near = |x: &Point| (0..4).map(|i| ((x[i] - p[i]) / w[i]).powi(2)).sum::<f64>().sqrt() <= 2.0 * h;
+                if crosses(SIG, s) && seeds.iter().any(|x| x[SIG] == s && near(x) && !passed.iter().any(|y| same(x, y))) {
+                    passed.extend(solve_at(SIG, s));
+                }
+            }
+            (p, t, jac) = (q, tq, jq);
+            // Predictor error grows as h²: aim at a tenth of the step.
+            let grow = if refused || slow { 1.0 } else { 2.0 };
+            h = (h * (0.1 * h / dist.max(1e-300)).clamp(0.5, grow)).min(STEP_MAX);
+            refused = false;
             let beyond = self.curve(&p).is_none_or(|c| c.periods() > self.periods as f64 + 1.0);
             if beyond || p[LEN] > lmax || p[SIG] > sigma_max {
                 return;
@@ -338,7 +404,7 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
         }
         passed.push(*seed);
         for dir in [1.0, -1.0] {
-            frame.trace(*seed, dir, [lstar, lmax, sigma_max], &mut hits, &mut passed);
+            frame.trace(*seed, dir, [lstar, lmax, sigma_max], &seeds, &mut hits, &mut passed);
         }
     }
     let mut found: Vec<TensionSolution> = Vec::new();
