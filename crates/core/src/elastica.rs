@@ -174,6 +174,7 @@ struct Shape {
 }
 
 impl Shape {
+    #[inline]
     fn new(sigma: f64, kappa0: f64, dkappa0: f64) -> Result<Shape, Error> {
         let line = |jac| Shape {
             regime: Regime::Line,
@@ -284,13 +285,17 @@ impl Shape {
         self.regime == Regime::Inflectional
     }
 
-    /// Closed-form evaluation at arc length `s`, start frame.
-    fn local(&self, s: f64) -> Result<Local, Error> {
-        Ok(self.local_from(s, &self.jac.eval(self.rate * s)?))
+    /// Closed-form evaluation at arc length `s`, start frame; the tangent
+    /// angle only where `angle` (else NaN: it costs two `atan2`).
+    #[inline]
+    fn local(&self, s: f64, angle: bool) -> Result<Local, Error> {
+        Ok(self.local_from(s, &self.jac.eval_reduced(self.rate * s)?.0, angle))
     }
 
-    /// As [`local`](Self::local), given the Jacobi values at `v = rate·s`.
-    fn local_from(&self, s: f64, j: &JacobiValues) -> Local {
+    /// As [`local`](Self::local), given the Jacobi values at `v = rate·s`
+    /// (their amplitude is not used).
+    #[inline]
+    fn local_from(&self, s: f64, j: &JacobiValues, angle: bool) -> Local {
         if self.regime == Regime::Line {
             return Local { x: s, y: 0.0, psi: 0.0, kappa: 0.0, dkappa: 0.0, energy: 0.0 };
         }
@@ -314,7 +319,7 @@ impl Shape {
             let cm1 = if cn > 0.0 { -sn * sn / (1.0 + cn) } else { cn - 1.0 };
             let dcn = (c0 * cm1 + m * c0 * s0 * s0 * sn * sn - s0 * d0 * sn * dn) / den;
             let k = m.sqrt();
-            psi = 2.0 * ((k * sn1).atan2(dn1) - (k * s0).atan2(d0));
+            psi = if angle { 2.0 * ((k * sn1).atan2(dn1) - (k * s0).atan2(d0)) } else { f64::NAN };
             kappa = km * cn1;
             dkappa = -km * alpha * sn1 * dn1;
             i_c = s - 2.0 * m / alpha * dd;
@@ -323,11 +328,14 @@ impl Shape {
         } else {
             // (dn(u0 + v) − dn(u0)) / m, each term O(v): (dn v − 1)/m = −sn²/(1 + dn).
             let ddn_m = (-d0 * sn * sn / (1.0 + dn) + d0 * s0 * s0 * sn * sn - s0 * c0 * sn * cn) / den;
-            let big_k = self.jac.quarter_period();
-            let q = if big_k.is_finite() { ((self.u0 + v) / (2.0 * big_k)).round() } else { 0.0 };
-            let flip = if q.rem_euclid(2.0) == 1.0 { -1.0 } else { 1.0 };
-            let am1 = q * PI + (flip * sn1).atan2(flip * cn1);
-            psi = 2.0 * (am1 - s0.atan2(c0));
+            psi = if angle {
+                let big_k = self.jac.quarter_period();
+                let q = if big_k.is_finite() { ((self.u0 + v) / (2.0 * big_k)).round() } else { 0.0 };
+                let flip = if q.rem_euclid(2.0) == 1.0 { -1.0 } else { 1.0 };
+                2.0 * (q * PI + (flip * sn1).atan2(flip * cn1) - s0.atan2(c0))
+            } else {
+                f64::NAN
+            };
             kappa = km * dn1;
             dkappa = -self.r * sn1 * cn1;
             i_c = s - 4.0 / km * dd;
@@ -430,6 +438,7 @@ impl Elastica {
     /// [`Error::NonFinite`] for NaN/inf arguments (named), and
     /// [`Error::OutOfRange`] for `length < 0`, curvature data so large that
     /// `κ_m²` overflows, or a length of more than 10¹³ half periods.
+    #[inline]
     pub fn new(start: Pose, sigma: f64, kappa0: f64, dkappa0: f64, length: f64) -> Result<Self, Error> {
         finite("x0", start.x)?;
         finite("y0", start.y)?;
@@ -585,7 +594,22 @@ impl Elastica {
         if s == 0.0 {
             return Ok(self.start_state());
         }
-        Ok(self.place(s, &self.shape.local(s)?))
+        Ok(self.place(s, &self.shape.local(s, true)?))
+    }
+
+    /// Position `(x(s), y(s))` at arc length `s`: as [`state`](Self::state)
+    /// without the tangent angle, which saves its two `atan2` (the solvers'
+    /// searches need only the end point).
+    ///
+    /// # Errors
+    /// As [`state`](Self::state).
+    pub fn point(&self, s: f64) -> Result<(f64, f64), Error> {
+        finite("s", s)?;
+        if s == 0.0 {
+            return Ok((self.start.x, self.start.y));
+        }
+        let c = self.place(s, &self.shape.local(s, false)?);
+        Ok((c.x, c.y))
     }
 
     /// The defining data at s = 0, exactly as given.
@@ -647,7 +671,7 @@ impl Elastica {
             let s = if i + 1 == n { self.length } else { i as f64 * h };
             // Re-anchor every SAMPLE_ANCHOR points; step by the addition theorem between.
             j = if direct || i == first || i % SAMPLE_ANCHOR == 0 || i + 1 == n { sh.jac.eval(sh.rate * s)? } else { sh.jac.add(&j, &step) };
-            out.push(if i == 0 { self.start_state() } else { self.place(s, &sh.local_from(s, &j)) });
+            out.push(if i == 0 { self.start_state() } else { self.place(s, &sh.local_from(s, &j, true)) });
         }
         Ok(out)
     }

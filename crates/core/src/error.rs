@@ -29,12 +29,6 @@ pub enum Error {
     NoCurve(&'static str),
 }
 
-impl Error {
-    pub(crate) fn special(msg: &'static str) -> Self {
-        Error::Special(msg)
-    }
-}
-
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {

@@ -3,8 +3,9 @@
 //! `m ∈ [0, 1]` (DLMF §22.2, §22.16, §19.2.6).
 //!
 //! Written by hand: no well-kept Rust crate provides the Jacobi *functions*
-//! (`ellip` provides the integrals, which we use for `K`, `D` via Carlson's
-//! `R_F`, `R_D`). The method is the descending Landen (Gauss) transformation,
+//! (`ellip` provides the integrals: Carlson's `R_F`, `R_D` give the
+//! incomplete `F` and `D`; the complete `K`, `D` come from the Landen
+//! sequence below, which is the AGM of DLMF 19.8). The method is the descending Landen (Gauss) transformation,
 //! DLMF 22.7.1–22.7.3, applied after reducing `u` to `[-K/2, K/2]` with the
 //! quarter-period shift DLMF 22.4.3 so that `cn` and `dn` keep full relative
 //! accuracy near their small values.
@@ -20,10 +21,11 @@ use crate::error::Error;
 /// `m_n·|u|/4`, far below one ulp for the reduced `|u| ≤ K/2`.
 const LANDEN_STOP: f64 = 1e-9;
 
-/// Upper bound on Landen levels. The complementary modulus at least squares
-/// its distance from 0 in exponent per level (`k'_{n+1} = 2√k'_n/(1+k'_n)`),
-/// so even `mc` = the smallest subnormal needs fewer than 20 levels.
-const MAX_LANDEN: usize = 24;
+/// Upper bound on Landen levels. The complementary modulus at least halves
+/// its exponent per level (`k'_{n+1} = 2√k'_n/(1+k'_n)`), so even `mc` = the
+/// smallest subnormal needs 12 levels (tested); small, since every curve
+/// carries these arrays and is copied by value.
+const MAX_LANDEN: usize = 14;
 
 /// Above this many half periods an argument can no longer be reduced without
 /// losing all digits of the phase; callers get an error instead of noise.
@@ -55,9 +57,9 @@ pub struct JacobiParam {
     mc: f64,
     /// `k' = sqrt(mc)`.
     kp: f64,
-    /// `K(m) = R_F(0, mc, 1)`; `+inf` when `mc == 0`.
+    /// `K(m)`; `+inf` when `mc == 0`.
     k: f64,
-    /// `D(m) = ∫₀^K sn² = R_D(0, mc, 1)/3`; `+inf` when `mc == 0`.
+    /// `D(m) = ∫₀^K sn²`; `+inf` when `mc == 0`.
     d: f64,
     levels: usize,
     /// `k_n` for levels `1..=levels` (index 0 unused).
@@ -76,6 +78,7 @@ impl JacobiParam {
     /// # Errors
     /// [`Error::OutOfRange`] unless `0 ≤ m ≤ 1`, `0 ≤ mc ≤ 1` and
     /// `|m + mc - 1| ≤ 1e-12`.
+    #[inline]
     pub fn new(m: f64, mc: f64) -> Result<Self, Error> {
         if !(0.0..=1.0).contains(&m) || !(0.0..=1.0).contains(&mc) || (m + mc - 1.0).abs() > 1e-12
         {
@@ -86,20 +89,12 @@ impl JacobiParam {
             });
         }
         let kp = mc.sqrt();
-        let (k, d) = if mc == 0.0 {
-            (f64::INFINITY, f64::INFINITY)
-        } else {
-            (
-                ellip::elliprf(0.0, mc, 1.0).map_err(Error::special)?,
-                ellip::elliprd(0.0, mc, 1.0).map_err(Error::special)? / 3.0,
-            )
-        };
         let mut p = JacobiParam {
             m,
             mc,
             kp,
-            k,
-            d,
+            k: f64::INFINITY,
+            d: f64::INFINITY,
             levels: 0,
             kn: [0.0; MAX_LANDEN + 1],
             one_minus_kn: [1.0; MAX_LANDEN + 1],
@@ -110,6 +105,9 @@ impl JacobiParam {
             // near 1 written as k_{n−1}²/(1 + k'_{n−1})² so it does not cancel.
             // Each form uses only the well-determined one of m and mc.
             let (mut k_prev, mut kp_prev) = (m.sqrt(), kp);
+            // Σ_{n≥1} 2^{n−1} c_n² / m, c_n = k_n·a_n, a_n = 1/∏(1 + k_i): the
+            // AGM of DLMF 19.8.6 written in the Landen moduli.
+            let (mut sum, mut pow2) = (0.0, 1.0);
             while (kp_prev < 0.5 || k_prev >= LANDEN_STOP) && p.levels < MAX_LANDEN {
                 let one_plus = 1.0 + kp_prev;
                 let kn = if kp_prev < 0.5 { (1.0 - kp_prev) / one_plus } else { (k_prev / one_plus) * (k_prev / one_plus) };
@@ -117,9 +115,17 @@ impl JacobiParam {
                 p.kn[p.levels] = kn;
                 p.one_minus_kn[p.levels] = 2.0 * kp_prev / one_plus;
                 p.scale *= 1.0 + kn;
+                let c = kn / p.scale;
+                sum += pow2 * (c * c / m);
+                pow2 *= 2.0;
                 kp_prev = 2.0 * kp_prev.sqrt() / one_plus;
                 k_prev = kn;
             }
+            // K = (π/2)∏(1 + k_n) (DLMF 19.8.5 by Landen, 19.8.12) and
+            // D = (K − E)/m = K(1/2 + sum) (19.8.6: a sum of positive terms, no
+            // cancellation); the truncation at k_N < 1e-9 is below 1e-18.
+            p.k = std::f64::consts::FRAC_PI_2 * p.scale;
+            p.d = p.k * (0.5 + sum);
         }
         Ok(p)
     }
@@ -172,11 +178,24 @@ impl JacobiParam {
     /// [`Error::OutOfRange`] if `u` is not finite or more than
     /// [`MAX_HALF_PERIODS`] half periods from 0.
     pub fn eval(&self, u: f64) -> Result<JacobiValues, Error> {
+        let (v, q) = self.eval_reduced(u)?;
+        if self.mc == 0.0 {
+            return Ok(v);
+        }
+        // The reduced sn, cn (before the sign flip of odd half periods).
+        let sign = if q.rem_euclid(2.0) == 1.0 { -1.0 } else { 1.0 };
+        Ok(JacobiValues { am: q * std::f64::consts::PI + (sign * v.sn).atan2(sign * v.cn), ..v })
+    }
+
+    /// As [`eval`](Self::eval) but without the amplitude (`am` is NaN where
+    /// `m < 1`: its `atan2` is the one costly step the curve's closed form
+    /// does not need), with the number `q` of half periods reduced.
+    pub(crate) fn eval_reduced(&self, u: f64) -> Result<(JacobiValues, f64), Error> {
         if !u.is_finite() {
             return Err(Error::NonFinite { name: "u" });
         }
         if self.mc == 0.0 {
-            return Ok(self.eval_m1(u));
+            return Ok((self.eval_m1(u), 0.0));
         }
         let half = 2.0 * self.k;
         let q = (u / half).round();
@@ -201,13 +220,8 @@ impl JacobiParam {
         let odd = q.rem_euclid(2.0) == 1.0;
         let sign = if odd { -1.0 } else { 1.0 };
         let d_reduced = sr * sr * sr / 3.0 * carlson_rd(cr * cr, dr * dr);
-        Ok(JacobiValues {
-            sn: sign * sr,
-            cn: sign * cr,
-            dn: dr,
-            am: q * std::f64::consts::PI + sr.atan2(cr),
-            d: 2.0 * q * self.d + d_reduced,
-        })
+        // sn, cn flip sign each half period; am = qπ + atan2(sr, cr) (in eval).
+        Ok((JacobiValues { sn: sign * sr, cn: sign * cr, dn: dr, am: f64::NAN, d: 2.0 * q * self.d + d_reduced }, q))
     }
 
     /// Values at `u + h` from the values at `u` and at `h` by the addition
@@ -320,6 +334,23 @@ mod tests {
                 let r = p.eval(p.arg_from(v.sn, v.cn)).unwrap();
                 assert!((r.sn - v.sn).abs() < 1e-14 && (r.cn - v.cn).abs() < 1e-14);
             }
+        }
+    }
+
+    /// K and D from the Landen sequence against Carlson's `R_F(0, mc, 1)` and
+    /// `R_D(0, mc, 1)/3` (duplication, an independent algorithm), to a few ulp.
+    #[test]
+    fn complete_integrals_match_carlson() {
+        assert_eq!(JacobiParam::new(1.0, 5e-324).unwrap().levels, 12);
+        let mut mcs = vec![5e-324, 1e-300, 1e-100, 1e-20, 1e-12, 1e-6, 1.0 - 1e-300, 1.0 - 1e-12, 1.0];
+        mcs.extend((1..100).map(|i| i as f64 / 100.0));
+        for mc in mcs {
+            let m = if mc == 1.0 { 0.0 } else { 1.0 - mc };
+            let p = JacobiParam::new(m, mc).unwrap();
+            let k = ellip::elliprf(0.0, mc, 1.0).unwrap();
+            let d = ellip::elliprd(0.0, mc, 1.0).unwrap() / 3.0;
+            assert!((p.quarter_period() - k).abs() <= 2e-15 * k, "K at mc = {mc}: {} vs {k}", p.quarter_period());
+            assert!((p.complete_d() - d).abs() <= 2e-15 * d, "D at mc = {mc}: {} vs {d}", p.complete_d());
         }
     }
 

@@ -250,6 +250,28 @@ fn sampling_by_addition_steps_matches_direct_evaluation() {
     }
 }
 
+/// `point` is `state` without the angle: the same position, bit for bit,
+/// on every regime (line, circle, borderline included).
+#[test]
+fn point_is_the_position_of_state() {
+    let mut curves = random_curves(200);
+    let o = Pose::new(0.3, -0.2, 0.7);
+    curves.extend([
+        Elastica::new(o, 0.0, 0.0, 0.0, 2.0).unwrap(),
+        Elastica::new(o, 4.0, 2.0, 0.0, 2.0).unwrap(),
+        Elastica::new(o, 2.0, 2.0, 0.0, 5.0).unwrap(),
+        Elastica::new(o, 2.0, 0.5, -0.25 * 15f64.sqrt(), 5.0).unwrap(),
+    ]);
+    for c in curves {
+        for k in 0..=7 {
+            let s = c.length() * k as f64 / 7.0;
+            let (st, (x, y)) = (c.state(s).unwrap(), c.point(s).unwrap());
+            assert!(st.x == x && st.y == y, "{c:?} at s = {s}");
+        }
+        assert!(c.point(f64::NAN).is_err());
+    }
+}
+
 #[test]
 fn length_to_inverts_the_curvature_within_one_period() {
     // Theorem 7: from κ(L), κ'(L) the unique L ∈ (0, T] is recovered.

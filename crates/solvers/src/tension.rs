@@ -259,8 +259,8 @@ impl Search {
     /// The residuals only: the search's hot path (no copy of the curve).
     fn eval_f(&mut self, obj: Objective, j: u32, t: f64) -> Option<[f64; 2]> {
         let (probe, l) = self.probe(obj, j, t)?;
-        let e = probe.state(l).ok()?;
-        Some([e.x - self.norm.p[0], e.y - self.norm.p[1]])
+        let (x, y) = probe.point(l).ok()?;
+        Some([x - self.norm.p[0], y - self.norm.p[1]])
     }
 
     /// The normalised curve of parameter t (any length) and Theorem 7's L
