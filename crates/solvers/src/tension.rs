@@ -24,8 +24,9 @@
 //! doubly exponentially towards its ends; cells that a slope test cannot
 //! certify zero-free are bisected, sign changes are refined by Brent's
 //! method and cells still uncertain by golden-section search for a minimum
-//! of |f| (tangential zeros). Special values (45) split a subinterval only
-//! where f vanishes there, as the paper prescribes. Where (35) vanishes
+//! of |f| (tangential zeros). Special values (45) split every subinterval
+//! (the paper splits where f vanishes there; splitting always also
+//! crowds samples around them, see `find_zeros`). Where (35) vanishes
 //! identically (κ0' ≡ 0, Theorem 8's exception; e.g. straight-line data)
 //! `x²(L) − P²` is searched instead. Where Theorem 7's L wraps from T to 0+,
 //! whole periods are tried.
@@ -34,7 +35,7 @@
 //! checked directly. Completeness is tested against multi-start shooting.
 
 use crate::bounds::kappa_m_bound;
-use crate::roots::{zeros_between, FLAT};
+use crate::roots::zeros_between;
 use std::f64::consts::{FRAC_PI_2, TAU};
 use truespline_core::{Elastica, Error, Pose, Regime};
 
@@ -326,17 +327,21 @@ pub fn solve_tension_sampled(start: Pose, end: Pose, sigma: f64, periods: u32, c
     let bound = bound_for_periods(s, periods)?;
     let case = if p[1] != 0.0 { 1 } else if v[0] != 0.0 { 2 } else { 3 };
     let mut search = Search { norm, case3_k0: Vec::new(), evaluations: 0, start, end, sigma };
-    // (objective, intervals, zeros of (40), special values (45), width of the whole search range)
-    let mut families: Vec<(Objective, Vec<(f64, f64)>, Vec<f64>, Vec<f64>, f64)> = Vec::new();
+    // (objective, intervals, cuts: zeros of (40) and special values (45), width of the whole search range)
+    let mut families: Vec<(Objective, Vec<(f64, f64)>, Vec<f64>, f64)> = Vec::new();
     let specials = special_values(&norm);
+    let with_specials = |mut breaks: Vec<f64>| {
+        breaks.extend(&specials);
+        breaks
+    };
     match case {
         1 => {
             let ivs = allowed_intervals(&norm, bound);
             let (bp, bm) = borderline_groups(&norm);
-            families.push((Objective::Case1Plus, ivs.clone(), bp, specials.clone(), 2.0 * bound));
-            families.push((Objective::Case1Minus, ivs, bm, specials, 2.0 * bound));
+            families.push((Objective::Case1Plus, ivs.clone(), with_specials(bp), 2.0 * bound));
+            families.push((Objective::Case1Minus, ivs, with_specials(bm), 2.0 * bound));
         }
-        2 => families.push((Objective::Case2, vec![(-bound, bound)], borderline_roots(&norm), specials, 2.0 * bound)),
+        2 => families.push((Objective::Case2, vec![(-bound, bound)], with_specials(borderline_roots(&norm)), 2.0 * bound)),
         _ => {
             // (24): κ0² = σ, or (P¹κ0 + 2)² = σ(P¹)² + 4V².
             let mut k0s = Vec::new();
@@ -357,17 +362,17 @@ pub fn solve_tension_sampled(start: Pose, end: Pose, sigma: f64, periods: u32, c
                     // Where κ0² = σ, κ0' = 0 is the circle or line: L is undetermined
                     // there and f has a pole; split the interval at it.
                     let pole = if (k0s[i] * k0s[i] - s).abs() <= 1e-12 * (1.0 + s) { vec![0.0] } else { Vec::new() };
-                    families.push((Objective::Case3(i), vec![(-dk_max, dk_max)], pole, Vec::new(), 2.0 * dk_max / 8.0));
+                    families.push((Objective::Case3(i), vec![(-dk_max, dk_max)], pole, 2.0 * dk_max / 8.0));
                 }
             }
             search.case3_k0 = k0s;
         }
     }
     let mut found: Vec<TensionSolution> = Vec::new();
-    for (obj, ivs, breaks, specials, width) in &families {
+    for (obj, ivs, cuts, width) in &families {
         for j in 0..periods {
             for &(lo, hi) in ivs {
-                for t in find_zeros(&mut search, *obj, j, lo, hi, breaks, specials, cells, *width) {
+                for t in find_zeros(&mut search, *obj, j, lo, hi, cuts, cells, *width) {
                     if let Some((_, c)) = search.eval(*obj, j, t) {
                         // Where Theorem 7's L wraps (κ1 = κ0, κ1' = κ0': L = T, not 0+)
                         // f jumps, and a zero sits at the jump: also try the nearest
@@ -456,21 +461,20 @@ fn allowed_intervals(norm: &Normalized, bound: f64) -> Vec<(f64, f64)> {
     out
 }
 
-/// Zeros of one objective on `[lo, hi]`, split at `breaks` (the zeros of
-/// (40), where f has logarithmic cusps) and, as BW section 4 prescribes, at
-/// those special values (45) where f vanishes without a solution (or is
-/// undefined). See [`zeros_between`].
-#[allow(clippy::too_many_arguments)]
-fn find_zeros(search: &mut Search, obj: Objective, j: u32, lo: f64, hi: f64, breaks: &[f64], specials: &[f64], cells: usize, width: f64) -> Vec<f64> {
+/// Zeros of one objective on `[lo, hi]`, split at `cuts`: the zeros of
+/// (40), where f has logarithmic cusps, and the special values (45). BW
+/// section 4 splits at a special value where f vanishes there without a
+/// solution; we split at every one, because the tanh-sinh samples crowd at
+/// the ends of a subinterval: on 60,000 random problems the unsplit search
+/// lost three pairs of solutions at small σd² (0.2–2.6), in narrow dips of
+/// f inside the coarse middle of [−bound, bound]; with these splits it
+/// finds them (6 % more evaluations).
+/// See [`zeros_between`].
+fn find_zeros(search: &mut Search, obj: Objective, j: u32, lo: f64, hi: f64, cuts: &[f64], cells: usize, width: f64) -> Vec<f64> {
     if !(hi > lo) {
         return Vec::new();
     }
-    let mut cuts: Vec<f64> = breaks.iter().copied().filter(|b| *b > lo && *b < hi).collect();
-    for &s in specials.iter().filter(|s| **s > lo && **s < hi) {
-        if search.eval(obj, j, s).map_or(true, |(f, _)| f.abs() <= FLAT) {
-            cuts.push(s);
-        }
-    }
+    let mut cuts: Vec<f64> = cuts.iter().copied().filter(|b| *b > lo && *b < hi).collect();
     cuts.extend([lo, hi]);
     cuts.sort_by(f64::total_cmp);
     cuts.dedup();

@@ -168,3 +168,29 @@ fn default_density_finds_what_eight_times_denser_sampling_finds() {
         .collect();
     assert!(diffs.is_empty(), "{}", diffs.join("\n"));
 }
+
+/// Two solutions 0.06 apart in κ0 (σd² = 0.24, about 21 chords long) in a
+/// dip of the second objective much narrower than the middle cells of its
+/// interval [−10.5, 10.5]: lost until the special values (45) split every
+/// subinterval (found on 20,000 random problems against 8 times denser
+/// sampling). That they are solutions is checked by RK4 integration of the
+/// ODE, independently of the closed form.
+#[test]
+fn narrow_dip_at_small_tension_is_resolved() {
+    let start = Pose::new(0.0, 0.0, 0.060093772998975135);
+    let end = Pose::new(-0.6061909995268033, 0.3033990573616796, 5.8111269336725355);
+    let sigma = 0.5307068355518085;
+    let known = [[0.7903476048978119, -0.3950075116531223, 14.257270005715176], [0.8832650426158064, -0.3768206492704329, 14.33190816841532]];
+    let res = solve_tension(start, end, sigma, 1).unwrap();
+    for k in known {
+        let (y, _) = shoot(start.theta, sigma, k[0], k[1], k[2], 100_000);
+        let dth = y[2] - end.theta;
+        // RK4 with h = 1.4e-4 on curvature below 1: error far below 1e-9.
+        assert!((y[0] - end.x).abs() < 1e-9 && (y[1] - end.y).abs() < 1e-9 && (dth - TAU * (dth / TAU).round()).abs() < 1e-9, "{y:?}");
+        let found = res.solutions.iter().any(|s| {
+            let c = &s.curve;
+            [c.kappa0(), c.dkappa0(), c.length()].iter().zip(k).all(|(x, y)| (x - y).abs() < 1e-7 * (1.0 + y.abs()))
+        });
+        assert!(found, "{k:?} not among {:?}", res.solutions.iter().map(|s| s.curve.kappa0()).collect::<Vec<_>>());
+    }
+}
