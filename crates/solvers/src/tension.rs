@@ -329,7 +329,14 @@ pub fn solve_tension_sampled(start: Pose, end: Pose, sigma: f64, periods: u32, c
     let mut search = Search { norm, case3_k0: Vec::new(), evaluations: 0, start, end, sigma };
     // (objective, intervals, cuts: zeros of (40) and special values (45), width of the whole search range)
     let mut families: Vec<(Objective, Vec<(f64, f64)>, Vec<f64>, f64)> = Vec::new();
-    let specials = special_values(&norm);
+    let mut specials = special_values(&norm);
+    if s == 0.0 {
+        // At σ = 0, κ0 → 0 is a pole of f (the length grows without bound,
+        // f like 1/κ0, undefined at 0): a cut there crowds the samples
+        // towards it, where zeros on its flanks were lost between the pole
+        // and a coarse sample beside it.
+        specials.push(0.0);
+    }
     let with_specials = |mut breaks: Vec<f64>| {
         breaks.extend(&specials);
         breaks

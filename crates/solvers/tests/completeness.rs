@@ -169,28 +169,41 @@ fn default_density_finds_what_eight_times_denser_sampling_finds() {
     assert!(diffs.is_empty(), "{}", diffs.join("\n"));
 }
 
-/// Two solutions 0.06 apart in κ0 (σd² = 0.24, about 21 chords long) in a
-/// dip of the second objective much narrower than the middle cells of its
-/// interval [−10.5, 10.5]: lost until the special values (45) split every
-/// subinterval (found on 20,000 random problems against 8 times denser
-/// sampling). That they are solutions is checked by RK4 integration of the
-/// ODE, independently of the closed form.
+/// Solutions the default search once lost and 8 times denser sampling
+/// found (on 20,000 random problems each), checked to be solutions by RK4
+/// integration of the ODE, independently of the closed form:
+/// - two 0.06 apart in κ0 at σd² = 0.24, about 21 chords long, in a dip of
+///   the second objective much narrower than the middle cells of its
+///   interval [−10.5, 10.5] (found since the special values (45) split
+///   every subinterval);
+/// - two at σ = 0 on the flanks of the pole of f at κ0 = 0, between it and
+///   the nearest coarse sample (found since σ = 0 cuts at κ0 = 0; 52 of
+///   15,912 σ = 0 solutions were lost).
 #[test]
-fn narrow_dip_at_small_tension_is_resolved() {
-    let start = Pose::new(0.0, 0.0, 0.060093772998975135);
-    let end = Pose::new(-0.6061909995268033, 0.3033990573616796, 5.8111269336725355);
-    let sigma = 0.5307068355518085;
-    let known = [[0.7903476048978119, -0.3950075116531223, 14.257270005715176], [0.8832650426158064, -0.3768206492704329, 14.33190816841532]];
-    let res = solve_tension(start, end, sigma, 1).unwrap();
-    for k in known {
-        let (y, _) = shoot(start.theta, sigma, k[0], k[1], k[2], 100_000);
-        let dth = y[2] - end.theta;
-        // RK4 with h = 1.4e-4 on curvature below 1: error far below 1e-9.
-        assert!((y[0] - end.x).abs() < 1e-9 && (y[1] - end.y).abs() < 1e-9 && (dth - TAU * (dth / TAU).round()).abs() < 1e-9, "{y:?}");
-        let found = res.solutions.iter().any(|s| {
-            let c = &s.curve;
-            [c.kappa0(), c.dkappa0(), c.length()].iter().zip(k).all(|(x, y)| (x - y).abs() < 1e-7 * (1.0 + y.abs()))
-        });
-        assert!(found, "{k:?} not among {:?}", res.solutions.iter().map(|s| s.curve.kappa0()).collect::<Vec<_>>());
+fn solutions_once_lost_are_found() {
+    let cases = [
+        (
+            [0.0, 0.0, 0.060093772998975135, -0.6061909995268033, 0.3033990573616796, 5.8111269336725355, 0.5307068355518085],
+            [[0.7903476048978119, -0.3950075116531223, 14.257270005715176], [0.8832650426158064, -0.3768206492704329, 14.33190816841532]],
+        ),
+        (
+            [0.0, 0.0, 1.0064930163305936, -0.6578402639429584, 0.5362494794151242, 3.8196873451700686, 0.0],
+            [[1.2263872862091119, 3.6396977514663793, 1.333056904186673], [-1.12930977274525, 4.24319959228753, 2.343103975694793]],
+        ),
+    ];
+    for (q, known) in cases {
+        let (start, end, sigma) = (Pose::new(q[0], q[1], q[2]), Pose::new(q[3], q[4], q[5]), q[6]);
+        let res = solve_tension(start, end, sigma, 1).unwrap();
+        for k in known {
+            let (y, _) = shoot(start.theta, sigma, k[0], k[1], k[2], 100_000);
+            let dth = y[2] - end.theta;
+            // RK4 with h ≤ 1.5e-4 on curvature below 5: error far below 1e-9.
+            assert!((y[0] - end.x).abs() < 1e-9 && (y[1] - end.y).abs() < 1e-9 && (dth - TAU * (dth / TAU).round()).abs() < 1e-9, "{y:?}");
+            let found = res.solutions.iter().any(|s| {
+                let c = &s.curve;
+                [c.kappa0(), c.dkappa0(), c.length()].iter().zip(k).all(|(x, y)| (x - y).abs() < 1e-7 * (1.0 + y.abs()))
+            });
+            assert!(found, "{k:?} not among {:?}", res.solutions.iter().map(|s| s.curve.kappa0()).collect::<Vec<_>>());
+        }
     }
 }
