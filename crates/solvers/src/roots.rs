@@ -160,13 +160,16 @@ fn open_cell(pts: &[Sample], i: usize, coord: usize) -> bool {
         _ => 0.0,
     };
     // Next to a simple zero (a sign change in a neighbouring cell) with f
-    // monotone over the four samples around in steps of similar size, the
+    // monotone over the four samples around at slopes of similar size, the
     // cell is only the zero's flank.
     let monotone = i > 0 && match (f(i - 1), f(i + 2)) {
         (Some(f0), Some(f3)) => {
-            let (d0, d1, d2) = (fa - f0, fb - fa, f3 - fb);
+            let dv = |k: usize| pts[k + 1].0 - pts[k].0;
+            let (d0, d1, d2) = ((fa - f0) / dv(i - 1), (fb - fa) / dv(i), (f3 - fb) / dv(i + 1));
             let flank = f0 * fa <= 0.0 || fb * f3 <= 0.0;
-            // Steps within a factor 4 of each other: a smooth crossing, not a jump.
+            // Slopes within a factor 4 of each other: a smooth crossing, not a
+            // jump, nor a wide cell beside narrow ones (after bisection) whose
+            // like steps in f hide a dip.
             let (lo, hi) = (d0.abs().min(d1.abs()).min(d2.abs()), d0.abs().max(d1.abs()).max(d2.abs()));
             flank && d0 * d1 > 0.0 && d1 * d2 > 0.0 && hi <= 4.0 * lo
         }

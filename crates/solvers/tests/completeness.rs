@@ -178,22 +178,33 @@ fn default_density_finds_what_eight_times_denser_sampling_finds() {
 ///   every subinterval);
 /// - two at σ = 0 on the flanks of the pole of f at κ0 = 0, between it and
 ///   the nearest coarse sample (found since σ = 0 cuts at κ0 = 0; 52 of
-///   15,912 σ = 0 solutions were lost).
+///   15,912 σ = 0 solutions were lost);
+/// - two in the second period (σd² = 15.5), in a dip of f of depth 0.002
+///   inside a wide cell beside narrow ones, taken for the flank of the next
+///   zero because its step in f was like theirs (the flank rule now
+///   compares slopes).
 #[test]
 fn solutions_once_lost_are_found() {
     let cases = [
         (
+            1,
             [0.0, 0.0, 0.060093772998975135, -0.6061909995268033, 0.3033990573616796, 5.8111269336725355, 0.5307068355518085],
             [[0.7903476048978119, -0.3950075116531223, 14.257270005715176], [0.8832650426158064, -0.3768206492704329, 14.33190816841532]],
         ),
         (
+            1,
             [0.0, 0.0, 1.0064930163305936, -0.6578402639429584, 0.5362494794151242, 3.8196873451700686, 0.0],
             [[1.2263872862091119, 3.6396977514663793, 1.333056904186673], [-1.12930977274525, 4.24319959228753, 2.343103975694793]],
         ),
+        (
+            2,
+            [0.0, 0.0, 5.770244888152053, 0.8267685890265719, 1.7875368450275166, 5.544587128144186, 3.9989741504047216],
+            [[3.061143313565931, 3.535655258750375, 6.6384176730840885], [2.988111316613502, 4.701193805812962, 6.058302785538398]],
+        ),
     ];
-    for (q, known) in cases {
+    for (periods, q, known) in cases {
         let (start, end, sigma) = (Pose::new(q[0], q[1], q[2]), Pose::new(q[3], q[4], q[5]), q[6]);
-        let res = solve_tension(start, end, sigma, 1).unwrap();
+        let res = solve_tension(start, end, sigma, periods).unwrap();
         for k in known {
             let (y, _) = shoot(start.theta, sigma, k[0], k[1], k[2], 100_000);
             let dth = y[2] - end.theta;
