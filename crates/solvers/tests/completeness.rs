@@ -146,27 +146,47 @@ fn degenerate_data_lose_no_solution() {
     assert!(results.iter().all(|r| r.1 > 0) || results.iter().filter(|r| r.1 > 0).count() >= 8);
 }
 
-/// The default sampling density against 8 times as dense a search on 2,000
-/// random problems: the same solutions (κ0, κ0', L to 1e-7), none missed.
-#[test]
-fn default_density_finds_what_eight_times_denser_sampling_finds() {
+/// The default sampling density against 8 times as dense a search on
+/// `problems` (`sigma` overrides their σ), with `periods`: the same
+/// solutions (κ0, κ0', L to 1e-7), none missed.
+fn density_check(problems: std::ops::Range<u64>, sigma: Option<f64>, periods: u32) {
     use rayon::prelude::*;
     let start = Pose::new(0.0, 0.0, FRAC_PI_2);
     let key = |s: &truespline_solvers::TensionSolution| [s.curve.kappa0(), s.curve.dkappa0(), s.curve.length()];
     let same = |a: [f64; 3], b: [f64; 3]| a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-7 * (1.0 + x.abs()));
-    let diffs: Vec<String> = (1000..3000u64)
+    let diffs: Vec<String> = problems
         .into_par_iter()
         .flat_map_iter(|i| {
-            let (sigma, p, theta1) = problem(i);
+            let (s, p, theta1) = problem(i);
+            let sigma = sigma.unwrap_or(s);
             let end = Pose::new(p[0], p[1], theta1);
-            let fast: Vec<[f64; 3]> = solve_tension(start, end, sigma, 1).unwrap().solutions.iter().map(key).collect();
-            let dense: Vec<[f64; 3]> = solve_tension_sampled(start, end, sigma, 1, 8 * CELLS).unwrap().solutions.iter().map(key).collect();
+            let fast: Vec<[f64; 3]> = solve_tension(start, end, sigma, periods).unwrap().solutions.iter().map(key).collect();
+            let dense: Vec<[f64; 3]> = solve_tension_sampled(start, end, sigma, periods, 8 * CELLS).unwrap().solutions.iter().map(key).collect();
             let missed = dense.iter().filter(|d| !fast.iter().any(|f| same(**d, *f))).map(|d| format!("problem {i}: missed {d:?}")).collect::<Vec<_>>();
             let extra = fast.iter().filter(|f| !dense.iter().any(|d| same(**f, *d))).map(|f| format!("problem {i}: only in default {f:?}")).collect::<Vec<_>>();
             missed.into_iter().chain(extra)
         })
         .collect();
     assert!(diffs.is_empty(), "{}", diffs.join("\n"));
+}
+
+#[test]
+fn default_density_finds_what_eight_times_denser_sampling_finds() {
+    density_check(1000..3000, None, 1);
+}
+
+/// σ = 0 (Horn's stationary curves), where f has a pole at κ0 = 0: 52 of
+/// 15,912 solutions on 20,000 problems were lost before the search cut there.
+#[test]
+fn default_density_is_enough_at_zero_tension() {
+    density_check(5000..7000, Some(0.0), 1);
+}
+
+/// Two periods, where a further period's f has small amplitude (the
+/// flank case in `solutions_once_lost_are_found` is from such a problem).
+#[test]
+fn default_density_is_enough_for_two_periods() {
+    density_check(8000..9000, None, 2);
 }
 
 /// Solutions the default search once lost and 8 times denser sampling
