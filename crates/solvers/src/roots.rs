@@ -143,15 +143,30 @@ fn cell_coord(pts: &[Sample], i: usize) -> usize {
 type Sample = (f64, f64, u32, Option<[f64; 2]>);
 
 /// Whether cell `i` (between samples i and i+1) may hide zeros that its
-/// samples do not show: both ends defined, no sign change, above the noise
-/// floor [`FLAT`], and not certified by the slope test
+/// samples do not show: with one end undefined, where f continued towards
+/// it could reach 0 in the cell; with both ends defined, no sign change,
+/// above the noise floor [`FLAT`], and not certified by the slope test
 /// `|f_i| + |f_{i+1}| > S·M·Δv`, with M the largest slope of the cell and its
 /// neighbours. A cell whose own slope exceeds 8 times its neighbours' holds a
 /// jump of f (where Theorem 7's L wraps from T to 0+) and is suspect only
 /// where a side continued by the neighbours' slope reaches zero in it.
 fn open_cell(pts: &[Sample], i: usize, coord: usize) -> bool {
     let f = |k: usize| pts.get(k).and_then(|p| p.3).map(|v| v[coord]);
-    let (Some(fa), Some(fb)) = (f(i), f(i + 1)) else { return false };
+    let dv = |k: usize| pts[k + 1].0 - pts[k].0;
+    let (fa, fb) = match (f(i), f(i + 1)) {
+        (Some(fa), Some(fb)) => (fa, fb),
+        (None, None) => return false,
+        (a, _) => {
+            // One end undefined (the edge of where the curve exists): suspect
+            // where f, continued at the slope from its defined neighbour
+            // (times the safety factor), reaches 0 in the cell. A zero can sit
+            // at such an edge (met in case 3, where f tends to 0 there).
+            let (k, outer, side) = if a.is_some() { (i, i.checked_sub(1), i.checked_sub(1)) } else { (i + 1, Some(i + 2), Some(i + 1)) };
+            let (Some(fk), Some(g), Some(c)) = (f(k), outer.and_then(f), side) else { return false };
+            let slope = (fk - g).abs() / dv(c);
+            return fk.abs() > FLAT && fk.abs() < g.abs() && fk.abs() <= SLOPE_SAFETY * slope * dv(i);
+        }
+    };
     if fa * fb <= 0.0 || fa.abs().max(fb.abs()) <= FLAT {
         return false;
     }
@@ -164,7 +179,6 @@ fn open_cell(pts: &[Sample], i: usize, coord: usize) -> bool {
     // cell is only the zero's flank.
     let monotone = i > 0 && match (f(i - 1), f(i + 2)) {
         (Some(f0), Some(f3)) => {
-            let dv = |k: usize| pts[k + 1].0 - pts[k].0;
             let (d0, d1, d2) = ((fa - f0) / dv(i - 1), (fb - fa) / dv(i), (f3 - fb) / dv(i + 1));
             let flank = f0 * fa <= 0.0 || fb * f3 <= 0.0;
             // Slopes within a factor 4 of each other: a smooth crossing, not a

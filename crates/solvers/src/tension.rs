@@ -368,8 +368,16 @@ pub fn solve_tension_sampled(start: Pose, end: Pose, sigma: f64, periods: u32, c
                     // lie: sample 8 times as densely (case 3 data are exceptional).
                     // Where κ0² = σ, κ0' = 0 is the circle or line: L is undetermined
                     // there and f has a pole; split the interval at it.
-                    let pole = if (k0s[i] * k0s[i] - s).abs() <= 1e-12 * (1.0 + s) { vec![0.0] } else { Vec::new() };
-                    families.push((Objective::Case3(i), vec![(-dk_max, dk_max)], pole, 2.0 * dk_max / 8.0));
+                    let k0 = k0s[i];
+                    let mut cuts = if (k0 * k0 - s).abs() <= 1e-12 * (1.0 + s) { vec![0.0] } else { Vec::new() };
+                    // The borderline crossings (κ_m² = 2σ, where f has logarithmic
+                    // cusps; the zeros of (40) in case 1): N = 4κ0'² + κ0²(κ0² − 2σ) = 0.
+                    let n = 2.0 * s - k0 * k0;
+                    if n > 0.0 {
+                        let t = 0.5 * k0.abs() * n.sqrt();
+                        cuts.extend([-t, t]);
+                    }
+                    families.push((Objective::Case3(i), vec![(-dk_max, dk_max)], cuts, 2.0 * dk_max / 8.0));
                 }
             }
             search.case3_k0 = k0s;

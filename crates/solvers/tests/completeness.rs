@@ -202,7 +202,12 @@ fn default_density_is_enough_for_two_periods() {
 /// - two in the second period (σd² = 15.5), in a dip of f of depth 0.002
 ///   inside a wide cell beside narrow ones, taken for the flank of the next
 ///   zero because its step in f was like theirs (the flank rule now
-///   compares slopes).
+///   compares slopes);
+/// - two in case 3 (a U-turn, end on the start normal, σd² = 48.9) at
+///   the edge of where f exists, next to a borderline crossing of the
+///   κ0'-family: 2,132 of 17,550 case-3 solutions on 4,000 problems were
+///   lost before the search cut at those crossings and refined cells with
+///   one end undefined.
 #[test]
 fn solutions_once_lost_are_found() {
     let cases = [
@@ -215,6 +220,11 @@ fn solutions_once_lost_are_found() {
             1,
             [0.0, 0.0, 1.0064930163305936, -0.6578402639429584, 0.5362494794151242, 3.8196873451700686, 0.0],
             [[1.2263872862091119, 3.6396977514663793, 1.333056904186673], [-1.12930977274525, 4.24319959228753, 2.343103975694793]],
+        ),
+        (
+            1,
+            [0.0, 0.0, std::f64::consts::FRAC_PI_2, 2.126655686544357, 0.0, -std::f64::consts::FRAC_PI_2, 10.807034785953928],
+            [[2.2095722065968038, 4.579351156008677, 3.8572215728847383], [-4.090459660691301, 4.579351156008675, 3.85722157288474]],
         ),
         (
             2,
