@@ -167,7 +167,10 @@ fn open_cell(pts: &[Sample], i: usize, coord: usize) -> bool {
             return fk.abs() > FLAT && fk.abs() < g.abs() && fk.abs() <= SLOPE_SAFETY * slope * dv(i);
         }
     };
-    if fa * fb <= 0.0 || fa.abs().max(fb.abs()) <= FLAT {
+    // A sign change brackets a zero; but an end at the rounding level (a
+    // zero at the sample, or Theorem 8's exception where f vanishes without
+    // a solution) brackets nothing else: the rest of the cell is tested.
+    if fa.abs().max(fb.abs()) <= FLAT || (fa * fb <= 0.0 && fa.abs().min(fb.abs()) > FLAT) {
         return false;
     }
     let slope = |k: usize| match (f(k), f(k + 1)) {
