@@ -146,10 +146,10 @@ fn degenerate_data_lose_no_solution() {
     assert!(results.iter().all(|r| r.1 > 0) || results.iter().filter(|r| r.1 > 0).count() >= 8);
 }
 
-/// The default sampling density against 8 times as dense a search on
-/// `problems` (`sigma` overrides their σ), with `periods`: the same
-/// solutions (κ0, κ0', L to 1e-7), none missed.
-fn density_check(problems: std::ops::Range<u64>, sigma: Option<f64>, periods: u32) {
+/// The default sampling density against 8 times as dense a search on the
+/// problems `data(i)` (σ, P, θ1) for i in `problems`, with `periods`: the
+/// same solutions (κ0, κ0', L to 1e-7), none missed.
+fn density_check(problems: std::ops::Range<u64>, data: impl Fn(u64) -> (f64, [f64; 2], f64) + Sync, periods: u32) {
     use rayon::prelude::*;
     let start = Pose::new(0.0, 0.0, FRAC_PI_2);
     let key = |s: &truespline_solvers::TensionSolution| [s.curve.kappa0(), s.curve.dkappa0(), s.curve.length()];
@@ -157,8 +157,7 @@ fn density_check(problems: std::ops::Range<u64>, sigma: Option<f64>, periods: u3
     let diffs: Vec<String> = problems
         .into_par_iter()
         .flat_map_iter(|i| {
-            let (s, p, theta1) = problem(i);
-            let sigma = sigma.unwrap_or(s);
+            let (sigma, p, theta1) = data(i);
             let end = Pose::new(p[0], p[1], theta1);
             let fast: Vec<[f64; 3]> = solve_tension(start, end, sigma, periods).unwrap().solutions.iter().map(key).collect();
             let dense: Vec<[f64; 3]> = solve_tension_sampled(start, end, sigma, periods, 8 * CELLS).unwrap().solutions.iter().map(key).collect();
@@ -172,21 +171,35 @@ fn density_check(problems: std::ops::Range<u64>, sigma: Option<f64>, periods: u3
 
 #[test]
 fn default_density_finds_what_eight_times_denser_sampling_finds() {
-    density_check(1000..3000, None, 1);
+    density_check(1000..3000, problem, 1);
 }
 
 /// σ = 0 (Horn's stationary curves), where f has a pole at κ0 = 0: 52 of
 /// 15,912 solutions on 20,000 problems were lost before the search cut there.
 #[test]
 fn default_density_is_enough_at_zero_tension() {
-    density_check(5000..7000, Some(0.0), 1);
+    density_check(5000..7000, |i| (0.0, problem(i).1, problem(i).2), 1);
 }
 
 /// Two periods, where a further period's f has small amplitude (the
 /// flank case in `solutions_once_lost_are_found` is from such a problem).
 #[test]
 fn default_density_is_enough_for_two_periods() {
-    density_check(8000..9000, None, 2);
+    density_check(8000..9000, problem, 2);
+}
+
+/// Case 3 data (end on the start normal, parallel tangents: U-turns and
+/// sideways shifts), where a quarter of the solutions were once lost.
+#[test]
+fn default_density_is_enough_for_case_3() {
+    density_check(
+        10000..10300,
+        |i| {
+            let (sigma, p, _) = problem(i);
+            (sigma, [p[0].signum() * (0.2 + p[0].abs()), 0.0], FRAC_PI_2.copysign(p[1]))
+        },
+        1,
+    );
 }
 
 /// Solutions the default search once lost and 8 times denser sampling
