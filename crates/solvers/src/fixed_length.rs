@@ -85,6 +85,12 @@ fn dot4(a: &Point, b: &Point) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
+/// Size of the residual `r` at `p` with the condition `c·p = v`: the
+/// largest of |r_i| and the distance of `p` from the plane.
+fn merit(c: &Point, v: f64, p: &Point, r: &[f64; 3]) -> f64 {
+    r.iter().fold((dot4(c, p) - v).abs() / dot4(c, c).sqrt(), |a, x| a.max(x.abs()))
+}
+
 /// The problem in the unit-chord frame: from `(0, 0, ψ0)` to `(1, 0, ψ1)`.
 struct Frame {
     psi0: f64,
@@ -136,8 +142,7 @@ impl Frame {
     /// of the last iteration (at the solution to within its last step, good
     /// enough for a tangent).
     fn correct(&self, mut p: Point, c: &Point, v: f64, iters: usize) -> Option<(Point, Jacobian)> {
-        let cn = dot4(c, c).sqrt();
-        let merit = |p: &Point, r: &[f64; 3]| r.iter().fold((dot4(c, p) - v).abs() / cn, |a, x| a.max(x.abs()));
+        let merit = |p: &Point, r: &[f64; 3]| merit(c, v, p, r);
         let w = Self::scale(&p);
         let mut at = self.residual(&p)?;
         let mut jac = None;
@@ -213,15 +218,14 @@ impl Frame {
     /// where a Newton step fails to halve the residual or after
     /// [`STEP_ITERS`] (the step is then too long). Also says whether a new
     /// Jacobian was needed.
-    fn chord(&self, mut p: Point, c: &Point, v: f64, jac: &Jacobian) -> Option<(Point, Residual, bool)> {
-        let cn = dot4(c, c).sqrt();
+    fn step_corrector(&self, mut p: Point, c: &Point, v: f64, jac: &Jacobian) -> Option<(Point, Residual, bool)> {
         let factor = |j: &Jacobian| Matrix4::from_fn(|i, k| if i < 3 { j[i][k] } else { c[k] }).lu();
         let mut lu = factor(jac);
         let mut at = self.residual(&p)?;
         // `fresh`: the last iteration was a Newton step.
         let (mut last, mut fresh, mut slow) = (f64::INFINITY, false, false);
         for _ in 0..STEP_ITERS {
-            let m = at.r.iter().fold((dot4(c, &p) - v).abs() / cn, |a, x| a.max(x.abs()));
+            let m = merit(c, v, &p, &at.r);
             if m < TRACE_TOL {
                 return Some((p, at, slow));
             }
@@ -248,7 +252,7 @@ impl Frame {
     }
 
     /// Follow the branch through `seed` by pseudo-arclength continuation
-    /// (tangent predictor, [`chord`](Self::chord) corrector orthogonal to
+    /// (tangent predictor, [`step_corrector`](Self::step_corrector) corrector orthogonal to
     /// it; a step is refused where the corrector fails, lands far from the
     /// prediction or the tangent turns sharply, which keeps it from jumping
     /// to a neighbouring branch), starting in direction `dir` of L. The
@@ -271,7 +275,7 @@ impl Frame {
             let w = Self::scale(&p);
             let pred: Point = std::array::from_fn(|i| p[i] + h * w[i] * t[i]);
             let c: Point = std::array::from_fn(|i| t[i] / w[i]);
-            let next = self.chord(pred, &c, dot4(&c, &pred), &jac).and_then(|(q, at, slow)| {
+            let next = self.step_corrector(pred, &c, dot4(&c, &pred), &jac).and_then(|(q, at, slow)| {
                 let dist = (0..4).map(|i| ((q[i] - pred[i]) / w[i]).powi(2)).sum::<f64>().sqrt();
                 if dist > 0.3 * h {
                     return None;
