@@ -7,11 +7,11 @@ the middle third, 4.4) and a barrier figure (4.6–4.7) for m = 2, 4, 8."""
 from __future__ import annotations
 
 import math
-import os
 
 import numpy as np
 
 from truespline import _core
+from truespline.report.figure import pyplot, save
 from truespline.solve import solve_scale_invariant
 from truespline.trajectory import trajectory
 
@@ -28,15 +28,6 @@ FIGURES = [
     (8, -PI / 2, 100, (-0.0036, 0.0009, 0.0003), (-PI / 2, -PI / 2 + 0.14)),
 ]
 END_ANGLES = np.linspace(-PI, PI, 25)[1:-1]
-
-
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
 
 
 def _continuous() -> str:
@@ -67,7 +58,7 @@ def _continuous() -> str:
 
 
 def _family(fig, p0, links, lam_range, p1_range, out_dir):
-    plt = _plt()
+    plt = pyplot()
     f, ax = plt.subplots(1, 3, figsize=(15, 4.2))
     measured = []
     for pn in END_ANGLES:
@@ -94,15 +85,13 @@ def _family(fig, p0, links, lam_range, p1_range, out_dir):
     for a in ax[1:]:
         a.set_xlabel("Ψ1")
     f.suptitle(f"Figure {fig}: λ from {lo} to {hi} step {step} (the caption's)")
-    f.tight_layout()
     name = f"bn_fig{fig}.svg"
-    f.savefig(os.path.join(out_dir, name))
-    plt.close(f)
+    save(f, out_dir, name)
     return name, measured
 
 
 def _weights_and_barrier(out_dir) -> str:
-    plt = _plt()
+    plt = pyplot()
     links, n = 100, 99
     p0, pn = PI / 3, -PI / 3
     f, ax = plt.subplots(1, 2, figsize=(12, 4.2))
@@ -116,9 +105,7 @@ def _weights_and_barrier(out_dir) -> str:
         ax[panel].set_aspect("equal")
         ax[panel].legend(fontsize=8)
         ax[panel].set_title(f"Figure {9 + panel}: 100 links, Ψ0 = π/3, ΨN = −π/3")
-    f.tight_layout()
-    f.savefig(os.path.join(out_dir, "bn_fig9_10.svg"))
-    plt.close(f)
+    save(f, out_dir, "bn_fig9_10.svg")
 
     p0, pn = PI / 2, 0.0
     base = trajectory(links, p0, pn)
@@ -138,9 +125,7 @@ def _weights_and_barrier(out_dir) -> str:
         a.legend(fontsize=8)
     ax[0].set_title(f"Barrier ρ = |Δ/K|^m, 100 links, Ψ0 = π/2, ΨN = 0, K = {k:.5f}")
     ax[1].set_title("|Ψi − Ψi−1| per turn")
-    f.tight_layout()
-    f.savefig(os.path.join(out_dir, "bn_barrier.svg"))
-    plt.close(f)
+    save(f, out_dir, "bn_barrier.svg")
     from truespline.report import table
 
     return (

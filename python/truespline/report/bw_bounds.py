@@ -3,19 +3,15 @@ ours next to the paper's table."""
 
 from __future__ import annotations
 
-import os
-
 from truespline._core import kappa_m_bound
+from truespline.report.figure import pyplot, save
 
 # BW section 4: "σ < s → |κ_m| < b" from the authors' implementation.
 PAPER_TABLE = [(7.0, 11.0), (22.8, 12.0), (40.0, 13.0), (55.1, 14.0), (74.4, 15.0), (1000.0, 45.0)]
 
 
 def build(out_dir: str) -> str:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     import numpy as np
 
     from truespline.report import table
@@ -35,9 +31,7 @@ def build(out_dir: str) -> str:
     ax.set_xlabel("σ (chord 1)")
     ax.set_ylabel("bound on |κ_m|")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "bw_kappa_bound.svg"))
-    plt.close(fig)
+    save(fig, out_dir, "bw_kappa_bound.svg")
     sigma0 = kappa_m_bound(0.0)[0]
     return (
         "<h2>Brunnett–Wendt: the bound on κ_m (Theorem 9, Corollary 10)</h2>"

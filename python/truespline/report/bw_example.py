@@ -5,11 +5,11 @@ with their subdivision points and zeros, and all solution curves."""
 from __future__ import annotations
 
 import math
-import os
 
 import numpy as np
 
 from truespline import _core
+from truespline.report.figure import pyplot, save
 from truespline.solve import solve_tension
 
 # BW section 5, normalised data as printed.
@@ -31,10 +31,7 @@ def problem():
 
 
 def build(out_dir: str) -> str:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     from truespline.report import table
 
@@ -68,9 +65,7 @@ def build(out_dir: str) -> str:
     ax.set_aspect("equal", adjustable="datalim")
     ax.legend(fontsize=7)
     ax.set_title("all solutions of length ≤ one period", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "bw_example.svg"))
-    plt.close(fig)
+    save(fig, out_dir, "bw_example.svg")
 
     fmt = lambda xs: ", ".join(f"{x:.3f}" for x in sorted(xs))  # noqa: E731
     iv = " ∪ ".join(f"[{a:.3f}, {b:.3f}]" for a, b in ivs)

@@ -8,11 +8,11 @@ Kallay's fixed-length minimisers through his data as the length varies."""
 from __future__ import annotations
 
 import math
-import os
 
 import numpy as np
 
 from truespline import _core
+from truespline.report.figure import pyplot, save
 from truespline.solve import solve_free, solve_length, solve_tension
 
 PRINTED = {"c": "0.8346268416…", "H": "1.669253683…", "L": "2.188439615…", "E": "1.435540022…", "E·L": "π"}
@@ -34,15 +34,6 @@ HORN_COMPARISON = {
 DATA = ((-1.0, 0.0, math.pi / 2), (1.0, 0.0, -math.pi / 2))
 
 
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
 def _exact_quadrant(cur):
     """The right quadrant of the exact curve, mirrored to Horn's (1, 0) → (0, H)."""
     s = np.linspace(cur.length / 2, cur.length, 400)
@@ -61,7 +52,7 @@ def _comparison(cur, out_dir):
         param = {"two arcs": f"θ = {c['parameter']:.9f}", "ellipse": f"e = {c['parameter']:.7f}"}.get(c["name"], "")
         rows.append([c["name"], e, f"{c['energy']:.10f}", f"{c['energy'] / (math.pi / 2):.8f}", l, f"{c['length']:.8f}", h,
                      f"{c['height']:.8f}", p, param, f"{c['energy'] / exact_e - 1:.2e}"])
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(13, 5.2))
     ex = _exact_quadrant(cur)
     for a in ax:
@@ -76,9 +67,7 @@ def _comparison(cur, out_dir):
         a.set_aspect("equal")
         a.legend(fontsize=8)
         a.set_title(t + ", one quadrant, width 1")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "horn_comparison.svg"))
-    plt.close(fig)
+    save(fig, out_dir, "horn_comparison.svg")
     return (
         "<h3>Horn's comparison curves</h3><p>One quadrant, width 1, from (1, 0) vertical to the top. Horn's printed "
         "digits next to ours (crates/solvers/src/comparison.rs; tests/test_horn.py and crates/solvers/tests/comparison.rs "
@@ -93,7 +82,7 @@ def _comparison(cur, out_dir):
 
 
 def _family_and_fold(out_dir):
-    plt = _plt()
+    plt = pyplot()
     fam = solve_free(*DATA, periods=4)
     fig, ax = plt.subplots(1, 3, figsize=(16, 5))
     for s in fam:
@@ -132,9 +121,7 @@ def _family_and_fold(out_dir):
     ax[2].set_aspect("equal")
     ax[2].legend(fontsize=8)
     ax[2].set_title("below the fold: a minimum and a saddle")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "horn_family.svg"))
-    plt.close(fig)
+    save(fig, out_dir, "horn_family.svg")
     return (
         "<h3>Stationary curves and the fold at Horn's data</h3><p>Left: the stationary curves of the free-length problem "
         "through Horn's data (<code>solve_free(..., periods=4)</code>): 1/2, 3/2, 5/2, 7/2 cycles of the same length "
@@ -152,7 +139,7 @@ def _family_and_fold(out_dir):
 
 
 def _stability_map(out_dir):
-    plt = _plt()
+    plt = pyplot()
     n = 37
     ang = np.linspace(-math.pi, math.pi, n)
     grid = np.full((n, n), np.nan)
@@ -167,9 +154,7 @@ def _stability_map(out_dir):
     ax.set_xlabel("start angle from the chord (degrees)")
     ax.set_ylabel("end angle from the chord (degrees)")
     ax.set_title("free length, unit chord: where a stable minimiser exists")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "horn_map.svg"))
-    plt.close(fig)
+    save(fig, out_dir, "horn_map.svg")
     share = np.isfinite(grid).mean()
     return (
         "<h3>Where a curve of least energy exists</h3><p>Unit chord, start and end angles over a "
@@ -191,7 +176,7 @@ def fixed_length_branch(lengths):
 
 
 def _fixed_length(out_dir, horn_length):
-    plt = _plt()
+    plt = pyplot()
     branch = fixed_length_branch(np.linspace(2.1, 9.0, 70))
     fig, ax = plt.subplots(1, 3, figsize=(16, 5))
     ax[0].plot(branch[:, 0], branch[:, 1], "k")
@@ -211,9 +196,7 @@ def _fixed_length(out_dir, horn_length):
     ax[2].set_aspect("equal")
     ax[2].legend(fontsize=8)
     ax[2].set_title("minimisers through Horn's data")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "horn_fixed_length.svg"))
-    plt.close(fig)
+    save(fig, out_dir, "horn_fixed_length.svg")
     return (
         "<h3>Kallay's fixed-length curves through Horn's data</h3><p>The stable fixed-length minimiser "
         "(<code>solve_length</code>) for L from 2.1 to 9 (chord 2; nearer the chord the end layers are beyond double "

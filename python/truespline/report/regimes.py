@@ -10,9 +10,9 @@ k²: κ_m² = 2Rk², σ = κ_m² − R; for the dn form with parameter m = 2R/κ
 from __future__ import annotations
 
 import math
-import os
 
 from truespline._core import Elastica
+from truespline.report.figure import pyplot, save
 
 R = 2.0
 # Love's figure-eight elastica: the parameter k² with 2E(k²) = K(k²) (mpmath: 0.826114765984970).
@@ -39,10 +39,7 @@ def gallery() -> list[tuple[str, Elastica]]:
 
 
 def build(out_dir: str) -> str:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     from truespline.report import table
 
@@ -66,9 +63,7 @@ def build(out_dir: str) -> str:
         axes[2 * (j // cols), j % cols].axis("off")
         axes[2 * (j // cols) + 1, j % cols].axis("off")
     fig.suptitle("Elastic curves κ'' + κ³/2 − σκ/2 = 0: each class with its curvature κ(s)", fontsize=11)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "regimes.svg"))
-    plt.close(fig)
+    save(fig, out_dir, "regimes.svg")
 
     rows = []
     for label, c in cases:
