@@ -174,7 +174,7 @@ struct Shape {
 }
 
 impl Shape {
-    #[inline]
+    #[inline(always)]
     fn new(sigma: f64, kappa0: f64, dkappa0: f64) -> Result<Shape, Error> {
         let line = |jac| Shape {
             regime: Regime::Line,
@@ -438,7 +438,7 @@ impl Elastica {
     /// [`Error::NonFinite`] for NaN/inf arguments (named), and
     /// [`Error::OutOfRange`] for `length < 0`, curvature data so large that
     /// `κ_m²` overflows, or a length of more than 10¹³ half periods.
-    #[inline]
+    #[inline(always)]
     pub fn new(start: Pose, sigma: f64, kappa0: f64, dkappa0: f64, length: f64) -> Result<Self, Error> {
         finite("x0", start.x)?;
         finite("y0", start.y)?;

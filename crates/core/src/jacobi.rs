@@ -78,7 +78,7 @@ impl JacobiParam {
     /// # Errors
     /// [`Error::OutOfRange`] unless `0 ≤ m ≤ 1`, `0 ≤ mc ≤ 1` and
     /// `|m + mc - 1| ≤ 1e-12`.
-    #[inline]
+    #[inline(always)]
     pub fn new(m: f64, mc: f64) -> Result<Self, Error> {
         if !(0.0..=1.0).contains(&m) || !(0.0..=1.0).contains(&mc) || (m + mc - 1.0).abs() > 1e-12
         {

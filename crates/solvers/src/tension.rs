@@ -494,11 +494,23 @@ fn find_zeros(search: &mut Search, obj: Objective, j: u32, lo: f64, hi: f64, cut
     cuts.sort_by(f64::total_cmp);
     cuts.dedup();
     let mut out = Vec::new();
+    // A cut ends one subinterval and starts the next: evaluate it once.
+    let mut at_cut: Option<(f64, Option<[f64; 2]>)> = None;
     for w in cuts.windows(2) {
         // The middle spacing of n tanh-sinh cells on [a, b] is about
         // 4.85·(b − a)/n: as fine as `cells` uniform cells across `width`.
         let n = ((4.85 * cells as f64 * (w[1] - w[0]) / width).ceil() as usize).max(MIN_CELLS);
-        out.extend(zeros_between(&mut |t| search.eval_f(obj, j, t), w[0], w[1], n));
+        let mut f = |t: f64| match at_cut {
+            Some((c, v)) if c == t => v,
+            _ => {
+                let v = search.eval_f(obj, j, t);
+                if t == w[1] {
+                    at_cut = Some((t, v));
+                }
+                v
+            }
+        };
+        out.extend(zeros_between(&mut f, w[0], w[1], n));
     }
     out
 }
