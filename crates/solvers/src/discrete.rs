@@ -32,7 +32,7 @@
 //! inertia of the KKT matrix.
 
 use nalgebra::{DMatrix, DVector};
-use truespline_core::Error;
+use truespline_core::{Elastica, Error};
 
 /// Most links accepted.
 pub const MAX_LINKS: usize = 100_001;
@@ -472,6 +472,16 @@ pub(crate) fn lowest_reduced_eigenvalue(psi: &[f64], lambda: f64, cost: &Cost, s
     // Shifts where the factorisation meets a zero pivot are moved slightly.
     let extra = |t: f64| (0..4).find_map(|k| kkt(psi, lambda, cost, t * (1.0 + 1e-9 * k as f64) + 1e-300, true).negative).map(|n| n > 1);
     lowest_by_bisection(extra, scale, rel)
+}
+
+/// Tangent angles of `curve` at the midpoints of `links` equal links, for
+/// the discretised second variations: uniform samples of the sub-arc
+/// `[h/2, L − h/2]` (stepped by the addition theorem, about twice as fast
+/// as a direct evaluation per point).
+pub(crate) fn link_angles(curve: &Elastica, links: usize) -> Option<Vec<f64>> {
+    let h = curve.length() / links as f64;
+    let mid = curve.subsegment(0.5 * h, curve.length() - 0.5 * h).ok()?;
+    Some(mid.sample(links).ok()?.iter().map(|c| c.theta).collect())
 }
 
 /// The shift `t*` where `extra(t)` ("the Hessian plus tI still has a

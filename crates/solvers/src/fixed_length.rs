@@ -27,7 +27,7 @@
 
 use crate::free::{StationaryCurve, StationaryResult, DEGENERATE};
 use crate::tension::{dedupe_and_sort, solve_tension, Objective, TensionSolution, MAX_PERIODS};
-use crate::discrete::{lowest_by_bisection, tridiag};
+use crate::discrete::{link_angles, lowest_by_bisection, tridiag};
 use nalgebra::{Matrix4, Vector4};
 use std::f64::consts::{PI, TAU};
 use truespline_core::{Elastica, Error, Pose};
@@ -452,10 +452,7 @@ fn discretised(curve: &Elastica, links: usize) -> Option<Discretised> {
         return None;
     }
     let h = curve.length() / links as f64;
-    let mut psi = Vec::with_capacity(links);
-    for i in 0..links {
-        psi.push(curve.state((i as f64 + 0.5) * h).ok()?.theta);
-    }
+    let mut psi = link_angles(curve, links)?;
     (psi[0], psi[links - 1]) = (curve.start().theta, curve.end().theta);
     let n = links - 2;
     let grad: Vec<f64> = (1..=n).map(|j| 2.0 * (2.0 * psi[j] - psi[j - 1] - psi[j + 1]) / h).collect();

@@ -21,7 +21,7 @@
 //! mode far from zero the extrapolation is skipped. tests/test_free.py checks the verdicts by
 //! perturbing the continuous curves directly.
 
-use crate::discrete::{least_squares_lambda, lowest_reduced_eigenvalue, reduced_mode_below, solve_from, Cost};
+use crate::discrete::{least_squares_lambda, link_angles, lowest_reduced_eigenvalue, reduced_mode_below, solve_from, Cost};
 use crate::tension::{solve_tension, TensionSolution};
 use truespline_core::{Elastica, Error, Pose};
 
@@ -111,11 +111,7 @@ fn discretised(curve: &Elastica, links: usize, polish: bool) -> Option<(Vec<f64>
         return None;
     }
     let phi = dy.atan2(dx);
-    let h = curve.length() / links as f64;
-    let mut psi = Vec::with_capacity(links);
-    for i in 0..links {
-        psi.push(curve.state((i as f64 + 0.5) * h).ok()?.theta - phi);
-    }
+    let mut psi: Vec<f64> = link_angles(curve, links)?.iter().map(|t| t - phi).collect();
     let (psi0, psi_n) = (a.theta - phi, b.theta - phi);
     let polished = if polish {
         solve_from(psi.clone(), psi0, psi_n, &Cost::Length).filter(|t| !t.psi.iter().zip(&psi).skip(1).take(links - 2).any(|(p, q)| (p - q).abs() > SAME_CURVE))

@@ -35,6 +35,8 @@ const TANH_SINH_EDGE: f64 = 3.09;
 /// A cell is bisected at most this many times (a factor 2^-12 in v).
 const MAX_DEPTH: u32 = 12;
 /// Safety factor on the local slope estimate when certifying a cell zero-free.
+/// Against 8 times denser sampling on 35,000 random problems the first real
+/// loss (a pair in a second period) appears at 1.5; 4 keeps a margin.
 const SLOPE_SAFETY: f64 = 4.0;
 /// Below this |f| (chord units) the objective is at its rounding level: no
 /// further bisection, one golden-section probe per run of such cells.
