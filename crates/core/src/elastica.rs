@@ -438,6 +438,9 @@ impl Elastica {
     /// [`Error::NonFinite`] for NaN/inf arguments (named), and
     /// [`Error::OutOfRange`] for `length < 0`, curvature data so large that
     /// `κ_m²` overflows, or a length of more than 10¹³ half periods.
+    // Always inlined, with `Shape::new` and `JacobiParam::new`: the struct is
+    // 450 bytes (the Landen arrays), and moving it through the `Result`s
+    // cost 12 % of the tension search.
     #[inline(always)]
     pub fn new(start: Pose, sigma: f64, kappa0: f64, dkappa0: f64, length: f64) -> Result<Self, Error> {
         finite("x0", start.x)?;
