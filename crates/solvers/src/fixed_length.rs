@@ -390,12 +390,13 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
     // At large σ a curve is the chord plus loops and end layers of width
     // 1/a, a = sqrt(σ/2): a loop adds 4/a to the length (the loop soliton),
     // and a window of one period holds two loops' worth where κ changes sign
-    // (one where it does not), so L − 1 ≤ 8·periods/a in the limit. The
-    // bound used is 2(8(periods + 2)/(L − 1))², at least 2.25 times that.
-    // Of 297 curves of one period found on 100 random problems the largest
-    // σ are at that limit (two loops), 0.11 of the bound.
+    // (one where it does not), so L − 1 ≤ 8·periods/a in the limit, i.e.
+    // σ ≤ 128·periods²/(L − 1)². The curves found reach it from slightly
+    // above (the largest σ of 576 curves of one period on 200 random
+    // problems is 1.012 times it, of 673 of two periods on 60 problems 1.014
+    // times): the bound used is 4 times it.
     let excess = lstar - 1.0;
-    let sigma_bound = 128.0 * (periods as f64 + 2.0).powi(2) / excess.powi(2);
+    let sigma_bound = 512.0 * (periods as f64).powi(2) / excess.powi(2);
     // Seeds: every tension solution at the seed tensions up to the first at
     // or above the bound. A piece of a branch below that top tension which
     // crosses L passes a seed tension, or reaches the top one, where its
