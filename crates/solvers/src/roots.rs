@@ -125,7 +125,9 @@ pub(crate) fn zeros_between(f: &mut dyn FnMut(f64) -> Option<[f64; 2]>, a: f64, 
         while i + 2 < pts.len() && suspect(i + 1) {
             i += 1;
         }
-        out.extend(probe_minimum(f, cell_coord(&pts, first), pts[first].1, pts[i + 1].1, scale));
+        let c = cell_coord(&pts, first);
+        let end = |k: usize| pts[k].3.map(|v| v[c]);
+        out.extend(probe_minimum(f, c, (pts[first].1, end(first)), (pts[i + 1].1, end(i + 1)), scale));
         i += 1;
     }
     out
@@ -307,14 +309,15 @@ fn brent(f: &mut dyn FnMut(f64) -> Option<[f64; 2]>, coord: usize, a: f64, b: f6
     Some(b)
 }
 
-/// Golden-section minimisation of |f| on [a, b]; returns zeros found: a sign
-/// change (refined by Brent) or a minimum with |f| below the acceptance level.
-fn probe_minimum(f: &mut dyn FnMut(f64) -> Option<[f64; 2]>, coord: usize, a: f64, b: f64, scale: f64) -> Vec<f64> {
+/// Golden-section minimisation of |f| on [a, b], given f's samples there
+/// (`None`: undefined); returns zeros found: a sign change (refined by
+/// Brent) or a minimum with |f| below the acceptance level.
+fn probe_minimum(f: &mut dyn FnMut(f64) -> Option<[f64; 2]>, coord: usize, (a, fa): (f64, Option<f64>), (b, fb): (f64, Option<f64>), scale: f64) -> Vec<f64> {
     const INV_PHI: f64 = 0.618_033_988_749_894_8;
+    let Some(fa) = fa else { return vec![] };
     let (mut lo, mut hi) = (a, b);
     let (mut x1, mut x2) = (hi - INV_PHI * (hi - lo), lo + INV_PHI * (hi - lo));
     let (Some(mut f1), Some(mut f2)) = (at(f, coord, x1), at(f, coord, x2)) else { return vec![] };
-    let Some(fa) = at(f, coord, a) else { return vec![] };
     for _ in 0..GOLDEN_STEPS {
         // Done at the rounding level of f or of the parameter.
         if f1.abs().min(f2.abs()) <= NOISE || hi - lo <= 1e-13 * scale {
@@ -323,7 +326,7 @@ fn probe_minimum(f: &mut dyn FnMut(f64) -> Option<[f64; 2]>, coord: usize, a: f6
         for (x, fx) in [(x1, f1), (x2, f2)] {
             if fx * fa < 0.0 {
                 // A close pair of zeros: one on each side of x.
-                let fb_end = at(f, coord, b).unwrap_or(fa);
+                let fb_end = fb.unwrap_or(fa);
                 let mut out: Vec<f64> = brent(f, coord, a, x, fa, fx, scale).into_iter().collect();
                 out.extend(brent(f, coord, x, b, fx, fb_end, scale));
                 return out;
