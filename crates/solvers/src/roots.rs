@@ -151,7 +151,9 @@ type Sample = (f64, f64, u32, Option<[f64; 2]>);
 /// it could reach 0 in the cell; with both ends defined, no sign change,
 /// above the noise floor [`FLAT`], and not certified by the slope test
 /// `|f_i| + |f_{i+1}| > S·M·Δv`, with M the largest slope of the cell and its
-/// neighbours. A cell whose own slope exceeds 8 times its neighbours' holds a
+/// neighbours (slopes and magnitudes of f with a zero at a subinterval end
+/// divided out, see [`divided`]; the noise floor on f itself). A cell
+/// whose own slope exceeds 8 times its neighbours' holds a
 /// jump of f (where Theorem 7's L wraps from T to 0+) and is suspect only
 /// where a side continued by the neighbours' slope reaches zero in it.
 fn open_cell(pts: &[Sample], i: usize, coord: usize) -> bool {
