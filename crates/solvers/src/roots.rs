@@ -126,8 +126,7 @@ pub(crate) fn zeros_between(f: &mut dyn FnMut(f64) -> Option<[f64; 2]>, a: f64, 
             i += 1;
         }
         let c = cell_coord(&pts, first);
-        let end = |k: usize| pts[k].3.map(|v| v[c]);
-        out.extend(probe_minimum(f, c, (pts[first].1, end(first)), (pts[i + 1].1, end(i + 1)), scale));
+        out.extend(probe_minimum(f, c, (pts[first].1, value(&pts, first, c)), (pts[i + 1].1, value(&pts, i + 1, c)), scale));
         i += 1;
     }
     out
@@ -146,6 +145,11 @@ fn cell_coord(pts: &[Sample], i: usize) -> usize {
 /// One sample of [`zeros_between`]: `(v, t, depth of the cell to its right, f for both coordinates)`.
 type Sample = (f64, f64, u32, Option<[f64; 2]>);
 
+/// Component `coord` of f at sample `k` (`None`: no such sample, or f undefined there).
+fn value(pts: &[Sample], k: usize, coord: usize) -> Option<f64> {
+    pts.get(k).and_then(|p| p.3).map(|v| v[coord])
+}
+
 /// Whether cell `i` (between samples i and i+1) may hide zeros that its
 /// samples do not show: with one end undefined, where f continued towards
 /// it could reach 0 in the cell; with both ends defined, no sign change,
@@ -157,7 +161,7 @@ type Sample = (f64, f64, u32, Option<[f64; 2]>);
 /// jump of f (where Theorem 7's L wraps from T to 0+) and is suspect only
 /// where a side continued by the neighbours' slope reaches zero in it.
 fn open_cell(pts: &[Sample], i: usize, coord: usize) -> bool {
-    let raw = |k: usize| pts.get(k).and_then(|p| p.3).map(|v| v[coord]);
+    let raw = |k: usize| value(pts, k, coord);
     let f = |k: usize| divided(pts, k, coord);
     let dv = |k: usize| pts[k + 1].0 - pts[k].0;
     let (fa, fb) = match (f(i), f(i + 1)) {
@@ -236,7 +240,7 @@ fn open_cell(pts: &[Sample], i: usize, coord: usize) -> bool {
 /// fewer evaluations in general and 42 % fewer at σ = 0.
 fn divided(pts: &[Sample], k: usize, coord: usize) -> Option<f64> {
     let n = pts.len();
-    let val = |k: usize| pts.get(k).and_then(|p| p.3).map(|v| v[coord]);
+    let val = |k: usize| value(pts, k, coord);
     let at_zero = |k: usize| n >= 3 && val(k).is_some_and(|x| x.abs() <= FLAT);
     let (za, zb) = (at_zero(0), at_zero(n - 1));
     if !(za || zb) {
@@ -256,7 +260,7 @@ fn divided(pts: &[Sample], k: usize, coord: usize) -> Option<f64> {
 
 /// Whether cell `i` lies in the noise floor: both |f| ≤ [`FLAT`], no sign change.
 fn flat_cell(pts: &[Sample], i: usize, coord: usize) -> bool {
-    let f = |k: usize| pts.get(k).and_then(|p| p.3).map(|v| v[coord]);
+    let f = |k: usize| value(pts, k, coord);
     // Flat cells beside a sign change are the flanks of that simple zero.
     let beside_zero = |k: Option<usize>| k.and_then(|k| Some(f(k)? * f(k + 1)? <= 0.0)).unwrap_or(false);
     matches!((f(i), f(i + 1)), (Some(fa), Some(fb)) if fa * fb > 0.0 && fa.abs().max(fb.abs()) <= FLAT)
