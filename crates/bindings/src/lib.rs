@@ -18,7 +18,12 @@ use truespline_core::{CurveState, Elastica, Error, JacobiParam, Pose};
 create_exception!(truespline, TruesplineError, PyValueError, "Base class of truespline's errors (a ValueError).");
 create_exception!(truespline, NonFiniteError, TruesplineError, "An argument was NaN or infinite.");
 create_exception!(truespline, OutOfRangeError, TruesplineError, "An argument was outside its domain.");
-create_exception!(truespline, SpecialFunctionError, TruesplineError, "A special function failed (a defect: please report).");
+create_exception!(
+    truespline,
+    SpecialFunctionError,
+    TruesplineError,
+    "A special function failed (a defect: please report)."
+);
 
 fn py_err(e: Error) -> PyErr {
     let msg = e.to_string();
@@ -43,15 +48,21 @@ fn arg(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Arg> {
         return Ok(Arg::Scalar(v));
     }
     let np = obj.py().import("numpy")?;
-    let arr = np
-        .call_method1("asarray", (obj, "float64"))
-        .map_err(|_| pyo3::exceptions::PyTypeError::new_err(format!("{name} must be a number or an array of numbers")))?;
+    let arr = np.call_method1("asarray", (obj, "float64")).map_err(|_| {
+        pyo3::exceptions::PyTypeError::new_err(format!("{name} must be a number or an array of numbers"))
+    })?;
     let arr: PyReadonlyArrayDyn<f64> = arr.extract()?;
     Ok(Arg::Array(arr.as_array().iter().copied().collect(), arr.shape().to_vec()))
 }
 
 /// Apply `f` to every element of `s`, writing `width` outputs each; GIL released.
-fn map_values<'py, F>(py: Python<'py>, s: &Bound<'py, PyAny>, name: &str, width: usize, f: F) -> PyResult<Bound<'py, PyAny>>
+fn map_values<'py, F>(
+    py: Python<'py>,
+    s: &Bound<'py, PyAny>,
+    name: &str,
+    width: usize,
+    f: F,
+) -> PyResult<Bound<'py, PyAny>>
 where
     F: Fn(f64, &mut [f64]) -> Result<(), Error> + Sync + Send,
 {
@@ -399,7 +410,13 @@ impl PyElastica {
         let p = c.start();
         format!(
             "Elastica(sigma={}, kappa0={}, dkappa0={}, length={}, x0={}, y0={}, theta0={})",
-            c.sigma(), c.kappa0(), c.dkappa0(), c.length(), p.x, p.y, p.theta
+            c.sigma(),
+            c.kappa0(),
+            c.dkappa0(),
+            c.length(),
+            p.x,
+            p.y,
+            p.theta
         )
     }
 }
@@ -524,7 +541,12 @@ impl PySolution {
         let c = self.inner.curve;
         format!(
             "Solution(kappa0={}, dkappa0={}, length={}, total_energy={}, {}, end_error={:.2e})",
-            c.kappa0(), c.dkappa0(), c.length(), c.total_energy(), c.regime().name(), self.inner.end_error
+            c.kappa0(),
+            c.dkappa0(),
+            c.length(),
+            c.total_energy(),
+            c.regime().name(),
+            self.inner.end_error
         )
     }
 }
@@ -556,7 +578,13 @@ fn no_solution_message(r: &truespline_solvers::TensionResult, sigma: f64, period
 /// ``(solutions, status, message, case)``; status ``"ok"`` or ``"no_solution"``.
 #[pyfunction]
 #[pyo3(signature = (start, end, sigma, periods = 1))]
-fn solve_tension_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64), sigma: f64, periods: u32) -> PyResult<(Vec<PySolution>, &'static str, String, u8)> {
+fn solve_tension_raw(
+    py: Python<'_>,
+    start: (f64, f64, f64),
+    end: (f64, f64, f64),
+    sigma: f64,
+    periods: u32,
+) -> PyResult<(Vec<PySolution>, &'static str, String, u8)> {
     let (a, b) = (Pose::new(start.0, start.1, start.2), Pose::new(end.0, end.1, end.2));
     let r = py.allow_threads(|| truespline_solvers::solve_tension(a, b, sigma, periods)).map_err(py_err)?;
     let sols: Vec<PySolution> = r.solutions.iter().map(|s| PySolution { inner: *s, stable: None }).collect();
@@ -574,7 +602,12 @@ fn solve_tension_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64
 /// first is the minimiser. Returns ``(solutions, status, message)``.
 #[pyfunction]
 #[pyo3(signature = (start, end, periods = 1))]
-fn solve_scale_invariant_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64), periods: u32) -> PyResult<(Vec<PySolution>, &'static str, String)> {
+fn solve_scale_invariant_raw(
+    py: Python<'_>,
+    start: (f64, f64, f64),
+    end: (f64, f64, f64),
+    periods: u32,
+) -> PyResult<(Vec<PySolution>, &'static str, String)> {
     let (a, b) = (Pose::new(start.0, start.1, start.2), Pose::new(end.0, end.1, end.2));
     let r = py.allow_threads(|| truespline_solvers::solve_scale_invariant(a, b, periods)).map_err(py_err)?;
     let sols: Vec<PySolution> = r.solutions.iter().map(|s| PySolution { inner: *s, stable: None }).collect();
@@ -597,7 +630,12 @@ fn solve_scale_invariant_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, 
 /// None)``; status ``"ok"``, ``"no_solution"`` or ``"no_stable_minimizer"``.
 #[pyfunction]
 #[pyo3(signature = (start, end, periods = 1))]
-fn solve_free_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64), periods: u32) -> PyResult<(Vec<PySolution>, &'static str, String, Option<usize>)> {
+fn solve_free_raw(
+    py: Python<'_>,
+    start: (f64, f64, f64),
+    end: (f64, f64, f64),
+    periods: u32,
+) -> PyResult<(Vec<PySolution>, &'static str, String, Option<usize>)> {
     let (a, b) = (Pose::new(start.0, start.1, start.2), Pose::new(end.0, end.1, end.2));
     let r = py.allow_threads(|| truespline_solvers::solve_free(a, b, periods)).map_err(py_err)?;
     let none = format!(
@@ -618,11 +656,19 @@ fn solve_free_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64), 
 /// minimizer index or None)``.
 #[pyfunction]
 #[pyo3(signature = (start, end, length, periods = 1))]
-fn solve_length_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64), length: f64, periods: u32) -> PyResult<(Vec<PySolution>, &'static str, String, Option<usize>)> {
+fn solve_length_raw(
+    py: Python<'_>,
+    start: (f64, f64, f64),
+    end: (f64, f64, f64),
+    length: f64,
+    periods: u32,
+) -> PyResult<(Vec<PySolution>, &'static str, String, Option<usize>)> {
     let (a, b) = (Pose::new(start.0, start.1, start.2), Pose::new(end.0, end.1, end.2));
     let r = py.allow_threads(|| truespline_solvers::solve_length(a, b, length, periods)).map_err(py_err)?;
     let mut none = format!("no stationary curve of length {length} and at most {periods} period(s) of its curvature was found between these poses");
-    if let Some(t) = truespline_solvers::end_layer_tension(a, b, length).filter(|t| *t > truespline_solvers::RESOLVABLE_TENSION) {
+    if let Some(t) =
+        truespline_solvers::end_layer_tension(a, b, length).filter(|t| *t > truespline_solvers::RESOLVABLE_TENSION)
+    {
         none += &format!(
             "; this length is so near the chord that such curves turn at the ends in layers of tension about {t:.3e}/chord^2, above the {} that double precision resolves, so curves may exist that cannot be computed",
             truespline_solvers::RESOLVABLE_TENSION
@@ -634,8 +680,14 @@ fn solve_length_raw(py: Python<'_>, start: (f64, f64, f64), end: (f64, f64, f64)
 /// Solutions, status, message and minimiser of a free- or fixed-length
 /// result: `none` is the message when there is no curve, `what` qualifies
 /// "stationary curve(s)", `unstable` ends the no-stable-minimiser message.
-fn stationary_out(r: &truespline_solvers::StationaryResult, none: String, what: String, unstable: &str) -> (Vec<PySolution>, &'static str, String, Option<usize>) {
-    let sols: Vec<PySolution> = r.solutions.iter().map(|s| PySolution { inner: s.solution, stable: s.stable }).collect();
+fn stationary_out(
+    r: &truespline_solvers::StationaryResult,
+    none: String,
+    what: String,
+    unstable: &str,
+) -> (Vec<PySolution>, &'static str, String, Option<usize>) {
+    let sols: Vec<PySolution> =
+        r.solutions.iter().map(|s| PySolution { inner: s.solution, stable: s.stable }).collect();
     let undecided = r.solutions.iter().filter(|s| s.stable.is_none()).count();
     let (status, msg) = match (sols.len(), r.minimizer) {
         (0, _) => ("no_solution", none),
@@ -657,7 +709,8 @@ fn stationary_out(r: &truespline_solvers::StationaryResult, none: String, what: 
 #[pyo3(signature = (arcs = vec![3, 4, 5, 6, 8, 16, 32, 64]))]
 fn horn_comparisons<'py>(py: Python<'py>, arcs: Vec<usize>) -> PyResult<Vec<Bound<'py, pyo3::types::PyDict>>> {
     use truespline_solvers as s;
-    let mut curves = vec![s::semicircle(), s::two_arc().map_err(py_err)?, s::best_ellipse().map_err(py_err)?, s::cornu()];
+    let mut curves =
+        vec![s::semicircle(), s::two_arc().map_err(py_err)?, s::best_ellipse().map_err(py_err)?, s::cornu()];
     for n in arcs {
         curves.push(s::multi_arc(n).map_err(py_err)?);
     }
@@ -671,7 +724,10 @@ fn horn_comparisons<'py>(py: Python<'py>, arcs: Vec<usize>) -> PyResult<Vec<Boun
             d.set_item("height", c.height)?;
             d.set_item("parameter", c.parameter)?;
             let flat: Vec<f64> = c.points.iter().flat_map(|p| [p[0], p[1]]).collect();
-            d.set_item("points", numpy::PyArrayMethods::reshape(&numpy::PyArray1::from_vec(py, flat), [c.points.len(), 2])?)?;
+            d.set_item(
+                "points",
+                numpy::PyArrayMethods::reshape(&numpy::PyArray1::from_vec(py, flat), [c.points.len(), 2])?,
+            )?;
             Ok(d)
         })
         .collect()
@@ -682,12 +738,18 @@ fn horn_comparisons<'py>(py: Python<'py>, arcs: Vec<usize>) -> PyResult<Vec<Boun
 /// and either ``energy, length, params, points`` or ``error`` (a family
 /// that cannot join the data says why).
 #[pyfunction]
-fn compare_families<'py>(py: Python<'py>, start: (f64, f64, f64), end: (f64, f64, f64)) -> PyResult<Vec<Bound<'py, pyo3::types::PyDict>>> {
+fn compare_families<'py>(
+    py: Python<'py>,
+    start: (f64, f64, f64),
+    end: (f64, f64, f64),
+) -> PyResult<Vec<Bound<'py, pyo3::types::PyDict>>> {
     use truespline_solvers as s;
     let (a, b) = ([start.0, start.1, start.2], [end.0, end.1, end.2]);
     // Bad data (NaN, coincident points) is the caller's error, not a family's.
     s::Normalized::new(Pose::new(a[0], a[1], a[2]), Pose::new(b[0], b[1], b[2]), 0.0).map_err(py_err)?;
-    let results = py.allow_threads(|| [("biarc", s::min_energy_biarc(a, b)), ("clothoid", s::clothoid_g1(a, b)), ("cubic", s::cubic_min_energy(a, b))]);
+    let results = py.allow_threads(|| {
+        [("biarc", s::min_energy_biarc(a, b)), ("clothoid", s::clothoid_g1(a, b)), ("cubic", s::cubic_min_energy(a, b))]
+    });
     results
         .into_iter()
         .map(|(name, r)| {
@@ -699,7 +761,10 @@ fn compare_families<'py>(py: Python<'py>, start: (f64, f64, f64), end: (f64, f64
                     d.set_item("length", c.length)?;
                     d.set_item("params", c.params.clone())?;
                     let flat: Vec<f64> = c.points.iter().flat_map(|p| [p[0], p[1]]).collect();
-                    d.set_item("points", numpy::PyArrayMethods::reshape(&numpy::PyArray1::from_vec(py, flat), [c.points.len(), 2])?)?;
+                    d.set_item(
+                        "points",
+                        numpy::PyArrayMethods::reshape(&numpy::PyArray1::from_vec(py, flat), [c.points.len(), 2])?,
+                    )?;
                 }
                 Err(e) => d.set_item("error", e.to_string())?,
             }
@@ -713,12 +778,22 @@ fn compare_families<'py>(py: Python<'py>, start: (f64, f64, f64), end: (f64, f64
 type BatchRow = Result<Vec<(truespline_solvers::TensionSolution, Option<bool>)>, String>;
 
 /// The (n, 3) pose arrays of a batch call as poses, with `n` checked.
-fn batch_poses(starts: &PyReadonlyArrayDyn<'_, f64>, ends: &PyReadonlyArrayDyn<'_, f64>, n: usize) -> PyResult<Vec<(Pose, Pose)>> {
+fn batch_poses(
+    starts: &PyReadonlyArrayDyn<'_, f64>,
+    ends: &PyReadonlyArrayDyn<'_, f64>,
+    n: usize,
+) -> PyResult<Vec<(Pose, Pose)>> {
     let (sa, ea) = (starts.as_array(), ends.as_array());
     if sa.shape() != [n, 3] || ea.shape() != [n, 3] {
-        return Err(PyValueError::new_err(format!("starts and ends must have shape (n, 3) with n = {n}; got {:?} and {:?}", sa.shape(), ea.shape())));
+        return Err(PyValueError::new_err(format!(
+            "starts and ends must have shape (n, 3) with n = {n}; got {:?} and {:?}",
+            sa.shape(),
+            ea.shape()
+        )));
     }
-    Ok((0..n).map(|i| (Pose::new(sa[[i, 0]], sa[[i, 1]], sa[[i, 2]]), Pose::new(ea[[i, 0]], ea[[i, 1]], ea[[i, 2]]))).collect())
+    Ok((0..n)
+        .map(|i| (Pose::new(sa[[i, 0]], sa[[i, 1]], sa[[i, 2]]), Pose::new(ea[[i, 0]], ea[[i, 1]], ea[[i, 2]])))
+        .collect())
 }
 
 /// Flat arrays of a batch: one row per solution (``problem`` index, σ, κ0,
@@ -728,7 +803,8 @@ fn batch_poses(starts: &PyReadonlyArrayDyn<'_, f64>, ends: &PyReadonlyArrayDyn<'
 fn batch_dict<'py>(py: Python<'py>, results: &[BatchRow]) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
     let out = pyo3::types::PyDict::new(py);
     let mut cols: Vec<Vec<f64>> = vec![Vec::new(); 8];
-    let (mut index, mut infl, mut stable, mut counts, mut errors) = (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let (mut index, mut infl, mut stable, mut counts, mut errors) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for (i, r) in results.iter().enumerate() {
         match r {
             Ok(sols) => {
@@ -739,7 +815,16 @@ fn batch_dict<'py>(py: Python<'py>, results: &[BatchRow]) -> PyResult<Bound<'py,
                     index.push(i as i64);
                     infl.push(c.is_inflectional());
                     stable.push(st.map_or(-1i8, i8::from));
-                    for (col, v) in cols.iter_mut().zip([c.sigma(), c.kappa0(), c.dkappa0(), c.length(), c.bending_energy(), c.total_energy(), c.periods(), s.end_error]) {
+                    for (col, v) in cols.iter_mut().zip([
+                        c.sigma(),
+                        c.kappa0(),
+                        c.dkappa0(),
+                        c.length(),
+                        c.bending_energy(),
+                        c.total_energy(),
+                        c.periods(),
+                        s.end_error,
+                    ]) {
                         col.push(v);
                     }
                 }
@@ -750,7 +835,11 @@ fn batch_dict<'py>(py: Python<'py>, results: &[BatchRow]) -> PyResult<Bound<'py,
             }
         }
     }
-    for (name, col) in ["sigma", "kappa0", "dkappa0", "length", "bending_energy", "total_energy", "periods", "end_error"].iter().zip(cols) {
+    for (name, col) in
+        ["sigma", "kappa0", "dkappa0", "length", "bending_energy", "total_energy", "periods", "end_error"]
+            .iter()
+            .zip(cols)
+    {
         out.set_item(*name, numpy::PyArray1::from_vec(py, col))?;
     }
     out.set_item("problem", numpy::PyArray1::from_vec(py, index))?;
@@ -782,7 +871,9 @@ fn solve_tension_many_raw<'py>(
             .par_iter()
             .zip(sig.par_iter())
             .map(|((a, b), s)| {
-                truespline_solvers::solve_tension(*a, *b, *s, periods).map(|r| r.solutions.into_iter().map(|s| (s, None)).collect()).map_err(|e| e.to_string())
+                truespline_solvers::solve_tension(*a, *b, *s, periods)
+                    .map(|r| r.solutions.into_iter().map(|s| (s, None)).collect())
+                    .map_err(|e| e.to_string())
             })
             .collect()
     });
@@ -808,12 +899,22 @@ fn solve_many_raw<'py>(
     let probs = batch_poses(&starts, &ends, n)?;
     let lengths: Vec<f64> = match (model, &length) {
         ("length", Some(l)) if l.as_array().len() == n => l.as_array().iter().copied().collect(),
-        ("length", _) => return Err(PyValueError::new_err(format!("model 'length' needs length, an array of n = {n} lengths"))),
+        ("length", _) => {
+            return Err(PyValueError::new_err(format!("model 'length' needs length, an array of n = {n} lengths")))
+        }
         ("free" | "scale_invariant", None) => vec![0.0; n],
-        ("free" | "scale_invariant", Some(_)) => return Err(PyValueError::new_err("length applies to model 'length' only")),
-        (other, _) => return Err(PyValueError::new_err(format!("model must be 'free', 'length' or 'scale_invariant', got {other:?}"))),
+        ("free" | "scale_invariant", Some(_)) => {
+            return Err(PyValueError::new_err("length applies to model 'length' only"))
+        }
+        (other, _) => {
+            return Err(PyValueError::new_err(format!(
+                "model must be 'free', 'length' or 'scale_invariant', got {other:?}"
+            )))
+        }
     };
-    let stationary = |r: truespline_solvers::StationaryResult| r.solutions.into_iter().map(|s| (s.solution, s.stable)).collect::<Vec<_>>();
+    let stationary = |r: truespline_solvers::StationaryResult| {
+        r.solutions.into_iter().map(|s| (s.solution, s.stable)).collect::<Vec<_>>()
+    };
     let results: Vec<BatchRow> = py.allow_threads(|| {
         probs
             .par_iter()
@@ -822,7 +923,8 @@ fn solve_many_raw<'py>(
                 let r = match model {
                     "free" => truespline_solvers::solve_free(*a, *b, periods).map(stationary),
                     "length" => truespline_solvers::solve_length(*a, *b, *l, periods).map(stationary),
-                    _ => truespline_solvers::solve_scale_invariant(*a, *b, periods).map(|r| r.solutions.into_iter().map(|s| (s, None)).collect()),
+                    _ => truespline_solvers::solve_scale_invariant(*a, *b, periods)
+                        .map(|r| r.solutions.into_iter().map(|s| (s, None)).collect()),
                 };
                 r.map_err(|e| e.to_string())
             })
@@ -842,7 +944,12 @@ fn tension_analysis(
     sigma: f64,
     bound: Option<f64>,
 ) -> PyResult<((f64, f64), (f64, f64), f64, f64, Vec<(f64, f64)>, (Vec<f64>, Vec<f64>), Vec<f64>)> {
-    let n = truespline_solvers::Normalized::new(Pose::new(start.0, start.1, start.2), Pose::new(end.0, end.1, end.2), sigma).map_err(py_err)?;
+    let n = truespline_solvers::Normalized::new(
+        Pose::new(start.0, start.1, start.2),
+        Pose::new(end.0, end.1, end.2),
+        sigma,
+    )
+    .map_err(py_err)?;
     let b = match bound {
         Some(b) => b,
         None => truespline_solvers::kappa_m_bound(n.sigma).map_err(py_err)?.kappa_m,
@@ -862,8 +969,19 @@ fn tension_analysis(
 /// ``branch`` ``"plus"`` or ``"minus"`` (the two roots κ1 of (17)), at the κ0
 /// values ``t``; NaN where undefined.
 #[pyfunction]
-fn tension_objective(start: (f64, f64, f64), end: (f64, f64, f64), sigma: f64, branch: &str, t: Vec<f64>) -> PyResult<Vec<f64>> {
-    let n = truespline_solvers::Normalized::new(Pose::new(start.0, start.1, start.2), Pose::new(end.0, end.1, end.2), sigma).map_err(py_err)?;
+fn tension_objective(
+    start: (f64, f64, f64),
+    end: (f64, f64, f64),
+    sigma: f64,
+    branch: &str,
+    t: Vec<f64>,
+) -> PyResult<Vec<f64>> {
+    let n = truespline_solvers::Normalized::new(
+        Pose::new(start.0, start.1, start.2),
+        Pose::new(end.0, end.1, end.2),
+        sigma,
+    )
+    .map_err(py_err)?;
     let obj = match branch {
         "plus" => truespline_solvers::Objective::Case1Plus,
         "minus" => truespline_solvers::Objective::Case1Minus,
@@ -882,7 +1000,11 @@ fn kappa_m_bound(sigma: f64) -> PyResult<(f64, f64)> {
 }
 
 /// The discrete cost from its Python description.
-fn parse_cost(cost: &str, weights: Option<Vec<f64>>, barrier: Option<(f64, f64)>) -> PyResult<truespline_solvers::Cost> {
+fn parse_cost(
+    cost: &str,
+    weights: Option<Vec<f64>>,
+    barrier: Option<(f64, f64)>,
+) -> PyResult<truespline_solvers::Cost> {
     use truespline_solvers::Cost;
     Ok(match (cost, weights, barrier) {
         (_, Some(_), Some(_)) => return Err(PyValueError::new_err("give weights or barrier, not both")),
@@ -890,8 +1012,14 @@ fn parse_cost(cost: &str, weights: Option<Vec<f64>>, barrier: Option<(f64, f64)>
         ("scale_invariant", None, Some((k, m))) => Cost::Barrier { k, m },
         ("scale_invariant", None, None) => Cost::ScaleInvariant,
         ("length", None, None) => Cost::Length,
-        ("length", _, _) => return Err(PyValueError::new_err("weights and barrier apply to the scale-invariant cost, not cost='length'")),
-        (other, _, _) => return Err(PyValueError::new_err(format!("cost must be 'scale_invariant' or 'length', got {other:?}"))),
+        ("length", _, _) => {
+            return Err(PyValueError::new_err(
+                "weights and barrier apply to the scale-invariant cost, not cost='length'",
+            ))
+        }
+        (other, _, _) => {
+            return Err(PyValueError::new_err(format!("cost must be 'scale_invariant' or 'length', got {other:?}")))
+        }
     })
 }
 
@@ -914,14 +1042,25 @@ fn trajectory_many_raw<'py>(
     let c = parse_cost(cost, weights, barrier)?;
     let (a, z) = (psi0.as_array(), psi_n.as_array());
     if a.ndim() != 1 || a.shape() != z.shape() {
-        return Err(PyValueError::new_err(format!("psi0 and psiN must be 1-d arrays of one length; got shapes {:?} and {:?}", a.shape(), z.shape())));
+        return Err(PyValueError::new_err(format!(
+            "psi0 and psiN must be 1-d arrays of one length; got shapes {:?} and {:?}",
+            a.shape(),
+            z.shape()
+        )));
     }
     if !(2..=truespline_solvers::MAX_LINKS).contains(&links) {
-        return Err(PyValueError::new_err(format!("links must be from 2 to {}, got {links}", truespline_solvers::MAX_LINKS)));
+        return Err(PyValueError::new_err(format!(
+            "links must be from 2 to {}, got {links}",
+            truespline_solvers::MAX_LINKS
+        )));
     }
     let pairs: Vec<(f64, f64)> = a.iter().zip(z.iter()).map(|(p, q)| (*p, *q)).collect();
-    let results: Vec<Result<Option<truespline_solvers::Trajectory>, String>> =
-        py.allow_threads(|| pairs.par_iter().map(|&(p, q)| truespline_solvers::first_minimizer(links, p, q, &c).map_err(|e| e.to_string())).collect());
+    let results: Vec<Result<Option<truespline_solvers::Trajectory>, String>> = py.allow_threads(|| {
+        pairs
+            .par_iter()
+            .map(|&(p, q)| truespline_solvers::first_minimizer(links, p, q, &c).map_err(|e| e.to_string()))
+            .collect()
+    });
     let n = pairs.len();
     let mut psi = vec![f64::NAN; n * links];
     let (mut lam, mut cst, mut res) = (vec![f64::NAN; n], vec![f64::NAN; n], vec![f64::NAN; n]);
@@ -982,7 +1121,10 @@ fn trajectory_raw<'py>(
             d.set_item("psi", numpy::PyArray1::from_slice(py, &s.psi))?;
             let pts = s.points();
             let flat: Vec<f64> = pts.iter().flat_map(|p| [p[0], p[1]]).collect();
-            d.set_item("points", numpy::PyArrayMethods::reshape(&numpy::PyArray1::from_vec(py, flat), [pts.len(), 2])?)?;
+            d.set_item(
+                "points",
+                numpy::PyArrayMethods::reshape(&numpy::PyArray1::from_vec(py, flat), [pts.len(), 2])?,
+            )?;
             d.set_item("lambda", s.lambda)?;
             d.set_item("cost", s.cost)?;
             d.set_item("residual", s.residual)?;

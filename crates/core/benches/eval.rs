@@ -16,7 +16,15 @@ fn main() {
     const N: usize = 1_000_000;
     println!("{:<24} {:>14} {:>14}", "curve", "state(s) pts/s", "sample(n) pts/s");
     // Best of 5 runs: the figure least disturbed by other load on the machine.
-    let best = |f: &dyn Fn()| (0..5).map(|_| { let t = Instant::now(); f(); t.elapsed().as_secs_f64() }).fold(f64::INFINITY, f64::min);
+    let best = |f: &dyn Fn()| {
+        (0..5)
+            .map(|_| {
+                let t = Instant::now();
+                f();
+                t.elapsed().as_secs_f64()
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
     for (name, sig, k0, dk0, l) in cases {
         let c = Elastica::new(Pose::default(), sig, k0, dk0, l).unwrap();
         let direct = N as f64
@@ -28,7 +36,10 @@ fn main() {
                 }
                 black_box(acc);
             });
-        let sampled = N as f64 / best(&|| { black_box(c.sample(N).unwrap()); });
+        let sampled = N as f64
+            / best(&|| {
+                black_box(c.sample(N).unwrap());
+            });
         println!("{name:<24} {direct:>14.3e} {sampled:>14.3e}");
     }
 }

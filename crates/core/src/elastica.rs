@@ -207,11 +207,7 @@ impl Shape {
         }
         let four_dk2 = 4.0 * dkappa0 * dkappa0;
         // R − a and R + a without cancellation: (R − a)(R + a) = 4κ0'².
-        let (r_minus_a, r_plus_a) = if a >= 0.0 {
-            (four_dk2 / (r + a), r + a)
-        } else {
-            (r - a, four_dk2 / (r - a))
-        };
+        let (r_minus_a, r_plus_a) = if a >= 0.0 { (four_dk2 / (r + a), r + a) } else { (r - a, four_dk2 / (r - a)) };
         if sigma <= 0.0 || n > 0.0 {
             // Inflectional, BW eqs. 4–5.
             let r_minus_sigma = if sigma > 0.0 { n / (r + sigma) } else { r - sigma };
@@ -249,15 +245,7 @@ impl Shape {
             let kappa_m = km2.sqrt();
             if r == 0.0 {
                 let jac = JacobiParam::new(0.0, 1.0)?;
-                return Ok(Shape {
-                    regime: Regime::Circle,
-                    sign,
-                    kappa_m,
-                    r,
-                    rate: 0.5 * kappa_m,
-                    jac,
-                    ..line(jac)
-                });
+                return Ok(Shape { regime: Regime::Circle, sign, kappa_m, r, rate: 0.5 * kappa_m, jac, ..line(jac) });
             }
             let m = (2.0 * r / km2).min(1.0);
             let mc = (-n / (km2 * km2)).clamp(0.0, 1.0);
@@ -371,7 +359,11 @@ impl Shape {
         } else {
             let (k, dk) = (self.sign * kappa, self.sign * dkappa);
             let a = k * k - (km * km - self.r);
-            let (r_minus_a, r_plus_a) = if a >= 0.0 { (4.0 * dk * dk / (self.r + a), self.r + a) } else { (self.r - a, 4.0 * dk * dk / (self.r - a)) };
+            let (r_minus_a, r_plus_a) = if a >= 0.0 {
+                (4.0 * dk * dk / (self.r + a), self.r + a)
+            } else {
+                (self.r - a, 4.0 * dk * dk / (self.r - a))
+            };
             let s = (r_minus_a / (2.0 * self.r)).sqrt().min(1.0).copysign(-dk);
             let c = (r_plus_a / (2.0 * self.r)).sqrt().min(1.0);
             self.jac.arg_from(s, c)
@@ -476,7 +468,11 @@ impl Elastica {
             return Err(Error::OutOfRange { name: "length", value: length, expected: "length >= 0" });
         }
         if self.shape.rate * length / (2.0 * self.shape.jac.quarter_period()) > MAX_HALF_PERIODS {
-            return Err(Error::OutOfRange { name: "length", value: length, expected: "a length of at most 1e13 half periods of the curvature" });
+            return Err(Error::OutOfRange {
+                name: "length",
+                value: length,
+                expected: "a length of at most 1e13 half periods of the curvature",
+            });
         }
         Ok(Elastica { length, ..*self })
     }
@@ -571,7 +567,11 @@ impl Elastica {
             let w = du - period_u * (du / period_u).floor();
             // κ1, κ1' equal to κ0, κ0' up to rounding: a whole period, not 0+.
             let whole = WHOLE_PERIOD_TOL * period_u;
-            if w > whole && w < period_u - whole { w } else { period_u }
+            if w > whole && w < period_u - whole {
+                w
+            } else {
+                period_u
+            }
         } else if du > 0.0 {
             du
         } else {
@@ -583,7 +583,11 @@ impl Elastica {
     /// Length measured in periods of κ, `L/T` (0 when T is infinite).
     pub fn periods(&self) -> f64 {
         let t = self.period();
-        if t.is_finite() { self.length / t } else { 0.0 }
+        if t.is_finite() {
+            self.length / t
+        } else {
+            0.0
+        }
     }
 
     /// State at arc length `s` (any finite `s`; outside `[0, L]` this is the
@@ -673,7 +677,11 @@ impl Elastica {
         for i in range {
             let s = if i + 1 == n { self.length } else { i as f64 * h };
             // Re-anchor every SAMPLE_ANCHOR points; step by the addition theorem between.
-            j = if direct || i == first || i % SAMPLE_ANCHOR == 0 || i + 1 == n { sh.jac.eval(sh.rate * s)? } else { sh.jac.add(&j, &step) };
+            j = if direct || i == first || i % SAMPLE_ANCHOR == 0 || i + 1 == n {
+                sh.jac.eval(sh.rate * s)?
+            } else {
+                sh.jac.add(&j, &step)
+            };
             out.push(if i == 0 { self.start_state() } else { self.place(s, &sh.local_from(s, &j, true)) });
         }
         Ok(out)
@@ -760,7 +768,8 @@ impl Elastica {
     /// [`Error::OutOfRange`] when the curve turns more than
     /// [`MAX_LISTED`] quarter turns.
     pub fn bounding_box(&self) -> Result<BBox, Error> {
-        let mut bb = BBox { x_min: f64::INFINITY, y_min: f64::INFINITY, x_max: f64::NEG_INFINITY, y_max: f64::NEG_INFINITY };
+        let mut bb =
+            BBox { x_min: f64::INFINITY, y_min: f64::INFINITY, x_max: f64::NEG_INFINITY, y_max: f64::NEG_INFINITY };
         let mut add = |st: &CurveState| {
             bb.x_min = bb.x_min.min(st.x);
             bb.x_max = bb.x_max.max(st.x);

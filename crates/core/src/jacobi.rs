@@ -80,13 +80,8 @@ impl JacobiParam {
     /// `|m + mc - 1| ≤ 1e-12`.
     #[inline(always)]
     pub fn new(m: f64, mc: f64) -> Result<Self, Error> {
-        if !(0.0..=1.0).contains(&m) || !(0.0..=1.0).contains(&mc) || (m + mc - 1.0).abs() > 1e-12
-        {
-            return Err(Error::OutOfRange {
-                name: "m",
-                value: m,
-                expected: "parameter m in [0, 1] with mc = 1 - m",
-            });
+        if !(0.0..=1.0).contains(&m) || !(0.0..=1.0).contains(&mc) || (m + mc - 1.0).abs() > 1e-12 {
+            return Err(Error::OutOfRange { name: "m", value: m, expected: "parameter m in [0, 1] with mc = 1 - m" });
         }
         let kp = mc.sqrt();
         let mut p = JacobiParam {
@@ -110,7 +105,8 @@ impl JacobiParam {
             let (mut sum, mut pow2) = (0.0, 1.0);
             while (kp_prev < 0.5 || k_prev >= LANDEN_STOP) && p.levels < MAX_LANDEN {
                 let one_plus = 1.0 + kp_prev;
-                let kn = if kp_prev < 0.5 { (1.0 - kp_prev) / one_plus } else { (k_prev / one_plus) * (k_prev / one_plus) };
+                let kn =
+                    if kp_prev < 0.5 { (1.0 - kp_prev) / one_plus } else { (k_prev / one_plus) * (k_prev / one_plus) };
                 p.levels += 1;
                 p.kn[p.levels] = kn;
                 p.one_minus_kn[p.levels] = 2.0 * kp_prev / one_plus;
@@ -200,11 +196,7 @@ impl JacobiParam {
         let half = 2.0 * self.k;
         let q = (u / half).round();
         if q.abs() > MAX_HALF_PERIODS {
-            return Err(Error::OutOfRange {
-                name: "u",
-                value: u,
-                expected: "|u| below 1e13 half periods 2K(m)",
-            });
+            return Err(Error::OutOfRange { name: "u", value: u, expected: "|u| below 1e13 half periods 2K(m)" });
         }
         let r = u - q * half;
         let (sr, cr, dr) = if r.abs() <= 0.5 * self.k {
@@ -254,13 +246,7 @@ impl JacobiParam {
             // u - tanh u cancels for small u; the Carlson form does not.
             sn * sn * sn / 3.0 * carlson_rd(sech * sech, sech * sech)
         };
-        JacobiValues {
-            sn,
-            cn: sech,
-            dn: sech,
-            am: 2.0 * (0.5 * u).tanh().atan(),
-            d,
-        }
+        JacobiValues { sn, cn: sech, dn: sech, am: 2.0 * (0.5 * u).tanh().atan(), d }
     }
 
     /// Inverse: the argument `u ∈ (-2K, 2K]` with `sn u = sn`, `cn u = cn`

@@ -84,7 +84,9 @@ fn satisfies_the_ode_by_finite_differences() {
         for j in 1..8 {
             let s = c.length() * j as f64 / 8.0;
             let p: Vec<_> = [-2.0, -1.0, 1.0, 2.0].iter().map(|k| c.state(s + k * h).unwrap()).collect();
-            let d = |f: &dyn Fn(&truespline_core::CurveState) -> f64| (f(&p[0]) - 8.0 * f(&p[1]) + 8.0 * f(&p[2]) - f(&p[3])) / (12.0 * h);
+            let d = |f: &dyn Fn(&truespline_core::CurveState) -> f64| {
+                (f(&p[0]) - 8.0 * f(&p[1]) + 8.0 * f(&p[2]) - f(&p[3])) / (12.0 * h)
+            };
             let st = c.state(s).unwrap();
             let tol = 1e-7 * sc.powi(6);
             assert!((d(&|q| q.x) - st.theta.cos()).abs() < tol, "x' = cos θ");
@@ -160,7 +162,11 @@ fn rigid_motions_scaling_mirror() {
             let q = tr.state(s).unwrap();
             assert!((q.x - p.x - 4.0).abs() < tol && (q.y - p.y + 2.0).abs() < tol);
             let q = mi.state(s).unwrap();
-            assert!((q.x - p.x).abs() < tol && (q.y + p.y).abs() < tol && (q.kappa + p.kappa).abs() < tol * (1.0 + p.kappa.abs()));
+            assert!(
+                (q.x - p.x).abs() < tol
+                    && (q.y + p.y).abs() < tol
+                    && (q.kappa + p.kappa).abs() < tol * (1.0 + p.kappa.abs())
+            );
         }
     }
 }
@@ -173,7 +179,9 @@ fn reversal_and_splitting_reproduce_the_curve() {
         let s_split = 0.37 * c.length();
         let (a, b) = c.split(s_split).unwrap();
         assert!((a.length() + b.length() - c.length()).abs() < 1e-15 * c.length());
-        assert!((a.bending_energy() + b.bending_energy() - c.bending_energy()).abs() < tol * (1.0 + c.bending_energy()));
+        assert!(
+            (a.bending_energy() + b.bending_energy() - c.bending_energy()).abs() < tol * (1.0 + c.bending_energy())
+        );
         for j in 0..=6 {
             let s = c.length() * j as f64 / 6.0;
             let p = c.state(s).unwrap();
@@ -205,7 +213,12 @@ fn critical_points_and_bounding_box() {
         let pts = c.sample(4001).unwrap();
         let (mut xl, mut xh, mut yl, mut yh) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
         for p in &pts {
-            assert!(p.x >= bb.x_min - 1e-12 && p.x <= bb.x_max + 1e-12 && p.y >= bb.y_min - 1e-12 && p.y <= bb.y_max + 1e-12);
+            assert!(
+                p.x >= bb.x_min - 1e-12
+                    && p.x <= bb.x_max + 1e-12
+                    && p.y >= bb.y_min - 1e-12
+                    && p.y <= bb.y_max + 1e-12
+            );
             xl = xl.min(p.x);
             xh = xh.max(p.x);
             yl = yl.min(p.y);
@@ -224,11 +237,16 @@ fn bad_input_is_a_typed_error() {
     assert!(matches!(Elastica::new(p, f64::NAN, 0.0, 0.0, 1.0), Err(Error::NonFinite { name: "sigma" })));
     assert!(matches!(Elastica::new(p, 0.0, f64::INFINITY, 0.0, 1.0), Err(Error::NonFinite { name: "kappa0" })));
     assert!(matches!(Elastica::new(p, 0.0, 0.0, 0.0, -1.0), Err(Error::OutOfRange { name: "length", .. })));
-    assert!(matches!(Elastica::new(Pose::new(0.0, f64::NAN, 0.0), 0.0, 0.0, 0.0, 1.0), Err(Error::NonFinite { name: "y0" })));
+    assert!(matches!(
+        Elastica::new(Pose::new(0.0, f64::NAN, 0.0), 0.0, 0.0, 0.0, 1.0),
+        Err(Error::NonFinite { name: "y0" })
+    ));
     assert!(Elastica::new(p, 0.0, 1e200, 0.0, 1.0).is_err(), "κ_m² overflows");
     assert!(Elastica::new(p, 1.0, 1.0, 1.0, 1e300).is_err(), "too many periods");
     let c = Elastica::new(p, 1.0, 1.0, 1.0, 1.0).unwrap();
-    assert!(c.state(f64::NAN).is_err() && c.sample(1).is_err() && c.scaled(0.0).is_err() && c.subsegment(0.5, 2.0).is_err());
+    assert!(
+        c.state(f64::NAN).is_err() && c.sample(1).is_err() && c.scaled(0.0).is_err() && c.subsegment(0.5, 2.0).is_err()
+    );
     let msg = Elastica::new(p, 0.0, 0.0, 0.0, -1.0).unwrap_err().to_string();
     assert!(msg.contains("length") && msg.contains(">= 0"), "{msg}");
 }
@@ -244,7 +262,10 @@ fn sampling_by_addition_steps_matches_direct_evaluation() {
             for p in &pts {
                 let q = c.state(p.s).unwrap();
                 assert!((p.x - q.x).abs() < tol && (p.y - q.y).abs() < tol && (p.theta - q.theta).abs() < tol);
-                assert!((p.kappa - q.kappa).abs() < tol * (1.0 + q.kappa.abs()) && (p.energy - q.energy).abs() < tol * (1.0 + q.energy));
+                assert!(
+                    (p.kappa - q.kappa).abs() < tol * (1.0 + q.kappa.abs())
+                        && (p.energy - q.energy).abs() < tol * (1.0 + q.energy)
+                );
             }
         }
     }

@@ -53,7 +53,8 @@ impl CubicBez {
         let mut d1 = [0.0; 2];
         let mut d2 = [0.0; 2];
         for k in 0..2 {
-            d1[k] = 3.0 * (mt * mt * (p[1][k] - p[0][k]) + 2.0 * mt * t * (p[2][k] - p[1][k]) + t * t * (p[3][k] - p[2][k]));
+            d1[k] = 3.0
+                * (mt * mt * (p[1][k] - p[0][k]) + 2.0 * mt * t * (p[2][k] - p[1][k]) + t * t * (p[3][k] - p[2][k]));
             d2[k] = 6.0 * (mt * (p[2][k] - 2.0 * p[1][k] + p[0][k]) + t * (p[3][k] - 2.0 * p[2][k] + p[1][k]));
         }
         (d1, d2)
@@ -267,7 +268,11 @@ pub fn fit_bezier<C: ArcLengthCurve>(curve: &C, tol: f64) -> Result<BezierPath, 
     let mut guess = l;
     while a.s < l {
         if path.segments.len() >= MAX_SEGMENTS {
-            return Err(Error::OutOfRange { name: "tol", value: tol, expected: "a tolerance reachable with at most 100000 Bezier pieces" });
+            return Err(Error::OutOfRange {
+                name: "tol",
+                value: tol,
+                expected: "a tolerance reachable with at most 100000 Bezier pieces",
+            });
         }
         let try_end = |e: f64| -> Result<(CubicBez, f64, CurveState), Error> {
             let b = curve.state_at(e)?;
@@ -298,7 +303,11 @@ pub fn fit_bezier<C: ArcLengthCurve>(curve: &C, tol: f64) -> Result<BezierPath, 
             };
         }
         let Some(best) = best else {
-            return Err(Error::OutOfRange { name: "tol", value: tol, expected: "a tolerance above the rounding level of the curve" });
+            return Err(Error::OutOfRange {
+                name: "tol",
+                value: tol,
+                expected: "a tolerance above the rounding level of the curve",
+            });
         };
         let (bez, err, b) = best;
         guess = (b.s - a.s) * 1.5;

@@ -1,8 +1,8 @@
 //! SVG path data and polylines.
 
 use crate::bezier::BezierPath;
-use truespline_core::{ArcLengthCurve, Error};
 use std::fmt::Write;
+use truespline_core::{ArcLengthCurve, Error};
 
 /// SVG path data `M x0 y0 C x1 y1 x2 y2 x3 y3 …` for a Bézier path, in the
 /// curve's own coordinates (y up; flip with a transform when drawing in

@@ -18,10 +18,15 @@ fn dist_to_curve_brute(c: &Elastica, q: [f64; 2], n: usize) -> f64 {
         if v[i] > left || v[i] > right {
             continue;
         }
-        let (mut lo, mut hi) = ((i as f64 - 1.0).max(0.0) * l / n as f64, ((i + 1) as f64).min(n as f64) * l / n as f64);
+        let (mut lo, mut hi) =
+            ((i as f64 - 1.0).max(0.0) * l / n as f64, ((i + 1) as f64).min(n as f64) * l / n as f64);
         for _ in 0..100 {
             let (m1, m2) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
-            if d(m1) < d(m2) { hi = m2 } else { lo = m1 }
+            if d(m1) < d(m2) {
+                hi = m2
+            } else {
+                lo = m1
+            }
         }
         best = best.min(v[i]).min(d(0.5 * (lo + hi)));
     }

@@ -53,7 +53,11 @@ pub fn kappa_m_bound(sigma: f64) -> Result<KappaBound, Error> {
         return Err(Error::NonFinite { name: "sigma" });
     }
     if !(0.0..=1e12).contains(&sigma) {
-        return Err(Error::OutOfRange { name: "sigma", value: sigma, expected: "0 <= sigma <= 1e12 (tension scaled to chord 1)" });
+        return Err(Error::OutOfRange {
+            name: "sigma",
+            value: sigma,
+            expected: "0 <= sigma <= 1e12 (tension scaled to chord 1)",
+        });
     }
     if sigma == 0.0 {
         let b = k_half_bound();

@@ -151,14 +151,25 @@ pub fn best_ellipse() -> Result<Comparison, Error> {
         Ok((k, ee)) => ee * (4.0 * e.powi(4) - 5.0 * e * e + 3.0) - k * (2.0 * e.powi(4) - 5.0 * e * e + 3.0),
         Err(_) => f64::NAN,
     };
-    let e = bisect(0.3, 0.9, g).ok_or(Error::OutOfRange { name: "ellipse", value: f64::NAN, expected: "a root of Horn's ellipse equation (internal)" })?;
+    let e = bisect(0.3, 0.9, g).ok_or(Error::OutOfRange {
+        name: "ellipse",
+        value: f64::NAN,
+        expected: "a root of Horn's ellipse equation (internal)",
+    })?;
     let b = 1.0 / (1.0 - e * e).sqrt();
     let (_, ee) = complete_ke(e * e)?;
     let points = (0..=DRAW).map(|i| {
         let t = FRAC_PI_2 * i as f64 / DRAW as f64;
         [t.cos(), b * t.sin()]
     });
-    Ok(Comparison { name: "ellipse".into(), energy: ellipse_energy(b), length: b * ee, height: b, parameter: e, points: points.collect() })
+    Ok(Comparison {
+        name: "ellipse".into(),
+        energy: ellipse_energy(b),
+        length: b * ee,
+        height: b,
+        parameter: e,
+        points: points.collect(),
+    })
 }
 
 /// Horn's recursion for a given c: with `r0 = 1`, `α_{i+1}` from
@@ -209,7 +220,11 @@ pub fn multi_arc(n: usize) -> Result<Comparison, Error> {
         lo = hi;
         hi *= 1.25;
     }
-    let fail = Error::OutOfRange { name: "n", value: n as f64, expected: "a number of arcs for which Horn's c-search converges in double precision" };
+    let fail = Error::OutOfRange {
+        name: "n",
+        value: n as f64,
+        expected: "a number of arcs for which Horn's c-search converges in double precision",
+    };
     let (c2, _) = bracket(lo, hi, f).ok_or(fail.clone())?;
     let (r, alpha) = multi_arc_run(n, c2).ok_or(fail)?;
     let (mut w, mut e, mut l) = (0.0, 0.0, 0.0);
@@ -222,7 +237,14 @@ pub fn multi_arc(n: usize) -> Result<Comparison, Error> {
     let (pts, _, h) = arcs(&r, &alpha, 1.0);
     // Scale to width 1 about the axis x = 0: the run starts at x = 1 with r0 = 1.
     let points = pts.iter().map(|p| [(p[0] - (1.0 - w)) / w, p[1] / w]).collect();
-    Ok(Comparison { name: format!("{n} arcs"), energy: e * w, length: l / w, height: h / w, parameter: c2.sqrt(), points })
+    Ok(Comparison {
+        name: format!("{n} arcs"),
+        energy: e * w,
+        length: l / w,
+        height: h / w,
+        parameter: c2.sqrt(),
+        points,
+    })
 }
 
 /// Fresnel integrals `C(x) = ∫₀ˣ cos(πt²/2) dt`, `S(x) = ∫₀ˣ sin(πt²/2) dt`
@@ -257,7 +279,14 @@ pub fn cornu() -> Comparison {
         let (c, s) = fresnel(i as f64 / DRAW as f64);
         [1.0 - s / s1, c / s1]
     });
-    Comparison { name: "Cornu spiral".into(), energy: PI * PI * s1 / 3.0, length: 1.0 / s1, height: c1 / s1, parameter: 0.0, points: points.collect() }
+    Comparison {
+        name: "Cornu spiral".into(),
+        energy: PI * PI * s1 / 3.0,
+        length: 1.0 / s1,
+        height: c1 / s1,
+        parameter: 0.0,
+        points: points.collect(),
+    }
 }
 
 /// A comparison curve for arbitrary data (the families users compare the
@@ -281,24 +310,43 @@ pub struct FamilyCurve {
 /// Angle wrapped to (−π, π].
 fn wrap(a: f64) -> f64 {
     let w = a.rem_euclid(2.0 * PI);
-    if w > PI { w - 2.0 * PI } else { w }
+    if w > PI {
+        w - 2.0 * PI
+    } else {
+        w
+    }
 }
 
 /// `sin(x)/x`.
 fn sinc(x: f64) -> f64 {
-    if x.abs() < 1e-8 { 1.0 - x * x / 6.0 } else { x.sin() / x }
+    if x.abs() < 1e-8 {
+        1.0 - x * x / 6.0
+    } else {
+        x.sin() / x
+    }
 }
 
 /// Checked data: finite, distinct end points; returns the chord vector.
 fn chord_of(start: [f64; 3], end: [f64; 3]) -> Result<(f64, f64), Error> {
-    for (name, v) in [("start.x", start[0]), ("start.y", start[1]), ("start.theta", start[2]), ("end.x", end[0]), ("end.y", end[1]), ("end.theta", end[2])] {
+    for (name, v) in [
+        ("start.x", start[0]),
+        ("start.y", start[1]),
+        ("start.theta", start[2]),
+        ("end.x", end[0]),
+        ("end.y", end[1]),
+        ("end.theta", end[2]),
+    ] {
         if !v.is_finite() {
             return Err(Error::NonFinite { name });
         }
     }
     let (dx, dy) = (end[0] - start[0], end[1] - start[1]);
     if !(dx.hypot(dy) > 0.0) {
-        return Err(Error::OutOfRange { name: "end", value: 0.0, expected: "an end point different from the start point" });
+        return Err(Error::OutOfRange {
+            name: "end",
+            value: 0.0,
+            expected: "an end point different from the start point",
+        });
     }
     Ok((dx, dy))
 }
@@ -311,7 +359,10 @@ fn biarc_at(start: [f64; 3], end: [f64; 3], tj: f64) -> Option<(f64, [f64; 4])> 
     let (dx, dy) = (end[0] - start[0], end[1] - start[1]);
     let (d1, d2) = (wrap(tj - start[2]), wrap(end[2] - tj));
     let (m1, m2) = (start[2] + 0.5 * d1, tj + 0.5 * d2);
-    let (u1, u2) = ([sinc(0.5 * d1) * m1.cos(), sinc(0.5 * d1) * m1.sin()], [sinc(0.5 * d2) * m2.cos(), sinc(0.5 * d2) * m2.sin()]);
+    let (u1, u2) = (
+        [sinc(0.5 * d1) * m1.cos(), sinc(0.5 * d1) * m1.sin()],
+        [sinc(0.5 * d2) * m2.cos(), sinc(0.5 * d2) * m2.sin()],
+    );
     let det = u1[0] * u2[1] - u1[1] * u2[0];
     if det.abs() < 1e-14 {
         return None;
@@ -321,7 +372,15 @@ fn biarc_at(start: [f64; 3], end: [f64; 3], tj: f64) -> Option<(f64, [f64; 4])> 
     if !(l1 >= 0.0 && l2 >= 0.0) {
         return None;
     }
-    let e = |d: f64, l: f64| if d == 0.0 { 0.0 } else if l > 0.0 { d * d / l } else { f64::INFINITY };
+    let e = |d: f64, l: f64| {
+        if d == 0.0 {
+            0.0
+        } else if l > 0.0 {
+            d * d / l
+        } else {
+            f64::INFINITY
+        }
+    };
     let (k1, k2) = (if l1 > 0.0 { d1 / l1 } else { 0.0 }, if l2 > 0.0 { d2 / l2 } else { 0.0 });
     Some((e(d1, l1) + e(d2, l2), [k1, l1, k2, l2]))
 }
@@ -354,20 +413,28 @@ pub fn min_energy_biarc(start: [f64; 3], end: [f64; 3]) -> Result<FamilyCurve, E
     chord_of(start, end)?;
     let n = 1440;
     let e = |t: f64| biarc_at(start, end, t).map_or(f64::INFINITY, |r| r.0);
-    let best = (0..n).map(|i| -PI + 2.0 * PI * i as f64 / n as f64).min_by(|a, b| e(*a).total_cmp(&e(*b))).unwrap_or(0.0);
+    let best =
+        (0..n).map(|i| -PI + 2.0 * PI * i as f64 / n as f64).min_by(|a, b| e(*a).total_cmp(&e(*b))).unwrap_or(0.0);
     let (dx, dy) = (end[0] - start[0], end[1] - start[1]);
     let phi = dy.atan2(dx);
     if wrap(start[2] - phi).abs() < 1e-12 && wrap(end[2] - phi).abs() < 1e-12 {
         // Straight-line data: the segment (both turns zero; the linear system is singular).
         let l = dx.hypot(dy);
-        return Ok(FamilyCurve { name: "biarc", energy: 0.0, length: l, params: vec![0.0, 0.5 * l, 0.0, 0.5 * l], points: arc_points(start, &[(0.0, l)]) });
+        return Ok(FamilyCurve {
+            name: "biarc",
+            energy: 0.0,
+            length: l,
+            params: vec![0.0, 0.5 * l, 0.0, 0.5 * l],
+            points: arc_points(start, &[(0.0, l)]),
+        });
     }
     if !e(best).is_finite() {
         return Err(Error::NoCurve("no biarc with turns of at most pi per arc joins these poses"));
     }
     let h = 2.0 * PI / n as f64;
     let t = golden_min(best - h, best + h, e);
-    let (energy, p) = biarc_at(start, end, t).or_else(|| biarc_at(start, end, best)).unwrap_or((f64::INFINITY, [0.0; 4]));
+    let (energy, p) =
+        biarc_at(start, end, t).or_else(|| biarc_at(start, end, best)).unwrap_or((f64::INFINITY, [0.0; 4]));
     let points = arc_points(start, &[(p[0], p[1]), (p[2], p[3])]);
     Ok(FamilyCurve { name: "biarc", energy, length: p[1] + p[3], params: p.to_vec(), points })
 }
@@ -390,7 +457,11 @@ fn golden_min(mut a: f64, mut b: f64, f: impl Fn(f64) -> f64) -> f64 {
             f2 = f(x2);
         }
     }
-    if f1 < f2 { x1 } else { x2 }
+    if f1 < f2 {
+        x1
+    } else {
+        x2
+    }
 }
 
 /// `∫₀¹ (cos, sin)(φ0 + B t + A t²) dt` by composite Simpson (4000 panels;
@@ -401,7 +472,13 @@ fn clothoid_integrals(phi0: f64, b: f64, a: f64) -> (f64, f64) {
     let (mut c, mut s) = (0.0, 0.0);
     for i in 0..=n {
         let t = i as f64 * h;
-        let w = if i == 0 || i == n { 1.0 } else if i % 2 == 1 { 4.0 } else { 2.0 };
+        let w = if i == 0 || i == n {
+            1.0
+        } else if i % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
         let (sn, cs) = (phi0 + b * t + a * t * t).sin_cos();
         c += w * cs;
         s += w * sn;
@@ -456,7 +533,9 @@ pub fn clothoid_g1(start: [f64; 3], end: [f64; 3]) -> Result<FamilyCurve, Error>
             (best, best_e) = (Some((k0, dk, l)), e);
         }
     }
-    let (k0, dk, l) = best.ok_or(Error::NoCurve("no clothoid with |A| <= 8 pi (curvature change times length squared over 2) joins these poses"))?;
+    let (k0, dk, l) = best.ok_or(Error::NoCurve(
+        "no clothoid with |A| <= 8 pi (curvature change times length squared over 2) joins these poses",
+    ))?;
     let energy = best_e;
     // Points: θ(s) = θ0 + κ0 s + κ' s²/2, positions by Simpson on each step.
     let mut points = vec![[start[0], start[1]]];
@@ -482,10 +561,22 @@ fn cubic_energy(start: [f64; 3], end: [f64; 3], al: f64, be: f64) -> (f64, f64) 
     let (mut e, mut len) = (0.0, 0.0);
     for i in 0..=n {
         let t = i as f64 / n as f64;
-        let w = if i == 0 || i == n { 1.0 } else if i % 2 == 1 { 4.0 } else { 2.0 };
+        let w = if i == 0 || i == n {
+            1.0
+        } else if i % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
         let mt = 1.0 - t;
-        let d1: Vec<f64> = (0..2).map(|k| 3.0 * (mt * mt * (p[1][k] - p[0][k]) + 2.0 * mt * t * (p[2][k] - p[1][k]) + t * t * (p[3][k] - p[2][k]))).collect();
-        let d2: Vec<f64> = (0..2).map(|k| 6.0 * (mt * (p[2][k] - 2.0 * p[1][k] + p[0][k]) + t * (p[3][k] - 2.0 * p[2][k] + p[1][k]))).collect();
+        let d1: Vec<f64> = (0..2)
+            .map(|k| {
+                3.0 * (mt * mt * (p[1][k] - p[0][k]) + 2.0 * mt * t * (p[2][k] - p[1][k]) + t * t * (p[3][k] - p[2][k]))
+            })
+            .collect();
+        let d2: Vec<f64> = (0..2)
+            .map(|k| 6.0 * (mt * (p[2][k] - 2.0 * p[1][k] + p[0][k]) + t * (p[3][k] - 2.0 * p[2][k] + p[1][k])))
+            .collect();
         let v = d1[0].hypot(d1[1]);
         let cross = d1[0] * d2[1] - d1[1] * d2[0];
         e += w * if v > 0.0 { cross * cross / v.powi(5) } else { f64::INFINITY };
@@ -496,7 +587,12 @@ fn cubic_energy(start: [f64; 3], end: [f64; 3], al: f64, be: f64) -> (f64, f64) 
 
 fn cubic_controls(start: [f64; 3], end: [f64; 3], al: f64, be: f64) -> [[f64; 2]; 4] {
     let (t0, t1) = (start[2].sin_cos(), end[2].sin_cos());
-    [[start[0], start[1]], [start[0] + al * t0.1, start[1] + al * t0.0], [end[0] - be * t1.1, end[1] - be * t1.0], [end[0], end[1]]]
+    [
+        [start[0], start[1]],
+        [start[0] + al * t0.1, start[1] + al * t0.0],
+        [end[0] - be * t1.1, end[1] - be * t1.0],
+        [end[0], end[1]],
+    ]
 }
 
 /// The cubic Hermite (Bézier) curve with the given end tangents and the
@@ -518,7 +614,11 @@ pub fn cubic_min_energy(start: [f64; 3], end: [f64; 3]) -> Result<FamilyCurve, E
             return f64::INFINITY;
         }
         let e = cubic_energy(start, end, d * u[0].exp(), d * u[1].exp()).0;
-        if e.is_finite() { e } else { f64::INFINITY }
+        if e.is_finite() {
+            e
+        } else {
+            f64::INFINITY
+        }
     };
     let u = nelder_mead(f, [(1.0f64 / 3.0).ln(); 2], 0.5, 400);
     if u.iter().any(|v| (v - lo).abs() < 1e-3 || (v - hi).abs() < 1e-3) {
@@ -549,7 +649,9 @@ fn nelder_mead(f: impl Fn([f64; 2]) -> f64, x0: [f64; 2], step: f64, iters: usiz
         let mut idx = [0, 1, 2];
         idx.sort_by(|&i, &j| v[i].total_cmp(&v[j]));
         (s, v) = (idx.map(|i| s[i]), idx.map(|i| v[i]));
-        if (v[2] - v[0]).abs() <= 1e-15 * v[0].abs().max(1e-300) && (s[2][0] - s[0][0]).abs() + (s[2][1] - s[0][1]).abs() < 1e-12 {
+        if (v[2] - v[0]).abs() <= 1e-15 * v[0].abs().max(1e-300)
+            && (s[2][0] - s[0][0]).abs() + (s[2][1] - s[0][1]).abs() < 1e-12
+        {
             break;
         }
         let c = [(s[0][0] + s[1][0]) / 2.0, (s[0][1] + s[1][1]) / 2.0];

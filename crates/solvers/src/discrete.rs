@@ -107,10 +107,18 @@ fn check(links: usize, psi0: f64, psi_n: f64, cost: &Cost) -> Result<(), Error> 
     match cost {
         Cost::Weighted(w) => {
             if w.len() != links - 1 {
-                return Err(Error::OutOfRange { name: "weights", value: w.len() as f64, expected: "one weight per turn: links - 1 of them" });
+                return Err(Error::OutOfRange {
+                    name: "weights",
+                    value: w.len() as f64,
+                    expected: "one weight per turn: links - 1 of them",
+                });
             }
             if let Some(bad) = w.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
-                return Err(Error::OutOfRange { name: "weights", value: *bad, expected: "every weight finite and > 0" });
+                return Err(Error::OutOfRange {
+                    name: "weights",
+                    value: *bad,
+                    expected: "every weight finite and > 0",
+                });
             }
         }
         Cost::Barrier { k, m } => {
@@ -118,7 +126,11 @@ fn check(links: usize, psi0: f64, psi_n: f64, cost: &Cost) -> Result<(), Error> 
                 return Err(Error::OutOfRange { name: "K", value: *k, expected: "a finite K > 0" });
             }
             if !(m.is_finite() && *m >= 2.0 && *m <= 64.0) {
-                return Err(Error::OutOfRange { name: "m", value: *m, expected: "2 <= m <= 64 (Newton needs a twice differentiable cost)" });
+                return Err(Error::OutOfRange {
+                    name: "m",
+                    value: *m,
+                    expected: "2 <= m <= 64 (Newton needs a twice differentiable cost)",
+                });
             }
         }
         _ => {}
@@ -334,7 +346,11 @@ pub fn shoot(links: usize, psi0: f64, psi1: f64, lambda: f64, cost: &Cost) -> Re
         return Err(Error::NonFinite { name: "lambda" });
     }
     if let Cost::Length = cost {
-        return Err(Error::OutOfRange { name: "cost", value: 0.0, expected: "a separable cost (not \"length\") for shooting" });
+        return Err(Error::OutOfRange {
+            name: "cost",
+            value: 0.0,
+            expected: "a separable cost (not \"length\") for shooting",
+        });
     }
     let nn = links - 1;
     let mut psi = vec![psi0, psi1];
@@ -406,7 +422,9 @@ pub fn first_minimizer(links: usize, psi0: f64, psi_n: f64, cost: &Cost) -> Resu
         return Ok(single_turn(psi0, psi_n, cost));
     }
     // Starts built one at a time: the first usually suffices.
-    Ok((0..START_AMPLITUDES.len() + 1).filter_map(|k| solve_from(newton_start(nn, psi0, psi_n, k), psi0, psi_n, cost)).find(|t| t.stable))
+    Ok((0..START_AMPLITUDES.len() + 1)
+        .filter_map(|k| solve_from(newton_start(nn, psi0, psi_n, k), psi0, psi_n, cost))
+        .find(|t| t.stable))
 }
 
 /// Two links: no free angle; the data meet ΔY = 0 with ΔX > 0 or not.
@@ -414,7 +432,14 @@ fn single_turn(psi0: f64, psi_n: f64, cost: &Cost) -> Option<Trajectory> {
     let psi = vec![psi0, psi_n];
     let g = psi0.sin() + psi_n.sin();
     let delta_x = psi0.cos() + psi_n.cos();
-    (g.abs() <= TRAJECTORY_TOL && delta_x > 0.0).then(|| Trajectory { cost: trajectory_cost(&psi, cost), psi, lambda: 0.0, residual: g.abs(), stable: true, delta_x })
+    (g.abs() <= TRAJECTORY_TOL && delta_x > 0.0).then(|| Trajectory {
+        cost: trajectory_cost(&psi, cost),
+        psi,
+        lambda: 0.0,
+        residual: g.abs(),
+        stable: true,
+        delta_x,
+    })
 }
 
 /// Amplitudes of the sinusoidal detours used as Newton starts.
@@ -453,7 +478,11 @@ pub(crate) fn least_squares_lambda(psi: &[f64], cost: &Cost) -> f64 {
     let sys = kkt(psi, 0.0, cost, 0.0, false);
     let a: Vec<f64> = (1..nn).map(|j| psi[j].cos()).collect();
     let aa: f64 = a.iter().map(|x| x * x).sum();
-    if aa > 0.0 { -a.iter().zip(&sys.residual).map(|(p, q)| p * q).sum::<f64>() / aa } else { 0.0 }
+    if aa > 0.0 {
+        -a.iter().zip(&sys.residual).map(|(p, q)| p * q).sum::<f64>() / aa
+    } else {
+        0.0
+    }
 }
 
 /// Whether the Hessian of `cost + λΔY` on the tangent space of `ΔY = 0` at
@@ -470,7 +499,9 @@ pub(crate) fn reduced_mode_below(psi: &[f64], lambda: f64, cost: &Cost, t: f64) 
 /// from a bracket grown from `±scale`, to within `rel·scale`.
 pub(crate) fn lowest_reduced_eigenvalue(psi: &[f64], lambda: f64, cost: &Cost, scale: f64, rel: f64) -> Option<f64> {
     // Shifts where the factorisation meets a zero pivot are moved slightly.
-    let extra = |t: f64| (0..4).find_map(|k| kkt(psi, lambda, cost, t * (1.0 + 1e-9 * k as f64) + 1e-300, true).negative).map(|n| n > 1);
+    let extra = |t: f64| {
+        (0..4).find_map(|k| kkt(psi, lambda, cost, t * (1.0 + 1e-9 * k as f64) + 1e-300, true).negative).map(|n| n > 1)
+    };
     lowest_by_bisection(extra, scale, rel)
 }
 

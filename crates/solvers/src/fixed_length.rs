@@ -25,9 +25,9 @@
 //! its KKT matrix (tridiagonal plus a rank-2 border, O(N)), on two
 //! resolutions, Richardson-extrapolated as in `free`.
 
+use crate::discrete::{link_angles, lowest_by_bisection, tridiag};
 use crate::free::{StationaryCurve, StationaryResult, DEGENERATE};
 use crate::tension::{dedupe_and_sort, solve_tension, Objective, TensionSolution, MAX_PERIODS};
-use crate::discrete::{link_angles, lowest_by_bisection, tridiag};
 use nalgebra::{Matrix4, Vector4};
 use std::f64::consts::{PI, TAU};
 use truespline_core::{Elastica, Error, Pose};
@@ -109,7 +109,10 @@ impl Frame {
     fn residual(&self, p: &Point) -> Option<Residual> {
         let e = self.curve(p)?.end();
         let dth = e.theta - self.psi1;
-        Some(Residual { r: [e.x - 1.0, e.y, dth - TAU * (dth / TAU).round()], dl: [e.theta.cos(), e.theta.sin(), e.kappa] })
+        Some(Residual {
+            r: [e.x - 1.0, e.y, dth - TAU * (dth / TAU).round()],
+            dl: [e.theta.cos(), e.theta.sin(), e.kappa],
+        })
     }
 
     /// The residual's 3×4 Jacobian at `p` (central differences in κ0, κ0',
@@ -264,7 +267,15 @@ impl Frame {
     /// `passed`. Stops after [`TRACE_STEPS`], beyond `periods + 1` periods,
     /// above `lmax` in length or `sigma_max` in tension, or where no step
     /// down to [`STEP_MIN`] is accepted.
-    fn trace(&self, seed: Point, dir: f64, [lstar, lmax, sigma_max]: [f64; 3], seeds: &[Point], hits: &mut Vec<Point>, passed: &mut Vec<Point>) {
+    fn trace(
+        &self,
+        seed: Point,
+        dir: f64,
+        [lstar, lmax, sigma_max]: [f64; 3],
+        seeds: &[Point],
+        hits: &mut Vec<Point>,
+        passed: &mut Vec<Point>,
+    ) {
         let Some(mut jac) = self.residual(&seed).and_then(|at| self.jacobian(&seed, &at)) else { return };
         let Some(mut t) = Self::tangent(&seed, &jac) else { return };
         if t[LEN] * dir < 0.0 {
@@ -307,7 +318,8 @@ impl Frame {
             for &s in &SEED_SIGMAS {
                 // Only where a seed not yet reached lies near the step.
                 let near = |x: &Point| (0..4).map(|i| ((x[i] - p[i]) / w[i]).powi(2)).sum::<f64>().sqrt() <= 2.0 * h;
-                if crosses(SIG, s) && seeds.iter().any(|x| x[SIG] == s && near(x) && !passed.iter().any(|y| same(x, y))) {
+                if crosses(SIG, s) && seeds.iter().any(|x| x[SIG] == s && near(x) && !passed.iter().any(|y| same(x, y)))
+                {
                     passed.extend(solve_at(SIG, s));
                 }
             }
@@ -348,7 +360,11 @@ fn chord_frame(start: Pose, end: Pose) -> Result<(f64, f64, f64), Error> {
     let phi = (end.y - start.y).atan2(end.x - start.x);
     let wrap = |t: f64| {
         let w = (t - phi).rem_euclid(TAU);
-        if w > PI { w - TAU } else { w }
+        if w > PI {
+            w - TAU
+        } else {
+            w
+        }
     };
     Ok((d, wrap(start.theta), wrap(end.theta)))
 }
@@ -374,7 +390,11 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
     let frame = Frame { psi0, psi1, periods };
     let check = |c: Elastica| TensionSolution::verified(c, end, d, Objective::FixedLength, 0);
     if lstar < 1.0 - 1e-12 {
-        return Err(Error::OutOfRange { name: "length", value: length, expected: "a length of at least the chord |end - start|" });
+        return Err(Error::OutOfRange {
+            name: "length",
+            value: length,
+            expected: "a length of at least the chord |end - start|",
+        });
     }
     if lstar <= 1.0 + 1e-12 {
         // Only the segment is as long as the chord.
@@ -384,7 +404,10 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
             value: length,
             expected: "a length above the chord: a curve as long as its chord is the segment, and these end tangents are not along it",
         })?;
-        return Ok(StationaryResult { solutions: vec![StationaryCurve { solution: sol, stable: Some(true), lowest_mode: f64::INFINITY }], minimizer: Some(0) });
+        return Ok(StationaryResult {
+            solutions: vec![StationaryCurve { solution: sol, stable: Some(true), lowest_mode: f64::INFINITY }],
+            minimizer: Some(0),
+        });
     }
     let (s_n, e_n) = (Pose::new(0.0, 0.0, frame.psi0), Pose::new(1.0, 0.0, frame.psi1));
     // At large σ a curve is the chord plus loops and end layers of width
@@ -427,7 +450,8 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
             continue;
         }
         // In the caller's frame.
-        if let Some(sol) = Elastica::new(start, u[SIG] / (d * d), u[0] / d, u[1] / (d * d), length).ok().and_then(check) {
+        if let Some(sol) = Elastica::new(start, u[SIG] / (d * d), u[0] / d, u[1] / (d * d), length).ok().and_then(check)
+        {
             found.push(sol);
         }
     }
@@ -469,7 +493,12 @@ fn discretised(curve: &Elastica, links: usize) -> Option<Discretised> {
     }
     let (mx, my) = ((bx * ayy - by * axy) / det, (axx * by - axy * bx) / det);
     let diag = (1..=n).map(|j| 4.0 / h - mx * h * psi[j].cos() - my * h * psi[j].sin()).collect();
-    Some(Discretised { diag, off: vec![-2.0 / h; n - 1], grads: vec![gx, gy], unit: 2.0 / h * (PI / (links - 1) as f64).powi(2) })
+    Some(Discretised {
+        diag,
+        off: vec![-2.0 / h; n - 1],
+        grads: vec![gx, gy],
+        unit: 2.0 / h * (PI / (links - 1) as f64).powi(2),
+    })
 }
 
 impl Discretised {
@@ -481,10 +510,19 @@ impl Discretised {
         let d: Vec<f64> = self.diag.iter().map(|x| x + t).collect();
         let (sol, neg) = tridiag(&d, &self.off, &self.grads)?;
         let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
-        let s = [[-dot(&self.grads[0], &sol[0]), -dot(&self.grads[0], &sol[1])], [-dot(&self.grads[1], &sol[0]), -dot(&self.grads[1], &sol[1])]];
+        let s = [
+            [-dot(&self.grads[0], &sol[0]), -dot(&self.grads[0], &sol[1])],
+            [-dot(&self.grads[1], &sol[0]), -dot(&self.grads[1], &sol[1])],
+        ];
         // Negative eigenvalues of the symmetric 2×2 block.
         let (tr, det) = (s[0][0] + s[1][1], s[0][0] * s[1][1] - 0.25 * (s[0][1] + s[1][0]).powi(2));
-        let neg_s = if det < 0.0 { 1 } else if tr < 0.0 { 2 } else { 0 };
+        let neg_s = if det < 0.0 {
+            1
+        } else if tr < 0.0 {
+            2
+        } else {
+            0
+        };
         Some(neg + neg_s > 2)
     }
 }
@@ -512,10 +550,10 @@ pub fn fixed_length_stability(curve: &Elastica, links: usize) -> (Option<bool>, 
             return (Some(false), f64::NAN);
         }
     }
-    let (Some(m1), Some(m2)) = (fixed_length_lowest_mode(curve, links), fixed_length_lowest_mode(curve, 2 * links)) else {
+    let (Some(m1), Some(m2)) = (fixed_length_lowest_mode(curve, links), fixed_length_lowest_mode(curve, 2 * links))
+    else {
         return (None, f64::NAN);
     };
     let mu = 2.0 * m2 - m1;
     ((mu.abs() > DEGENERATE).then_some(mu > 0.0), mu)
 }
-

@@ -21,7 +21,9 @@
 //! mode far from zero the extrapolation is skipped. tests/test_free.py checks the verdicts by
 //! perturbing the continuous curves directly.
 
-use crate::discrete::{least_squares_lambda, link_angles, lowest_reduced_eigenvalue, reduced_mode_below, solve_from, Cost};
+use crate::discrete::{
+    least_squares_lambda, link_angles, lowest_reduced_eigenvalue, reduced_mode_below, solve_from, Cost,
+};
 use crate::tension::{solve_tension, TensionSolution};
 use truespline_core::{Elastica, Error, Pose};
 
@@ -114,7 +116,8 @@ fn discretised(curve: &Elastica, links: usize, polish: bool) -> Option<(Vec<f64>
     let mut psi: Vec<f64> = link_angles(curve, links)?.iter().map(|t| t - phi).collect();
     let (psi0, psi_n) = (a.theta - phi, b.theta - phi);
     let polished = if polish {
-        solve_from(psi.clone(), psi0, psi_n, &Cost::Length).filter(|t| !t.psi.iter().zip(&psi).skip(1).take(links - 2).any(|(p, q)| (p - q).abs() > SAME_CURVE))
+        solve_from(psi.clone(), psi0, psi_n, &Cost::Length)
+            .filter(|t| !t.psi.iter().zip(&psi).skip(1).take(links - 2).any(|(p, q)| (p - q).abs() > SAME_CURVE))
     } else {
         None
     };
@@ -154,7 +157,8 @@ pub fn free_length_stability(curve: &Elastica, links: usize) -> (Option<bool>, f
             return (Some(false), f64::NAN);
         }
     }
-    let (Some(m1), Some(m2)) = (free_length_lowest_mode(curve, links), free_length_lowest_mode(curve, 2 * links)) else {
+    let (Some(m1), Some(m2)) = (free_length_lowest_mode(curve, links), free_length_lowest_mode(curve, 2 * links))
+    else {
         return (None, f64::NAN);
     };
     let mu = 2.0 * m2 - m1;

@@ -20,13 +20,24 @@ mod supplement;
 mod tension;
 
 pub use bounds::{kappa_m_bound, KappaBound};
-pub use comparison::{best_ellipse, clothoid_g1, cornu, cubic_min_energy, fresnel, min_energy_biarc, multi_arc, semicircle, two_arc, Comparison, FamilyCurve};
-pub use discrete::{first_minimizer, shoot, trajectories, trajectory_cost, Cost, Trajectory, MAX_LINKS, TRAJECTORY_TOL};
-pub use fixed_length::{end_layer_tension, fixed_length_lowest_mode, fixed_length_stability, solve_length, LENGTH_STABILITY_LINKS};
-pub use free::{free_length_lowest_mode, free_length_stability, solve_free, StationaryCurve, StationaryResult, DEGENERATE, SAME_CURVE, STABILITY_LINKS};
+pub use comparison::{
+    best_ellipse, clothoid_g1, cornu, cubic_min_energy, fresnel, min_energy_biarc, multi_arc, semicircle, two_arc,
+    Comparison, FamilyCurve,
+};
+pub use discrete::{
+    first_minimizer, shoot, trajectories, trajectory_cost, Cost, Trajectory, MAX_LINKS, TRAJECTORY_TOL,
+};
+pub use fixed_length::{
+    end_layer_tension, fixed_length_lowest_mode, fixed_length_stability, solve_length, LENGTH_STABILITY_LINKS,
+};
+pub use free::{
+    free_length_lowest_mode, free_length_stability, solve_free, StationaryCurve, StationaryResult, DEGENERATE,
+    SAME_CURVE, STABILITY_LINKS,
+};
 pub use scale_invariant::{solve_scale_invariant, ScaleInvariantResult};
 pub use supplement::supplement_length;
 pub use tension::{
-    borderline_groups, borderline_polynomial, borderline_roots, objective_value, search_intervals, solve_tension, solve_tension_sampled, special_values, CELLS, Normalized, Objective, TensionResult,
-    TensionSolution, ACCEPT, MAX_PERIODS, RESOLVABLE_TENSION,
+    borderline_groups, borderline_polynomial, borderline_roots, objective_value, search_intervals, solve_tension,
+    solve_tension_sampled, special_values, Normalized, Objective, TensionResult, TensionSolution, ACCEPT, CELLS,
+    MAX_PERIODS, RESOLVABLE_TENSION,
 };

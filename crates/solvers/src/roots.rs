@@ -84,7 +84,11 @@ pub(crate) fn zeros_between(f: &mut dyn FnMut(f64) -> Option<[f64; 2]>, a: f64, 
         let depth = pts[i].2;
         let v = 0.5 * (pts[i].0 + pts[i + 1].0);
         // The exact end points sit outside the map's range: bisect in t there.
-        let t = if pts[i].0 < -TANH_SINH_EDGE || pts[i + 1].0 > TANH_SINH_EDGE { 0.5 * (pts[i].1 + pts[i + 1].1) } else { tanh_sinh(a, b, v) };
+        let t = if pts[i].0 < -TANH_SINH_EDGE || pts[i + 1].0 > TANH_SINH_EDGE {
+            0.5 * (pts[i].1 + pts[i + 1].1)
+        } else {
+            tanh_sinh(a, b, v)
+        };
         if !(t > pts[i].1 && t < pts[i + 1].1) {
             pts[i].2 = MAX_DEPTH;
             continue;
@@ -126,7 +130,13 @@ pub(crate) fn zeros_between(f: &mut dyn FnMut(f64) -> Option<[f64; 2]>, a: f64, 
             i += 1;
         }
         let c = cell_coord(&pts, first);
-        out.extend(probe_minimum(f, c, (pts[first].1, value(&pts, first, c)), (pts[i + 1].1, value(&pts, i + 1, c)), scale));
+        out.extend(probe_minimum(
+            f,
+            c,
+            (pts[first].1, value(&pts, first, c)),
+            (pts[i + 1].1, value(&pts, i + 1, c)),
+            scale,
+        ));
         i += 1;
     }
     out
@@ -172,10 +182,13 @@ fn open_cell(pts: &[Sample], i: usize, coord: usize) -> bool {
             // where f, continued at the slope from its defined neighbour
             // (times the safety factor), reaches 0 in the cell. A zero can sit
             // at such an edge (met in case 3, where f tends to 0 there).
-            let (k, outer, side) = if a.is_some() { (i, i.checked_sub(1), i.checked_sub(1)) } else { (i + 1, Some(i + 2), Some(i + 1)) };
+            let (k, outer, side) =
+                if a.is_some() { (i, i.checked_sub(1), i.checked_sub(1)) } else { (i + 1, Some(i + 2), Some(i + 1)) };
             let (Some(fk), Some(g), Some(c)) = (f(k), outer.and_then(f), side) else { return false };
             let slope = (fk - g).abs() / dv(c);
-            return raw(k).is_some_and(|x| x.abs() > FLAT) && fk.abs() < g.abs() && fk.abs() <= SLOPE_SAFETY * slope * dv(i);
+            return raw(k).is_some_and(|x| x.abs() > FLAT)
+                && fk.abs() < g.abs()
+                && fk.abs() <= SLOPE_SAFETY * slope * dv(i);
         }
     };
     // A sign change brackets a zero; but an end at the rounding level (a
@@ -192,26 +205,29 @@ fn open_cell(pts: &[Sample], i: usize, coord: usize) -> bool {
     // Next to a simple zero (a sign change in a neighbouring cell) with f
     // monotone over the four samples around at slopes of similar size, the
     // cell is only the zero's flank.
-    let monotone = i > 0 && match (f(i - 1), f(i + 2)) {
-        (Some(f0), Some(f3)) => {
-            let (d0, d1, d2) = ((fa - f0) / dv(i - 1), (fb - fa) / dv(i), (f3 - fb) / dv(i + 1));
-            let flank = f0 * fa <= 0.0 || fb * f3 <= 0.0;
-            // Slopes within a factor 4 of each other: a smooth crossing, not a
-            // jump, nor a wide cell beside narrow ones (after bisection) whose
-            // like steps in f hide a dip.
-            let (lo, hi) = (d0.abs().min(d1.abs()).min(d2.abs()), d0.abs().max(d1.abs()).max(d2.abs()));
-            flank && d0 * d1 > 0.0 && d1 * d2 > 0.0 && hi <= 4.0 * lo
-        }
-        _ => false,
-    };
+    let monotone = i > 0
+        && match (f(i - 1), f(i + 2)) {
+            (Some(f0), Some(f3)) => {
+                let (d0, d1, d2) = ((fa - f0) / dv(i - 1), (fb - fa) / dv(i), (f3 - fb) / dv(i + 1));
+                let flank = f0 * fa <= 0.0 || fb * f3 <= 0.0;
+                // Slopes within a factor 4 of each other: a smooth crossing, not a
+                // jump, nor a wide cell beside narrow ones (after bisection) whose
+                // like steps in f hide a dip.
+                let (lo, hi) = (d0.abs().min(d1.abs()).min(d2.abs()), d0.abs().max(d1.abs()).max(d2.abs()));
+                flank && d0 * d1 > 0.0 && d1 * d2 > 0.0 && hi <= 4.0 * lo
+            }
+            _ => false,
+        };
     // Far from zero at both samples and monotone over the four around
     // (where L grows without bound as κ0 → 0 at σ = 0, f runs like 1/κ0 and
     // the slope test cannot certify it at any depth): a zero inside would
     // need f to turn twice within the cell.
-    let far = i > 0 && ra.abs().min(rb.abs()) > FAR && match (raw(i - 1), raw(i + 2)) {
-        (Some(f0), Some(f3)) => (ra - f0) * (rb - ra) > 0.0 && (rb - ra) * (f3 - rb) > 0.0,
-        _ => false,
-    };
+    let far = i > 0
+        && ra.abs().min(rb.abs()) > FAR
+        && match (raw(i - 1), raw(i + 2)) {
+            (Some(f0), Some(f3)) => (ra - f0) * (rb - ra) > 0.0 && (rb - ra) * (f3 - rb) > 0.0,
+            _ => false,
+        };
     if monotone || far {
         return false;
     }
@@ -246,7 +262,13 @@ fn divided(pts: &[Sample], k: usize, coord: usize) -> Option<f64> {
     if !(za || zb) {
         return val(k);
     }
-    let k = if za && k == 0 { 1 } else if zb && k == n - 1 { n - 2 } else { k };
+    let k = if za && k == 0 {
+        1
+    } else if zb && k == n - 1 {
+        n - 2
+    } else {
+        k
+    };
     let (a, b, t) = (pts[0].1, pts[n - 1].1, pts.get(k)?.1);
     let mut w = 1.0;
     if za {
@@ -270,7 +292,15 @@ fn flat_cell(pts: &[Sample], i: usize, coord: usize) -> bool {
 
 /// Brent's method (bracketed inverse quadratic / secant / bisection) for a
 /// sign change of f on [a, b]; `None` if f is undefined inside.
-fn brent(f: &mut dyn FnMut(f64) -> Option<[f64; 2]>, coord: usize, a: f64, b: f64, fa: f64, fb: f64, scale: f64) -> Option<f64> {
+fn brent(
+    f: &mut dyn FnMut(f64) -> Option<[f64; 2]>,
+    coord: usize,
+    a: f64,
+    b: f64,
+    fa: f64,
+    fb: f64,
+    scale: f64,
+) -> Option<f64> {
     let (mut a, mut b, mut fa, mut fb) = (a, b, fa, fb);
     if fa.abs() < fb.abs() {
         std::mem::swap(&mut a, &mut b);
@@ -284,13 +314,18 @@ fn brent(f: &mut dyn FnMut(f64) -> Option<[f64; 2]>, coord: usize, a: f64, b: f6
             return Some(b);
         }
         let mut s = if fa != fc && fb != fc {
-            a * fb * fc / ((fa - fb) * (fa - fc)) + b * fa * fc / ((fb - fa) * (fb - fc)) + c * fa * fb / ((fc - fa) * (fc - fb))
+            a * fb * fc / ((fa - fb) * (fa - fc))
+                + b * fa * fc / ((fb - fa) * (fb - fc))
+                + c * fa * fb / ((fc - fa) * (fc - fb))
         } else {
             b - fb * (b - a) / (fb - fa)
         };
         let lo = (3.0 * a + b) / 4.0;
         let between = if lo < b { s > lo && s < b } else { s > b && s < lo };
-        if !between || (bisected && (s - b).abs() >= (b - c).abs() / 2.0) || (!bisected && (s - b).abs() >= (c - d).abs() / 2.0) {
+        if !between
+            || (bisected && (s - b).abs() >= (b - c).abs() / 2.0)
+            || (!bisected && (s - b).abs() >= (c - d).abs() / 2.0)
+        {
             s = 0.5 * (a + b);
             bisected = true;
         } else {
@@ -318,7 +353,13 @@ fn brent(f: &mut dyn FnMut(f64) -> Option<[f64; 2]>, coord: usize, a: f64, b: f6
 /// Golden-section minimisation of |f| on [a, b], given f's samples there
 /// (`None`: undefined); returns zeros found: a sign change (refined by
 /// Brent) or a minimum with |f| below the acceptance level.
-fn probe_minimum(f: &mut dyn FnMut(f64) -> Option<[f64; 2]>, coord: usize, (a, fa): (f64, Option<f64>), (b, fb): (f64, Option<f64>), scale: f64) -> Vec<f64> {
+fn probe_minimum(
+    f: &mut dyn FnMut(f64) -> Option<[f64; 2]>,
+    coord: usize,
+    (a, fa): (f64, Option<f64>),
+    (b, fb): (f64, Option<f64>),
+    scale: f64,
+) -> Vec<f64> {
     const INV_PHI: f64 = 0.618_033_988_749_894_8;
     let Some(fa) = fa else { return vec![] };
     let (mut lo, mut hi) = (a, b);
@@ -355,7 +396,6 @@ fn probe_minimum(f: &mut dyn FnMut(f64) -> Option<[f64; 2]>, coord: usize, (a, f
     let x = if f1.abs() < f2.abs() { x1 } else { x2 };
     vec![x]
 }
-
 
 /// Component `coord` of `f(t)`.
 fn at(f: &mut dyn FnMut(f64) -> Option<[f64; 2]>, coord: usize, t: f64) -> Option<f64> {

@@ -94,7 +94,13 @@ impl Problem {
         let probe = Elastica::new(Pose::new(0.0, 0.0, self.psi0), sigma, k0, a * cos0, 1.0).ok()?;
         let l0 = probe.length_to(k1, a * cos1, ORBIT_TOL)?;
         let t = probe.period();
-        let l = if j == 0 { l0 } else if t.is_finite() { l0 + j as f64 * t } else { return None };
+        let l = if j == 0 {
+            l0
+        } else if t.is_finite() {
+            l0 + j as f64 * t
+        } else {
+            return None;
+        };
         Some((probe, l))
     }
 
@@ -105,7 +111,9 @@ impl Problem {
             return None;
         }
         let g = self.chord / x;
-        let curve = Elastica::new(self.start, c.sigma() / (g * g), c.kappa0() / g, c.dkappa0() / (g * g), c.length() * g).ok()?;
+        let curve =
+            Elastica::new(self.start, c.sigma() / (g * g), c.kappa0() / g, c.dkappa0() / (g * g), c.length() * g)
+                .ok()?;
         self.check(curve, obj, j)
     }
 
@@ -153,7 +161,14 @@ fn breaks(psi0: f64, psi1: f64) -> Vec<f64> {
 /// [`Error::NonFinite`] / [`Error::OutOfRange`] for NaN/inf data,
 /// coincident end points, `periods` outside `1..=64`.
 pub fn solve_scale_invariant(start: Pose, end: Pose, periods: u32) -> Result<ScaleInvariantResult, Error> {
-    for (name, v) in [("start.x", start.x), ("start.y", start.y), ("start.theta", start.theta), ("end.x", end.x), ("end.y", end.y), ("end.theta", end.theta)] {
+    for (name, v) in [
+        ("start.x", start.x),
+        ("start.y", start.y),
+        ("start.theta", start.theta),
+        ("end.x", end.x),
+        ("end.y", end.y),
+        ("end.theta", end.theta),
+    ] {
         if !v.is_finite() {
             return Err(Error::NonFinite { name });
         }
@@ -164,12 +179,20 @@ pub fn solve_scale_invariant(start: Pose, end: Pose, periods: u32) -> Result<Sca
     let (dx, dy) = (end.x - start.x, end.y - start.y);
     let chord = dx.hypot(dy);
     if !(chord > 0.0) || chord < 1e-300 * (start.x.abs() + start.y.abs()).max(1.0) {
-        return Err(Error::OutOfRange { name: "end", value: chord, expected: "an end point different from the start point" });
+        return Err(Error::OutOfRange {
+            name: "end",
+            value: chord,
+            expected: "an end point different from the start point",
+        });
     }
     let phi = dy.atan2(dx);
     let wrap = |t: f64| {
         let w = (t - phi).rem_euclid(TAU);
-        if w > PI { w - TAU } else { w }
+        if w > PI {
+            w - TAU
+        } else {
+            w
+        }
     };
     let (psi0, psi1) = (wrap(start.theta), wrap(end.theta));
     let mut pb = Problem { psi0, psi1, start, end, chord, evaluations: 0 };
@@ -214,7 +237,9 @@ fn constant_curvature(pb: &Problem, periods: u32) -> Vec<TensionSolution> {
         if k == 0.0 {
             continue;
         }
-        if let Some(sol) = Elastica::new(pb.start, k * k, k, 0.0, turn / k).ok().and_then(|c| pb.check(c, Objective::Constant, 0)) {
+        if let Some(sol) =
+            Elastica::new(pb.start, k * k, k, 0.0, turn / k).ok().and_then(|c| pb.check(c, Objective::Constant, 0))
+        {
             out.push(sol);
         }
     }

@@ -26,7 +26,8 @@ fn sign(x: f64) -> f64 {
 pub fn supplement_length(sigma: f64, kappa0: f64, dkappa0: f64, kappa1: f64, dkappa1: f64) -> Option<f64> {
     // "for simplicity we assume that κ0 is not positive … by reflecting the
     // interpolation data": reflection flips the sign of all curvature data.
-    let (k0, dk0, k1, dk1) = if kappa0 > 0.0 { (-kappa0, -dkappa0, -kappa1, -dkappa1) } else { (kappa0, dkappa0, kappa1, dkappa1) };
+    let (k0, dk0, k1, dk1) =
+        if kappa0 > 0.0 { (-kappa0, -dkappa0, -kappa1, -dkappa1) } else { (kappa0, dkappa0, kappa1, dkappa1) };
     let r = (2.0 * dk0).hypot(k0 * k0 - sigma);
     let km2 = r + sigma;
     if r == 0.0 || km2 <= 0.0 {
@@ -79,7 +80,8 @@ pub fn supplement_length(sigma: f64, kappa0: f64, dkappa0: f64, kappa1: f64, dka
     }
     let npos = |x: f64| if x >= 0.0 { 1.0 } else { 0.0 };
     let dsign = |x: f64, y: f64| if x > 0.0 { -sign(y) } else { sign(y) };
-    let lp = if inflectional { s_m + t - npos(k1) * t / 2.0 + dsign(k1, dk1) * int1 } else { s_m + t + sign(dk1) * int1 };
+    let lp =
+        if inflectional { s_m + t - npos(k1) * t / 2.0 + dsign(k1, dk1) * int1 } else { s_m + t + sign(dk1) * int1 };
     Some(if lp > 0.0 && lp <= t {
         lp
     } else if lp <= 0.0 {

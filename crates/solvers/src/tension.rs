@@ -115,7 +115,13 @@ impl TensionSolution {
     /// `curve` as a solution for the end pose `end` (chord `chord`), if its
     /// end misses by at most [`ACCEPT`]: the one verification every solver
     /// applies in the caller's frame.
-    pub(crate) fn verified(curve: Elastica, end: Pose, chord: f64, objective: Objective, extra_periods: u32) -> Option<Self> {
+    pub(crate) fn verified(
+        curve: Elastica,
+        end: Pose,
+        chord: f64,
+        objective: Objective,
+        extra_periods: u32,
+    ) -> Option<Self> {
         let e = curve.end();
         let dpos = (e.x - end.x).hypot(e.y - end.y) / chord;
         let dang = e.theta - end.theta;
@@ -145,18 +151,34 @@ pub struct TensionResult {
 impl Normalized {
     /// Normalise `start → end` (BW section 4).
     pub fn new(start: Pose, end: Pose, sigma: f64) -> Result<Self, Error> {
-        for (name, v) in [("start.x", start.x), ("start.y", start.y), ("start.theta", start.theta), ("end.x", end.x), ("end.y", end.y), ("end.theta", end.theta), ("sigma", sigma)] {
+        for (name, v) in [
+            ("start.x", start.x),
+            ("start.y", start.y),
+            ("start.theta", start.theta),
+            ("end.x", end.x),
+            ("end.y", end.y),
+            ("end.theta", end.theta),
+            ("sigma", sigma),
+        ] {
             if !v.is_finite() {
                 return Err(Error::NonFinite { name });
             }
         }
         if sigma < 0.0 {
-            return Err(Error::OutOfRange { name: "sigma", value: sigma, expected: "sigma >= 0 (Brunnett-Wendt's bound on kappa_m needs it)" });
+            return Err(Error::OutOfRange {
+                name: "sigma",
+                value: sigma,
+                expected: "sigma >= 0 (Brunnett-Wendt's bound on kappa_m needs it)",
+            });
         }
         let (dx, dy) = (end.x - start.x, end.y - start.y);
         let chord = dx.hypot(dy);
         if !(chord > 0.0) || chord < 1e-300 * (start.x.abs() + start.y.abs()).max(1.0) {
-            return Err(Error::OutOfRange { name: "end", value: chord, expected: "an end point different from the start point" });
+            return Err(Error::OutOfRange {
+                name: "end",
+                value: chord,
+                expected: "an end point different from the start point",
+            });
         }
         // Rotate by π/2 − θ0: the start tangent becomes (0, 1).
         let (s, c) = (FRAC_PI_2 - start.theta).sin_cos();
@@ -208,7 +230,13 @@ impl Normalized {
                 let plus = obj == Objective::Case1Plus;
                 let k1 = match (v[0] >= 0.0, plus) {
                     (true, false) => -(v[0] + sq) / p[1],
-                    (true, true) => if v[0] + sq == 0.0 { 0.0 } else { q / (v[0] + sq) },
+                    (true, true) => {
+                        if v[0] + sq == 0.0 {
+                            0.0
+                        } else {
+                            q / (v[0] + sq)
+                        }
+                    }
                     (false, true) => (sq - v[0]) / p[1],
                     (false, false) => -q / (sq - v[0]),
                 };
@@ -272,14 +300,21 @@ impl Search {
         let probe = Elastica::new(Pose::new(0.0, 0.0, FRAC_PI_2), self.norm.sigma, k0, dk0, 1.0).ok()?;
         let l0 = probe.length_to(k1, dk1, ORBIT_TOL)?;
         let t_period = probe.period();
-        let l = if j == 0 { l0 } else if t_period.is_finite() { l0 + j as f64 * t_period } else { return None };
+        let l = if j == 0 {
+            l0
+        } else if t_period.is_finite() {
+            l0 + j as f64 * t_period
+        } else {
+            return None;
+        };
         Some((probe, l))
     }
 
     /// The candidate in the caller's frame, if it meets the end conditions.
     fn verify(&self, c: &Elastica, obj: Objective, j: u32) -> Option<TensionSolution> {
         let d = self.norm.chord;
-        let curve = Elastica::new(self.start, self.sigma, c.kappa0() / d, c.dkappa0() / (d * d), c.length() * d).ok()?;
+        let curve =
+            Elastica::new(self.start, self.sigma, c.kappa0() / d, c.dkappa0() / (d * d), c.length() * d).ok()?;
         TensionSolution::verified(curve, self.end, d, obj, j)
     }
 }
@@ -306,7 +341,13 @@ pub fn solve_tension(start: Pose, end: Pose, sigma: f64, periods: u32) -> Result
 ///
 /// # Errors
 /// As [`solve_tension`]; `cells` outside `4..=4096` is [`Error::OutOfRange`].
-pub fn solve_tension_sampled(start: Pose, end: Pose, sigma: f64, periods: u32, cells: usize) -> Result<TensionResult, Error> {
+pub fn solve_tension_sampled(
+    start: Pose,
+    end: Pose,
+    sigma: f64,
+    periods: u32,
+    cells: usize,
+) -> Result<TensionResult, Error> {
     if !(4..=4096).contains(&cells) {
         return Err(Error::OutOfRange { name: "cells", value: cells as f64, expected: "4 <= cells <= 4096" });
     }
@@ -325,7 +366,13 @@ pub fn solve_tension_sampled(start: Pose, end: Pose, sigma: f64, periods: u32, c
     }
     let (p, v, s) = (norm.p, norm.v, norm.sigma);
     let bound = bound_for_periods(s, periods)?;
-    let case = if p[1] != 0.0 { 1 } else if v[0] != 0.0 { 2 } else { 3 };
+    let case = if p[1] != 0.0 {
+        1
+    } else if v[0] != 0.0 {
+        2
+    } else {
+        3
+    };
     let mut search = Search { norm, case3_k0: Vec::new(), evaluations: 0, start, end, sigma };
     // (objective, intervals, cuts: zeros of (40) and special values (45), width of the whole search range)
     let mut families: Vec<(Objective, Vec<(f64, f64)>, Vec<f64>, f64)> = Vec::new();
@@ -348,7 +395,12 @@ pub fn solve_tension_sampled(start: Pose, end: Pose, sigma: f64, periods: u32, c
             families.push((Objective::Case1Plus, ivs.clone(), with_specials(bp), 2.0 * bound));
             families.push((Objective::Case1Minus, ivs, with_specials(bm), 2.0 * bound));
         }
-        2 => families.push((Objective::Case2, vec![(-bound, bound)], with_specials(borderline_roots(&norm)), 2.0 * bound)),
+        2 => families.push((
+            Objective::Case2,
+            vec![(-bound, bound)],
+            with_specials(borderline_roots(&norm)),
+            2.0 * bound,
+        )),
         _ => {
             // (24): κ0² = σ, or (P¹κ0 + 2)² = σ(P¹)² + 4V².
             let mut k0s = Vec::new();
@@ -485,7 +537,16 @@ fn allowed_intervals(norm: &Normalized, bound: f64) -> Vec<(f64, f64)> {
 /// f inside the coarse middle of [−bound, bound]; with these splits it
 /// finds them (6 % more evaluations).
 /// See [`zeros_between`].
-fn find_zeros(search: &mut Search, obj: Objective, j: u32, lo: f64, hi: f64, cuts: &[f64], cells: usize, width: f64) -> Vec<f64> {
+fn find_zeros(
+    search: &mut Search,
+    obj: Objective,
+    j: u32,
+    lo: f64,
+    hi: f64,
+    cuts: &[f64],
+    cells: usize,
+    width: f64,
+) -> Vec<f64> {
     if !(hi > lo) {
         return Vec::new();
     }
@@ -517,7 +578,11 @@ fn find_zeros(search: &mut Search, obj: Objective, j: u32, lo: f64, hi: f64, cut
 
 /// Remove repeats (the same curve found from two objectives or twice), drop
 /// curves longer than `periods` periods, sort by `energy` (ties by length).
-pub(crate) fn dedupe_and_sort(found: &mut Vec<TensionSolution>, periods: u32, energy: impl Fn(&TensionSolution) -> f64) {
+pub(crate) fn dedupe_and_sort(
+    found: &mut Vec<TensionSolution>,
+    periods: u32,
+    energy: impl Fn(&TensionSolution) -> f64,
+) {
     found.retain(|s| {
         let t = s.curve.period();
         let limit = if t.is_finite() { periods as f64 * t * (1.0 + 1e-9) } else { f64::INFINITY };
@@ -557,9 +622,16 @@ pub fn borderline_polynomial(norm: &Normalized) -> [f64; 9] {
     let c7 = 8.0 * p1 * r;
     let c6 = -4.0 * (-4.0 * v1 * p1 * p2 + 2.0 * v2 * (a - b) + s * r * r - 2.0 * (3.0 * a + b));
     let c5 = -8.0 * (-4.0 * v1 * p2 + p1 * (4.0 * v2 + 3.0 * s * r - 4.0));
-    let c4 = 2.0 * (-24.0 * v1 * s * p1 * p2 + 4.0 * v2 * (3.0 * s * (a - b) - 4.0) + s * s * r * (3.0 * a + 2.0 * b) - 4.0 * s * (7.0 * a + b) + 16.0);
+    let c4 = 2.0
+        * (-24.0 * v1 * s * p1 * p2 + 4.0 * v2 * (3.0 * s * (a - b) - 4.0) + s * s * r * (3.0 * a + 2.0 * b)
+            - 4.0 * s * (7.0 * a + b)
+            + 16.0);
     let c3 = 8.0 * s * (-8.0 * v1 * p2 + p1 * (8.0 * v2 + s * (3.0 * a + 2.0 * b) - 8.0));
-    let c2 = -4.0 * s * (-8.0 * v1 * s * p1 * p2 + 2.0 * v2 * (s * (3.0 * a - 2.0 * b) - 8.0) + s * s * a * r - 2.0 * s * (5.0 * a - 2.0 * b) + 16.0);
+    let c2 = -4.0
+        * s
+        * (-8.0 * v1 * s * p1 * p2 + 2.0 * v2 * (s * (3.0 * a - 2.0 * b) - 8.0) + s * s * a * r
+            - 2.0 * s * (5.0 * a - 2.0 * b)
+            + 16.0);
     let c1 = -8.0 * s * s * p1 * (4.0 * v2 + s * a - 4.0);
     let c0 = s * s * (4.0 * v2 + s * a - 4.0).powi(2);
     [c8, c7, c6, c5, c4, c3, c2, c1, c0]
@@ -611,7 +683,8 @@ pub fn borderline_roots(norm: &Normalized) -> Vec<f64> {
 pub fn borderline_groups(norm: &Normalized) -> (Vec<f64>, Vec<f64>) {
     let (mut plus, mut minus) = (Vec::new(), Vec::new());
     let n_of = |obj, k0: f64| {
-        norm.curvature_data(obj, k0, &[]).map_or(f64::INFINITY, |(k0, dk0, _, _)| (4.0 * dk0 * dk0 + k0 * k0 * (k0 * k0 - 2.0 * norm.sigma)).abs())
+        norm.curvature_data(obj, k0, &[])
+            .map_or(f64::INFINITY, |(k0, dk0, _, _)| (4.0 * dk0 * dk0 + k0 * k0 * (k0 * k0 - 2.0 * norm.sigma)).abs())
     };
     for r in borderline_roots(norm) {
         if n_of(Objective::Case1Plus, r) <= n_of(Objective::Case1Minus, r) {

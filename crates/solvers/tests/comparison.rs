@@ -20,22 +20,39 @@ fn semicircle_two_arcs_ellipse_and_cornu_reproduce_horn() {
     let s = semicircle();
     assert!(s.energy == FRAC_PI_2 && s.length == FRAC_PI_2 && s.height == 1.0);
     let t = two_arc().unwrap();
-    for (x, d) in [(t.parameter, "0.412868765"), (t.height, "1.2849161"), (t.energy, "1.4789649"), (t.length, "1.8230795"), (t.energy / FRAC_PI_2, "0.94153834"), (t.length / FRAC_PI_2, "1.1606084")] {
+    for (x, d) in [
+        (t.parameter, "0.412868765"),
+        (t.height, "1.2849161"),
+        (t.energy, "1.4789649"),
+        (t.length, "1.8230795"),
+        (t.energy / FRAC_PI_2, "0.94153834"),
+        (t.length / FRAC_PI_2, "1.1606084"),
+    ] {
         assert!(printed(x, d), "two arcs: {x} vs {d}");
     }
     let e = best_ellipse().unwrap();
-    for (x, d) in [(e.parameter, "0.6530018"), (e.height, "1.3203823"), (e.energy, "1.4674751"), (e.length, "1.8311202"), (e.height * e.height, "1.7434096"), (1.0 / e.height, "0.75735636")] {
+    for (x, d) in [
+        (e.parameter, "0.6530018"),
+        (e.height, "1.3203823"),
+        (e.energy, "1.4674751"),
+        (e.length, "1.8311202"),
+        (e.height * e.height, "1.7434096"),
+        (1.0 / e.height, "0.75735636"),
+    ] {
         assert!(printed(x, d), "ellipse: {x} vs {d}");
     }
     // Horn's ratio 0.93422368 is his rounded E = 1.4674751 over π/2; ours is 0.934223701.
     assert!((e.energy / FRAC_PI_2 - 0.93422368).abs() < 3e-8);
     // The root of Horn's ellipse equation is where dE/db = 0 (central difference, independent of the equation).
-    let de = (energy_of_ellipse(e.height * (1.0 + 1e-5)) - energy_of_ellipse(e.height * (1.0 - 1e-5))) / (2e-5 * e.height);
+    let de =
+        (energy_of_ellipse(e.height * (1.0 + 1e-5)) - energy_of_ellipse(e.height * (1.0 - 1e-5))) / (2e-5 * e.height);
     assert!(de.abs() < 1e-8, "dE/db = {de}");
     let (c1, s1) = fresnel(1.0);
     assert!(printed(c1, "0.7798934") && printed(s1, "0.4382591"));
     let c = cornu();
-    for (x, d) in [(c.height, "1.779525"), (c.energy, "1.441814"), (c.length, "2.281755"), (c.length / FRAC_PI_2, "1.452610")] {
+    for (x, d) in
+        [(c.height, "1.779525"), (c.energy, "1.441814"), (c.length, "2.281755"), (c.length / FRAC_PI_2, "1.452610")]
+    {
         assert!(printed(x, d), "Cornu: {x} vs {d}");
     }
     // Horn's 0.9178877 is again his rounded E over π/2 (ours 0.91788781).
@@ -43,7 +60,11 @@ fn semicircle_two_arcs_ellipse_and_cornu_reproduce_horn() {
     // The drawn points start at (1, 0) and end at the top (0, H).
     for cv in [s, t, e, c] {
         let (a, b) = (cv.points[0], *cv.points.last().unwrap());
-        assert!((a[0] - 1.0).abs() < 1e-12 && a[1].abs() < 1e-12 && b[0].abs() < 1e-9 && (b[1] - cv.height).abs() < 1e-9, "{}", cv.name);
+        assert!(
+            (a[0] - 1.0).abs() < 1e-12 && a[1].abs() < 1e-12 && b[0].abs() < 1e-9 && (b[1] - cv.height).abs() < 1e-9,
+            "{}",
+            cv.name
+        );
     }
 }
 
@@ -52,7 +73,11 @@ fn energy_of_ellipse(b: f64) -> f64 {
     let n = 20000;
     let h = FRAC_PI_2 / n as f64;
     let f = |t: f64| b * b * (t.sin().powi(2) + b * b * t.cos().powi(2)).powf(-2.5);
-    h / 3.0 * (1..n).map(|i| if i % 2 == 1 { 4.0 } else { 2.0 } * f(i as f64 * h)).chain([f(0.0), f(FRAC_PI_2)]).sum::<f64>()
+    h / 3.0
+        * (1..n)
+            .map(|i| if i % 2 == 1 { 4.0 } else { 2.0 } * f(i as f64 * h))
+            .chain([f(0.0), f(FRAC_PI_2)])
+            .sum::<f64>()
 }
 
 #[test]

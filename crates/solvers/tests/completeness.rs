@@ -21,7 +21,16 @@ fn newton(sigma: f64, p: [f64; 2], theta1: f64, u: [f64; 3], bound: f64) -> Opti
     newton_at(sigma, p, theta1, u, bound, 640.0, 64000, 12)
 }
 
-fn newton_at(sigma: f64, p: [f64; 2], theta1: f64, mut u: [f64; 3], bound: f64, per: f64, max_steps: usize, iters: usize) -> Option<[f64; 3]> {
+fn newton_at(
+    sigma: f64,
+    p: [f64; 2],
+    theta1: f64,
+    mut u: [f64; 3],
+    bound: f64,
+    per: f64,
+    max_steps: usize,
+    iters: usize,
+) -> Option<[f64; 3]> {
     for _ in 0..iters {
         let omega = u[0].abs() + u[1].abs().sqrt() + sigma.sqrt() + 1.0;
         let steps = ((per * omega * u[2]) as usize).clamp(200, max_steps);
@@ -75,7 +84,10 @@ fn check_problem(sigma: f64, p: [f64; 2], theta1: f64, label: &str) -> (Vec<Stri
                 let k0 = bound * (a as f64 / 3.0 - 1.0) * 0.9;
                 let dk0 = dk_max * (b as f64 / 2.0 - 1.0) * 0.5;
                 if let Some(u) = newton(sigma, p, theta1, [k0, dk0, l], bound) {
-                    if !shot.iter().any(|v| (v[0] - u[0]).abs() < 1e-6 * (1.0 + u[0].abs()) && (v[2] - u[2]).abs() < 1e-6 * u[2]) {
+                    if !shot
+                        .iter()
+                        .any(|v| (v[0] - u[0]).abs() < 1e-6 * (1.0 + u[0].abs()) && (v[2] - u[2]).abs() < 1e-6 * u[2])
+                    {
                         shot.push(u);
                     }
                 }
@@ -119,7 +131,12 @@ fn no_solution_of_at_most_one_period_is_missed() {
     let results: Vec<(Vec<String>, usize)> = (0..200u64).into_par_iter().map(check).collect();
     let missed: Vec<&String> = results.iter().flat_map(|r| &r.0).collect();
     let checked: usize = results.iter().map(|r| r.1).sum();
-    assert!(missed.is_empty(), "{} missed:\n{}", missed.len(), missed.iter().map(|s| s.as_str()).collect::<Vec<_>>().join("\n"));
+    assert!(
+        missed.is_empty(),
+        "{} missed:\n{}",
+        missed.len(),
+        missed.iter().map(|s| s.as_str()).collect::<Vec<_>>().join("\n")
+    );
     assert!(checked > 200, "shooting found only {checked} solutions of at most one period");
     println!("{checked} shooting solutions on 200 problems, all found by the solver");
 }
@@ -140,7 +157,8 @@ fn degenerate_data_lose_no_solution() {
         ("symmetric data", 8.0, [0.6, 0.8], h + 2.0 * (0.8f64.atan2(0.6) - h)),
         ("large tension", 1e3, [0.3, -0.953939201416945], 1.0),
     ];
-    let results: Vec<(Vec<String>, usize)> = cases.par_iter().map(|(l, s, p, t)| check_problem(*s, *p, *t, l)).collect();
+    let results: Vec<(Vec<String>, usize)> =
+        cases.par_iter().map(|(l, s, p, t)| check_problem(*s, *p, *t, l)).collect();
     let missed: Vec<&String> = results.iter().flat_map(|r| &r.0).collect();
     assert!(missed.is_empty(), "{}", missed.iter().map(|s| s.as_str()).collect::<Vec<_>>().join("\n"));
     assert!(results.iter().all(|r| r.1 > 0) || results.iter().filter(|r| r.1 > 0).count() >= 8);
@@ -159,10 +177,24 @@ fn density_check(problems: std::ops::Range<u64>, data: impl Fn(u64) -> (f64, [f6
         .flat_map_iter(|i| {
             let (sigma, p, theta1) = data(i);
             let end = Pose::new(p[0], p[1], theta1);
-            let fast: Vec<[f64; 3]> = solve_tension(start, end, sigma, periods).unwrap().solutions.iter().map(key).collect();
-            let dense: Vec<[f64; 3]> = solve_tension_sampled(start, end, sigma, periods, 8 * CELLS).unwrap().solutions.iter().map(key).collect();
-            let missed = dense.iter().filter(|d| !fast.iter().any(|f| same(**d, *f))).map(|d| format!("problem {i}: missed {d:?}")).collect::<Vec<_>>();
-            let extra = fast.iter().filter(|f| !dense.iter().any(|d| same(**f, *d))).map(|f| format!("problem {i}: only in default {f:?}")).collect::<Vec<_>>();
+            let fast: Vec<[f64; 3]> =
+                solve_tension(start, end, sigma, periods).unwrap().solutions.iter().map(key).collect();
+            let dense: Vec<[f64; 3]> = solve_tension_sampled(start, end, sigma, periods, 8 * CELLS)
+                .unwrap()
+                .solutions
+                .iter()
+                .map(key)
+                .collect();
+            let missed = dense
+                .iter()
+                .filter(|d| !fast.iter().any(|f| same(**d, *f)))
+                .map(|d| format!("problem {i}: missed {d:?}"))
+                .collect::<Vec<_>>();
+            let extra = fast
+                .iter()
+                .filter(|f| !dense.iter().any(|d| same(**f, *d)))
+                .map(|f| format!("problem {i}: only in default {f:?}"))
+                .collect::<Vec<_>>();
             missed.into_iter().chain(extra)
         })
         .collect();
@@ -230,28 +262,72 @@ fn solutions_once_lost_are_found() {
     let cases: [(u32, [f64; 7], &[[f64; 3]]); 5] = [
         (
             1,
-            [0.0, 0.0, 0.060093772998975135, -0.6061909995268033, 0.3033990573616796, 5.8111269336725355, 0.5307068355518085],
-            &[[0.7903476048978119, -0.3950075116531223, 14.257270005715176], [0.8832650426158064, -0.3768206492704329, 14.33190816841532]],
+            [
+                0.0,
+                0.0,
+                0.060093772998975135,
+                -0.6061909995268033,
+                0.3033990573616796,
+                5.8111269336725355,
+                0.5307068355518085,
+            ],
+            &[
+                [0.7903476048978119, -0.3950075116531223, 14.257270005715176],
+                [0.8832650426158064, -0.3768206492704329, 14.33190816841532],
+            ],
         ),
         (
             1,
             [0.0, 0.0, 1.0064930163305936, -0.6578402639429584, 0.5362494794151242, 3.8196873451700686, 0.0],
-            &[[1.2263872862091119, 3.6396977514663793, 1.333056904186673], [-1.12930977274525, 4.24319959228753, 2.343103975694793]],
+            &[
+                [1.2263872862091119, 3.6396977514663793, 1.333056904186673],
+                [-1.12930977274525, 4.24319959228753, 2.343103975694793],
+            ],
         ),
         (
             1,
-            [0.0, 0.0, std::f64::consts::FRAC_PI_2, 2.126655686544357, 0.0, -std::f64::consts::FRAC_PI_2, 10.807034785953928],
-            &[[2.2095722065968038, 4.579351156008677, 3.8572215728847383], [-4.090459660691301, 4.579351156008675, 3.85722157288474]],
+            [
+                0.0,
+                0.0,
+                std::f64::consts::FRAC_PI_2,
+                2.126655686544357,
+                0.0,
+                -std::f64::consts::FRAC_PI_2,
+                10.807034785953928,
+            ],
+            &[
+                [2.2095722065968038, 4.579351156008677, 3.8572215728847383],
+                [-4.090459660691301, 4.579351156008675, 3.85722157288474],
+            ],
         ),
         (
             1,
-            [0.0, 0.0, std::f64::consts::FRAC_PI_2, 0.5771985686151837, 0.0, std::f64::consts::FRAC_PI_2, 49.87666810808027],
+            [
+                0.0,
+                0.0,
+                std::f64::consts::FRAC_PI_2,
+                0.5771985686151837,
+                0.0,
+                std::f64::consts::FRAC_PI_2,
+                49.87666810808027,
+            ],
             &[[-11.331585433096045, -1.0735761627112093, 0.7384158251340186]],
         ),
         (
             2,
-            [0.0, 0.0, 5.770244888152053, 0.8267685890265719, 1.7875368450275166, 5.544587128144186, 3.9989741504047216],
-            &[[3.061143313565931, 3.535655258750375, 6.6384176730840885], [2.988111316613502, 4.701193805812962, 6.058302785538398]],
+            [
+                0.0,
+                0.0,
+                5.770244888152053,
+                0.8267685890265719,
+                1.7875368450275166,
+                5.544587128144186,
+                3.9989741504047216,
+            ],
+            &[
+                [3.061143313565931, 3.535655258750375, 6.6384176730840885],
+                [2.988111316613502, 4.701193805812962, 6.058302785538398],
+            ],
         ),
     ];
     for (periods, q, known) in cases {
@@ -261,7 +337,12 @@ fn solutions_once_lost_are_found() {
             let (y, _) = shoot(start.theta, sigma, k[0], k[1], k[2], 100_000);
             let dth = y[2] - end.theta;
             // RK4 with h ≤ 1.5e-4 on curvature below 5: error far below 1e-9.
-            assert!((y[0] - end.x).abs() < 1e-9 && (y[1] - end.y).abs() < 1e-9 && (dth - TAU * (dth / TAU).round()).abs() < 1e-9, "{y:?}");
+            assert!(
+                (y[0] - end.x).abs() < 1e-9
+                    && (y[1] - end.y).abs() < 1e-9
+                    && (dth - TAU * (dth / TAU).round()).abs() < 1e-9,
+                "{y:?}"
+            );
             let found = res.solutions.iter().any(|s| {
                 let c = &s.curve;
                 [c.kappa0(), c.dkappa0(), c.length()].iter().zip(k).all(|(x, y)| (x - y).abs() < 1e-7 * (1.0 + y.abs()))

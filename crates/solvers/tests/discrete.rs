@@ -7,7 +7,13 @@ use truespline_solvers::{shoot, trajectories, trajectory_cost, Cost, TRAJECTORY_
 fn costs(links: usize) -> Vec<Cost> {
     let n = links - 1;
     let w: Vec<f64> = (1..=n).map(|i| if 3 * i >= n && 3 * i <= 2 * n { 10.0 } else { 1.0 }).collect();
-    vec![Cost::ScaleInvariant, Cost::Length, Cost::Weighted(w), Cost::Barrier { k: 0.5, m: 4.0 }, Cost::Barrier { k: 0.3, m: 3.0 }]
+    vec![
+        Cost::ScaleInvariant,
+        Cost::Length,
+        Cost::Weighted(w),
+        Cost::Barrier { k: 0.5, m: 4.0 },
+        Cost::Barrier { k: 0.3, m: 3.0 },
+    ]
 }
 
 #[test]

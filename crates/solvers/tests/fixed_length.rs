@@ -34,7 +34,12 @@ fn dense_mode(c: &Elastica, links: usize) -> f64 {
 #[test]
 fn inertia_bisection_matches_the_dense_reduced_hessian() {
     let mut checked = 0;
-    for (a, b, l) in [((0.0, 0.0, 0.3), (1.0, 0.2, -0.5), 1.2), ((0.0, 0.0, 0.3), (1.0, 0.2, -0.5), 2.0), ((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), 1.5), ((0.0, 0.0, 1.0), (1.0, 0.5, 2.0), 2.5)] {
+    for (a, b, l) in [
+        ((0.0, 0.0, 0.3), (1.0, 0.2, -0.5), 1.2),
+        ((0.0, 0.0, 0.3), (1.0, 0.2, -0.5), 2.0),
+        ((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), 1.5),
+        ((0.0, 0.0, 1.0), (1.0, 0.5, 2.0), 2.5),
+    ] {
         let r = solve_length(Pose::new(a.0, a.1, a.2), Pose::new(b.0, b.1, b.2), l, 1).unwrap();
         for s in &r.solutions {
             let c = &s.solution.curve;
@@ -86,7 +91,11 @@ fn brute_force_misses(psi: [f64; 2], l: f64, periods: u32, label: &str) -> (Vec<
         for b in 0..5 {
             for &s in &sigmas {
                 let u0 = [4.0 * (a as f64 - 2.0), 15.0 * (b as f64 - 2.0), s];
-                let Some(u) = shoot_newton(psi, l, u0, 12.0, 40, 1e-7).and_then(|u| shoot_newton(psi, l, u, 400.0, 10, 1e-11)) else { continue };
+                let Some(u) =
+                    shoot_newton(psi, l, u0, 12.0, 40, 1e-7).and_then(|u| shoot_newton(psi, l, u, 400.0, 10, 1e-11))
+                else {
+                    continue;
+                };
                 if !shot.iter().any(|v| (0..3).all(|k| (v[k] - u[k]).abs() < 1e-6 * (1.0 + u[k].abs()))) {
                     shot.push(u);
                 }
@@ -105,8 +114,12 @@ fn brute_force_misses(psi: [f64; 2], l: f64, periods: u32, label: &str) -> (Vec<
             [c.kappa0(), c.dkappa0(), c.sigma()].iter().zip(u).all(|(x, y)| (x - y).abs() < 1e-6 * (1.0 + y.abs()))
         });
         if !hit {
-            let have: Vec<[f64; 2]> = ours.solutions.iter().map(|s| [s.solution.curve.kappa0(), s.solution.curve.sigma()]).collect();
-            missed.push(format!("{label} (psi {psi:?}, L {l}): shooting found kappa0={}, dkappa0={}, sigma={}; solver has {have:?}", u[0], u[1], u[2]));
+            let have: Vec<[f64; 2]> =
+                ours.solutions.iter().map(|s| [s.solution.curve.kappa0(), s.solution.curve.sigma()]).collect();
+            missed.push(format!(
+                "{label} (psi {psi:?}, L {l}): shooting found kappa0={}, dkappa0={}, sigma={}; solver has {have:?}",
+                u[0], u[1], u[2]
+            ));
         }
     }
     (missed, checked)
@@ -115,7 +128,12 @@ fn brute_force_misses(psi: [f64; 2], l: f64, periods: u32, label: &str) -> (Vec<
 fn assert_none_missed(results: &[(Vec<String>, usize)], at_least: usize) {
     let missed: Vec<&String> = results.iter().flat_map(|r| &r.0).collect();
     let checked: usize = results.iter().map(|r| r.1).sum();
-    assert!(missed.is_empty(), "{} missed:\n{}", missed.len(), missed.iter().map(|s| s.as_str()).collect::<Vec<_>>().join("\n"));
+    assert!(
+        missed.is_empty(),
+        "{} missed:\n{}",
+        missed.len(),
+        missed.iter().map(|s| s.as_str()).collect::<Vec<_>>().join("\n")
+    );
     assert!(checked >= at_least, "shooting found only {checked} curves");
     println!("{checked} shooting solutions on {} problems, all found by solve_length", results.len());
 }
@@ -159,7 +177,11 @@ fn large_tension_curves_are_not_missed() {
         [0.17476833915391832, 0.9770136157240763, 1.5330998817551564],
         [0.5573514030146085, 0.43189072203541623, 1.6105254380600946],
     ];
-    let results: Vec<(Vec<String>, usize)> = cases.par_iter().enumerate().map(|(i, c)| brute_force_misses([c[0], c[1]], c[2], 1, &format!("case {i}"))).collect();
+    let results: Vec<(Vec<String>, usize)> = cases
+        .par_iter()
+        .enumerate()
+        .map(|(i, c)| brute_force_misses([c[0], c[1]], c[2], 1, &format!("case {i}")))
+        .collect();
     assert_none_missed(&results, 12);
 }
 

@@ -11,7 +11,8 @@ fn verdicts_at_a_minimum_a_saddle_and_horns_fold() {
     assert_eq!(r.solutions.iter().map(|s| s.stable).collect::<Vec<_>>(), vec![Some(true), Some(false)]);
     assert_eq!(r.minimizer, Some(0));
     // The lowest mode converges (O(1/N)) to an O(1) value for a minimum ...
-    let m: Vec<f64> = [400, 800, 1600].iter().map(|&n| free_length_lowest_mode(&r.solutions[0].solution.curve, n).unwrap()).collect();
+    let m: Vec<f64> =
+        [400, 800, 1600].iter().map(|&n| free_length_lowest_mode(&r.solutions[0].solution.curve, n).unwrap()).collect();
     assert!((m[2] - m[1]).abs() < 1e-3 && m[2] > 1.0, "{m:?}");
     // ... and to zero at Horn's symmetric data (a fold): undecided.
     let h = solve_free(Pose::new(-1.0, 0.0, FRAC_PI_2), Pose::new(1.0, 0.0, -FRAC_PI_2), 1).unwrap();

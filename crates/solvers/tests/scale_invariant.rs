@@ -75,17 +75,30 @@ fn every_stationary_curve_satisfies_its_identities() {
             // It is a tension elastica through the data: the BW solver with that σ finds it.
             let tension = solve_tension(start, end, c.sigma(), 1).unwrap();
             let same = tension.solutions.iter().any(|t| {
-                (t.curve.length() - l).abs() <= 1e-6 * l && (t.curve.kappa0() - c.kappa0()).abs() <= 1e-6 * (1.0 + c.kappa0().abs()) * (1.0 + 1.0 / d)
+                (t.curve.length() - l).abs() <= 1e-6 * l
+                    && (t.curve.kappa0() - c.kappa0()).abs() <= 1e-6 * (1.0 + c.kappa0().abs()) * (1.0 + 1.0 / d)
             });
-            assert!(same || s.objective == Objective::Constant, "not found by the tension solver at sigma {}: {c:?}", c.sigma());
+            assert!(
+                same || s.objective == Objective::Constant,
+                "not found by the tension solver at sigma {}: {c:?}",
+                c.sigma()
+            );
         }
     }
-    assert!(total > 300 && problems_with_solutions > 250, "{total} solutions, {problems_with_solutions} problems solved");
+    assert!(
+        total > 300 && problems_with_solutions > 250,
+        "{total} solutions, {problems_with_solutions} problems solved"
+    );
 }
 
 #[test]
 fn straight_line_data_give_the_segment_and_bad_input_is_rejected() {
-    let res = solve_scale_invariant(Pose::new(1.0, 2.0, 0.3), Pose::new(1.0 + 3.0 * 0.3f64.cos(), 2.0 + 3.0 * 0.3f64.sin(), 0.3), 1).unwrap();
+    let res = solve_scale_invariant(
+        Pose::new(1.0, 2.0, 0.3),
+        Pose::new(1.0 + 3.0 * 0.3f64.cos(), 2.0 + 3.0 * 0.3f64.sin(), 0.3),
+        1,
+    )
+    .unwrap();
     let c = res.solutions[0].curve;
     assert!((c.length() - 3.0).abs() < 1e-12 && c.bending_energy() == 0.0);
     assert!(solve_scale_invariant(Pose::new(0.0, 0.0, 0.0), Pose::new(0.0, 0.0, 1.0), 1).is_err());

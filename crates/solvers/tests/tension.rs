@@ -15,7 +15,16 @@ fn worked_example() {
     let r = solve_tension(a, b, s, 1).unwrap();
     assert_eq!(r.case, 1);
     for sol in &r.solutions {
-        println!("{:?} k0={:.6} dk0={:.6} L={:.6} E={:.6} err={:e} regime={:?}", sol.objective, sol.curve.kappa0(), sol.curve.dkappa0(), sol.curve.length(), sol.total_energy(), sol.end_error, sol.curve.regime());
+        println!(
+            "{:?} k0={:.6} dk0={:.6} L={:.6} E={:.6} err={:e} regime={:?}",
+            sol.objective,
+            sol.curve.kappa0(),
+            sol.curve.dkappa0(),
+            sol.curve.length(),
+            sol.total_energy(),
+            sol.end_error,
+            sol.curve.regime()
+        );
     }
     println!("evaluations {}", r.evaluations);
     // The paper's solution of f2 (κ0 = −4.852 in its normalisation, |P| = 1.00022 here).

@@ -17,24 +17,11 @@ impl Rng {
 /// The end state y = (x, y, θ, κ, κ') of κ'' = −κ³/2 + σκ/2 from
 /// (0, 0, θ0, κ0, κ0') over length L, and its Jacobian ∂y_i/∂p_j with
 /// p = (κ0, κ0', σ, L): 5 + 20 numbers integrated on τ ∈ [0, 1], s = Lτ.
-pub fn shoot(
-    theta0: f64,
-    sigma: f64,
-    k0: f64,
-    dk0: f64,
-    l: f64,
-    steps: usize,
-) -> ([f64; 5], [[f64; 4]; 5]) {
+pub fn shoot(theta0: f64, sigma: f64, k0: f64, dk0: f64, l: f64, steps: usize) -> ([f64; 5], [[f64; 4]; 5]) {
     const N: usize = 25;
     let rhs = |z: &[f64; N]| -> [f64; N] {
         let (th, k, dk) = (z[2], z[3], z[4]);
-        let f = [
-            th.cos(),
-            th.sin(),
-            k,
-            dk,
-            -0.5 * k * k * k + 0.5 * sigma * k,
-        ];
+        let f = [th.cos(), th.sin(), k, dk, -0.5 * k * k * k + 0.5 * sigma * k];
         let mut out = [0.0; N];
         for i in 0..5 {
             out[i] = l * f[i];
@@ -42,13 +29,7 @@ pub fn shoot(
         // d/dτ J = L·(∂f/∂y)·J + ∂(L f)/∂p_j.
         for j in 0..4 {
             let (jt, jk, jdk) = (z[5 + 8 + j], z[5 + 12 + j], z[5 + 16 + j]);
-            let d = [
-                -th.sin() * jt,
-                th.cos() * jt,
-                jk,
-                jdk,
-                (-1.5 * k * k + 0.5 * sigma) * jk,
-            ];
+            let d = [-th.sin() * jt, th.cos() * jt, jk, jdk, (-1.5 * k * k + 0.5 * sigma) * jk];
             for i in 0..5 {
                 let direct = match j {
                     2 if i == 4 => 0.5 * l * k,
@@ -65,9 +46,7 @@ pub fn shoot(
     z[5 + 12] = 1.0; // ∂κ/∂κ0
     z[5 + 16 + 1] = 1.0; // ∂κ'/∂κ0'
     let h = 1.0 / steps as f64;
-    let axpy = |z: &[f64; N], a: &[f64; N], c: f64| -> [f64; N] {
-        std::array::from_fn(|i| z[i] + c * a[i])
-    };
+    let axpy = |z: &[f64; N], a: &[f64; N], c: f64| -> [f64; N] { std::array::from_fn(|i| z[i] + c * a[i]) };
     for _ in 0..steps {
         let a = rhs(&z);
         let b = rhs(&axpy(&z, &a, 0.5 * h));
@@ -84,8 +63,7 @@ pub fn shoot(
 /// Cramer's rule; `None` for a singular or non-finite system.
 pub fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
     let det = |m: [[f64; 3]; 3]| {
-        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
             + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
     };
     let d = det(a);
