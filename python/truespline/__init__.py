@@ -15,6 +15,9 @@ computed by the Rust core in ``truespline._core``.
 """
 
 from truespline._core import (
+    LIMITS,
+    MODELS,
+    ArgumentError,
     Elastica,
     NonFiniteError,
     OutOfRangeError,
@@ -27,7 +30,7 @@ from truespline._core import (
     kappa_m_bound,
     Solution,
 )
-from truespline.solve import SolveResult, solve_free, solve_length, solve_many, solve_scale_invariant, solve_tension, solve_tension_many
+from truespline.solve import Problem, SolveResult, solve, solve_free, solve_length, solve_many, solve_scale_invariant, solve_tension, solve_tension_many
 from truespline.trajectory import TrajectoryResult, trajectory, trajectory_many
 from truespline.compare import CompareRow, compare, compare_json
 
@@ -39,7 +42,11 @@ __all__ = [
     "kappa_m_bound",
     "horn_comparisons",
     "Solution",
+    "Problem",
+    "solve",
     "SolveResult",
+    "MODELS",
+    "LIMITS",
     "solve_tension",
     "solve_tension_many",
     "solve_scale_invariant",
@@ -54,6 +61,7 @@ __all__ = [
     "TrajectoryResult",
     "TruesplineError",
     "NonFiniteError",
+    "ArgumentError",
     "OutOfRangeError",
     "SpecialFunctionError",
 ]

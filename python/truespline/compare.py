@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from truespline import _core
-from truespline.solve import _pose, solve_free, solve_scale_invariant
+from truespline.solve import Problem, solve_free, solve_scale_invariant
 
 
 @dataclass
@@ -33,6 +33,12 @@ class CompareRow:
     params: dict = field(default_factory=dict)
     points: np.ndarray | None = None
     curve: object = None
+
+
+def _poses(start, end):
+    """The two poses, checked by the core (one :class:`Problem` validation)."""
+    p = Problem(start, end, "free")
+    return p.start, p.end
 
 
 def _elastica_row(name, res, extra) -> CompareRow:
@@ -55,7 +61,7 @@ def compare(start, end) -> list[CompareRow]:
     Raises ValueError for NaN/inf or coincident points; TypeError for
     arguments of the wrong kind.
     """
-    a, b = _pose("start", start), _pose("end", end)
+    a, b = _poses(start, end)
     rows = [
         _elastica_row("elastica, free length (Horn)", solve_free(a, b), lambda s: {"stable": s.stable}),
         _elastica_row("elastica, scale-invariant (Bruckstein-Netravali)", solve_scale_invariant(a, b), lambda s: {}),
@@ -65,7 +71,7 @@ def compare(start, end) -> list[CompareRow]:
 
 def comparison_families(start, end) -> list[CompareRow]:
     """Rows for the biarc, clothoid and cubic only (see :func:`compare`)."""
-    a, b = _pose("start", start), _pose("end", end)
+    a, b = _poses(start, end)
     names = {"biarc": "biarc (least energy)", "clothoid": "clothoid (G1 Euler spiral)", "cubic": "cubic Bezier (energy-optimal handles)"}
     keys = {"biarc": ("k1", "l1", "k2", "l2"), "clothoid": ("kappa0", "dkappa", "length"), "cubic": ("alpha", "beta")}
     rows = []
@@ -78,9 +84,20 @@ def comparison_families(start, end) -> list[CompareRow]:
     return rows
 
 
+def family(row: CompareRow, drawn: bool = False):
+    """A row as the JSON contract's :class:`truespline.schema.Family`; with
+    ``drawn``, its points as ``x``, ``y``."""
+    from truespline.schema import Family
+
+    xy = {"x": row.points[:, 0].tolist(), "y": row.points[:, 1].tolist()} if drawn and row.points is not None else {}
+    return Family(family=row.family, status=row.status, energy=row.energy, length=row.length,
+                  scale_invariant_energy=row.scale_invariant_energy, params=row.params, **xy)
+
+
 def compare_json(start, end) -> dict:
     """The JSON form of :func:`compare` (``truespline compare --json``)."""
-    a, b = _pose("start", start), _pose("end", end)
-    return {"problem": {"start": {"x": a[0], "y": a[1], "theta": a[2]}, "end": {"x": b[0], "y": b[1], "theta": b[2]}},
-            "families": [{"family": r.family, "status": r.status, "energy": r.energy, "length": r.length,
-                          "scale_invariant_energy": r.scale_invariant_energy, "params": r.params} for r in compare(a, b)]}
+    from truespline.schema import Pose, dump
+
+    a, b = _poses(start, end)
+    return {"problem": {"start": dump(Pose(x=a[0], y=a[1], theta=a[2])), "end": dump(Pose(x=b[0], y=b[1], theta=b[2]))},
+            "families": [dump(family(r)) for r in compare(a, b)]}

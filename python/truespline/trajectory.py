@@ -11,8 +11,6 @@ The numerics are in ``truespline-solvers``.
 
 from __future__ import annotations
 
-import math
-import numbers
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -69,16 +67,6 @@ class TrajectoryResult:
         return {"status": self.status, "message": self.message, **top, "solutions": [plain(s) for s in self.solutions]}
 
 
-def _angle(name, v) -> float:
-    try:
-        x = float(v)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name} must be a number (radians), got {v!r}") from None
-    if not math.isfinite(x):
-        raise ValueError(f"{name} must be a finite number (radians), got {v!r}")
-    return x
-
-
 def trajectory(links: int, psi0: float, psiN: float, cost: str = "scale_invariant", weights=None, barrier=None,
                fast: bool = False) -> TrajectoryResult:
     """Every stationary discrete trajectory with ``links`` links (N + 1 in
@@ -92,15 +80,12 @@ def trajectory(links: int, psi0: float, psiN: float, cost: str = "scale_invarian
     several minima exist it need not be the cheapest, and ``solutions``
     holds just that one.
 
-    Raises ``ValueError`` for links < 2, non-finite angles, weights of the
-    wrong number (links − 1, one per turn) or ≤ 0, K ≤ 0 or m outside [2, 64];
-    ``TypeError`` for non-numbers.
+    Raises :class:`truespline.TruesplineError` subclasses (``ValueError``)
+    for links outside 2..``LIMITS["max_links"]``, non-finite angles,
+    weights of the wrong number (links − 1, one per turn) or ≤ 0, K ≤ 0 or
+    m outside [2, ``LIMITS["max_barrier_exponent"]``]; ``TypeError`` for
+    non-numbers.
     """
-    if isinstance(links, bool) or not isinstance(links, numbers.Integral):
-        raise TypeError(f"links must be an integer >= 2, got {links!r}")
-    if not 2 <= links <= 100_001:
-        raise ValueError(f"links must be from 2 to 100001, got {links}")
-    a, b = _angle("psi0", psi0), _angle("psiN", psiN)
     w = None
     if weights is not None:
         try:
@@ -116,19 +101,8 @@ def trajectory(links: int, psi0: float, psiN: float, cost: str = "scale_invarian
         bar = (k, m)
     if not isinstance(fast, bool):
         raise TypeError(f"fast must be True or False, got {fast!r}")
-    sols = _core.trajectory_raw(int(links), a, b, cost, w, bar, fast)
-    if fast and not sols:
-        return TrajectoryResult("no_solution", "fast path: Newton's method reached no local minimum from the linear start "
-                                "or its detours; trajectory(..., fast=False) also runs the shooting sweep")
-    if not sols:
-        return TrajectoryResult("no_solution", "no trajectory meets the data: no stationary angle sequence with "
-                                "sum(sin psi) = 0 and a positive x-displacement was found")
-    best = next((i for i, s in enumerate(sols) if s["stable"]), None)
-    if best is None:
-        return TrajectoryResult("no_stable_minimizer", f"{len(sols)} stationary trajectories, none a local minimum", sols)
-    n_st = sum(s["stable"] for s in sols)
-    return TrajectoryResult("ok", f"{len(sols)} stationary trajectories ({n_st} local minima); solution {best} is the minimiser",
-                            sols, best)
+    status, message, best, sols = _core.trajectory_raw(links, psi0, psiN, cost, w, bar, fast)
+    return TrajectoryResult(status, message, sols, best)
 
 
 def trajectory_many(links: int, psi0, psiN, cost: str = "scale_invariant", weights=None, barrier=None) -> dict:
@@ -139,13 +113,11 @@ def trajectory_many(links: int, psi0, psiN, cost: str = "scale_invariant", weigh
     polylines scaled to ΔX = 1), ``lambda``, ``cost``, ``residual``,
     ``found``; and ``error`` (a message per problem, empty where none).
     """
-    if isinstance(links, bool) or not isinstance(links, numbers.Integral):
-        raise TypeError(f"links must be an integer >= 2, got {links!r}")
     a = np.ascontiguousarray(np.asarray(psi0, dtype=float).ravel())
     b = np.ascontiguousarray(np.asarray(psiN, dtype=float).ravel())
     w = None if weights is None else np.asarray(weights, dtype=float).ravel().tolist()
     bar = None if barrier is None else tuple(float(v) for v in barrier)
-    out = _core.trajectory_many_raw(int(links), a, b, cost, w, bar)
+    out = _core.trajectory_many_raw(links, a, b, cost, w, bar)
     psi = out["psi"]
     steps = np.stack([np.cos(psi), np.sin(psi)], axis=-1)
     pts = np.concatenate([np.zeros((len(psi), 1, 2)), np.cumsum(steps, axis=1)], axis=1)

@@ -22,6 +22,33 @@ pub enum Error {
         /// The accepted range, in words.
         expected: &'static str,
     },
+    /// An argument was outside the closed range `[lo, hi]`.
+    OutOfBounds {
+        /// The argument's name.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+        /// Smallest accepted value.
+        lo: f64,
+        /// Largest accepted value.
+        hi: f64,
+    },
+    /// A name (a model, a branch) that is not one of those known.
+    UnknownName {
+        /// The argument's name.
+        name: &'static str,
+        /// The name given.
+        given: String,
+        /// The names accepted.
+        known: &'static [&'static str],
+    },
+    /// An argument missing where it is needed, or given where it does not apply.
+    Argument {
+        /// The argument's name.
+        name: &'static str,
+        /// What was wrong and what would be right.
+        why: &'static str,
+    },
     /// A special-function routine of the `ellip` crate refused its input
     /// (a defect here, since arguments are checked before the call).
     Special(&'static str),
@@ -36,6 +63,13 @@ impl fmt::Display for Error {
             Error::OutOfRange { name, value, expected } => {
                 write!(f, "{name} = {value} is out of range: expected {expected}")
             }
+            Error::OutOfBounds { name, value, lo, hi } => {
+                write!(f, "{name} = {value} is out of range: expected {lo} <= {name} <= {hi}")
+            }
+            Error::UnknownName { name, given, known } => {
+                write!(f, "unknown {name} {given:?}; known: {}", known.join(", "))
+            }
+            Error::Argument { why, .. } => write!(f, "{why}"),
             Error::Special(msg) => write!(f, "special function failed: {msg}"),
             Error::NoCurve(why) => write!(f, "{why}"),
         }

@@ -10,7 +10,7 @@
 //! measured both ways (curve samples to the Bézier and Bézier samples to the
 //! curve) at [`CHECK_SAMPLES`] points each.
 
-use truespline_core::{ArcLengthCurve, CurveState, Error};
+use truespline_core::{golden_min, ArcLengthCurve, CurveState, Error};
 
 /// Most pieces one fit may produce; a tolerance that needs more is refused.
 pub const MAX_SEGMENTS: usize = 100_000;
@@ -219,30 +219,11 @@ fn piece_error<C: ArcLengthCurve>(curve: &C, a: f64, b: f64, bez: &CubicBez) -> 
         }
         let n = CHECK_SAMPLES as f64;
         let (lo, hi) = (((best_j as f64 - 1.0) / n).max(0.0), ((best_j as f64 + 1.0) / n).min(1.0));
-        worst = worst.max(best).max(golden_max(f, lo, hi)?);
+        // Largest value of f by golden-section search (f unimodal there).
+        let (_, neg) = golden_min(|t| f(t).map(|v| -v), lo, hi, GOLDEN_STEPS)?;
+        worst = worst.max(best).max(-neg);
     }
     Ok(worst)
-}
-
-/// Largest value of `f` on `[lo, hi]` by golden-section search (`f` unimodal there).
-fn golden_max(f: &dyn Fn(f64) -> Result<f64, Error>, mut lo: f64, mut hi: f64) -> Result<f64, Error> {
-    const INV_PHI: f64 = 0.618_033_988_749_894_8;
-    let (mut x1, mut x2) = (hi - INV_PHI * (hi - lo), lo + INV_PHI * (hi - lo));
-    let (mut f1, mut f2) = (f(x1)?, f(x2)?);
-    for _ in 0..GOLDEN_STEPS {
-        if f1 > f2 {
-            hi = x2;
-            (x2, f2) = (x1, f1);
-            x1 = hi - INV_PHI * (hi - lo);
-            f1 = f(x1)?;
-        } else {
-            lo = x1;
-            (x1, f1) = (x2, f2);
-            x2 = lo + INV_PHI * (hi - lo);
-            f2 = f(x2)?;
-        }
-    }
-    Ok(f1.max(f2))
 }
 
 /// Fit `curve` by cubic Bézier pieces whose distance from the curve is at

@@ -12,7 +12,8 @@
 //! the root finding is plain bisection, run to the last bit.
 
 use std::f64::consts::{FRAC_PI_2, PI};
-use truespline_core::Error;
+use std::convert::Infallible;
+use truespline_core::{golden_min, wrap_angle, ChordFrame, Error, Pose};
 
 /// A comparison curve (one quadrant, width 1).
 #[derive(Debug, Clone)]
@@ -307,16 +308,6 @@ pub struct FamilyCurve {
     pub points: Vec<[f64; 2]>,
 }
 
-/// Angle wrapped to (−π, π].
-fn wrap(a: f64) -> f64 {
-    let w = a.rem_euclid(2.0 * PI);
-    if w > PI {
-        w - 2.0 * PI
-    } else {
-        w
-    }
-}
-
 /// `sin(x)/x`.
 fn sinc(x: f64) -> f64 {
     if x.abs() < 1e-8 {
@@ -328,36 +319,17 @@ fn sinc(x: f64) -> f64 {
 
 /// Checked data: finite, distinct end points; returns the chord vector.
 fn chord_of(start: [f64; 3], end: [f64; 3]) -> Result<(f64, f64), Error> {
-    for (name, v) in [
-        ("start.x", start[0]),
-        ("start.y", start[1]),
-        ("start.theta", start[2]),
-        ("end.x", end[0]),
-        ("end.y", end[1]),
-        ("end.theta", end[2]),
-    ] {
-        if !v.is_finite() {
-            return Err(Error::NonFinite { name });
-        }
-    }
-    let (dx, dy) = (end[0] - start[0], end[1] - start[1]);
-    if !(dx.hypot(dy) > 0.0) {
-        return Err(Error::OutOfRange {
-            name: "end",
-            value: 0.0,
-            expected: "an end point different from the start point",
-        });
-    }
-    Ok((dx, dy))
+    ChordFrame::new(Pose::new(start[0], start[1], start[2]), Pose::new(end[0], end[1], end[2]))?;
+    Ok((end[0] - start[0], end[1] - start[1]))
 }
 
 /// The biarc with junction tangent angle `tj`: arcs turning by
-/// `Δ1 = wrap(tj − θ0)`, `Δ2 = wrap(θ1 − tj)` whose chords `l·sinc(Δ/2)`
+/// `Δ1 = wrap(tj − θ0)`, `Δ2 = wrap_angle(θ1 − tj)` whose chords `l·sinc(Δ/2)`
 /// along the mean directions add up to the chord (a 2×2 linear system for
 /// the lengths); `(energy, [k1, l1, k2, l2])`, `None` if a length is negative.
 fn biarc_at(start: [f64; 3], end: [f64; 3], tj: f64) -> Option<(f64, [f64; 4])> {
     let (dx, dy) = (end[0] - start[0], end[1] - start[1]);
-    let (d1, d2) = (wrap(tj - start[2]), wrap(end[2] - tj));
+    let (d1, d2) = (wrap_angle(tj - start[2]), wrap_angle(end[2] - tj));
     let (m1, m2) = (start[2] + 0.5 * d1, tj + 0.5 * d2);
     let (u1, u2) = (
         [sinc(0.5 * d1) * m1.cos(), sinc(0.5 * d1) * m1.sin()],
@@ -417,7 +389,7 @@ pub fn min_energy_biarc(start: [f64; 3], end: [f64; 3]) -> Result<FamilyCurve, E
         (0..n).map(|i| -PI + 2.0 * PI * i as f64 / n as f64).min_by(|a, b| e(*a).total_cmp(&e(*b))).unwrap_or(0.0);
     let (dx, dy) = (end[0] - start[0], end[1] - start[1]);
     let phi = dy.atan2(dx);
-    if wrap(start[2] - phi).abs() < 1e-12 && wrap(end[2] - phi).abs() < 1e-12 {
+    if wrap_angle(start[2] - phi).abs() < 1e-12 && wrap_angle(end[2] - phi).abs() < 1e-12 {
         // Straight-line data: the segment (both turns zero; the linear system is singular).
         let l = dx.hypot(dy);
         return Ok(FamilyCurve {
@@ -432,36 +404,14 @@ pub fn min_energy_biarc(start: [f64; 3], end: [f64; 3]) -> Result<FamilyCurve, E
         return Err(Error::NoCurve("no biarc with turns of at most pi per arc joins these poses"));
     }
     let h = 2.0 * PI / n as f64;
-    let t = golden_min(best - h, best + h, e);
+    let t = match golden_min(|t| Ok::<f64, Infallible>(e(t)), best - h, best + h, 80) {
+        Ok((t, _)) => t,
+        Err(never) => match never {},
+    };
     let (energy, p) =
         biarc_at(start, end, t).or_else(|| biarc_at(start, end, best)).unwrap_or((f64::INFINITY, [0.0; 4]));
     let points = arc_points(start, &[(p[0], p[1]), (p[2], p[3])]);
     Ok(FamilyCurve { name: "biarc", energy, length: p[1] + p[3], params: p.to_vec(), points })
-}
-
-/// Golden-section minimisation of `f` on `[a, b]` (80 steps).
-fn golden_min(mut a: f64, mut b: f64, f: impl Fn(f64) -> f64) -> f64 {
-    const G: f64 = 0.618_033_988_749_894_8;
-    let (mut x1, mut x2) = (b - G * (b - a), a + G * (b - a));
-    let (mut f1, mut f2) = (f(x1), f(x2));
-    for _ in 0..80 {
-        if f1 < f2 {
-            b = x2;
-            (x2, f2) = (x1, f1);
-            x1 = b - G * (b - a);
-            f1 = f(x1);
-        } else {
-            a = x1;
-            (x1, f1) = (x2, f2);
-            x2 = a + G * (b - a);
-            f2 = f(x2);
-        }
-    }
-    if f1 < f2 {
-        x1
-    } else {
-        x2
-    }
 }
 
 /// `∫₀¹ (cos, sin)(φ0 + B t + A t²) dt` by composite Simpson (4000 panels;
@@ -518,10 +468,10 @@ fn clothoid_root(phi0: f64, delta: f64) -> Option<f64> {
 pub fn clothoid_g1(start: [f64; 3], end: [f64; 3]) -> Result<FamilyCurve, Error> {
     let (dx, dy) = chord_of(start, end)?;
     let (d, phi) = (dx.hypot(dy), dy.atan2(dx));
-    let phi0 = wrap(start[2] - phi);
+    let phi0 = wrap_angle(start[2] - phi);
     // The turning: the wrapped one, or one turn less or more where that is
     // cheaper (at a turning of exactly ±π both directions are candidates).
-    let base = wrap(end[2] - start[2]);
+    let base = wrap_angle(end[2] - start[2]);
     let (mut best, mut best_e): (Option<(f64, f64, f64)>, f64) = (None, f64::INFINITY);
     for delta in [base, base - 2.0 * PI, base + 2.0 * PI] {
         let Some(a) = clothoid_root(phi0, delta) else { continue };

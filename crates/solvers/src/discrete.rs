@@ -36,6 +36,9 @@ use truespline_core::{Elastica, Error};
 
 /// Most links accepted.
 pub const MAX_LINKS: usize = 100_001;
+/// Largest barrier exponent m accepted (|Δ/K|^m overflows beyond it for
+/// turns a few times K).
+pub const MAX_BARRIER_EXPONENT: f64 = 64.0;
 /// Newton iterations per start.
 const NEWTON_STEPS: usize = 100;
 /// Newton steps without a 1 % drop of the residual before a start is dropped.
@@ -61,6 +64,38 @@ pub enum Cost {
         /// The exponent m ≥ 2.
         m: f64,
     },
+}
+
+impl Cost {
+    /// The API names of the cost families: the scale-invariant `Σ Δi²`
+    /// (with its weighted and barrier variants) and the length-constrained
+    /// `Σ Δi²/l`.
+    pub const NAMES: [&'static str; 2] = ["scale_invariant", "length"];
+
+    /// The cost called `name` (one of [`Cost::NAMES`]); `weights` (4.2) or
+    /// `barrier = (K, m)` (4.7) select a variant of the scale-invariant cost.
+    ///
+    /// # Errors
+    /// [`Error::UnknownName`] for another name; [`Error::Argument`] for
+    /// both variants at once or a variant of the length cost.
+    pub fn new(name: &str, weights: Option<Vec<f64>>, barrier: Option<(f64, f64)>) -> Result<Cost, Error> {
+        Ok(match (name, weights, barrier) {
+            (_, Some(_), Some(_)) => {
+                return Err(Error::Argument { name: "weights", why: "give weights or barrier, not both" })
+            }
+            ("scale_invariant", Some(w), None) => Cost::Weighted(w),
+            ("scale_invariant", None, Some((k, m))) => Cost::Barrier { k, m },
+            ("scale_invariant", None, None) => Cost::ScaleInvariant,
+            ("length", None, None) => Cost::Length,
+            ("length", _, _) => {
+                return Err(Error::Argument {
+                    name: "cost",
+                    why: "weights and barrier apply to the scale-invariant cost, not cost='length'",
+                })
+            }
+            (other, _, _) => return Err(Error::UnknownName { name: "cost", given: other.into(), known: &Cost::NAMES }),
+        })
+    }
 }
 
 /// One stationary trajectory.
@@ -97,7 +132,7 @@ impl Trajectory {
 
 fn check(links: usize, psi0: f64, psi_n: f64, cost: &Cost) -> Result<(), Error> {
     if !(2..=MAX_LINKS).contains(&links) {
-        return Err(Error::OutOfRange { name: "links", value: links as f64, expected: "2 <= links <= 100001" });
+        return Err(Error::OutOfBounds { name: "links", value: links as f64, lo: 2.0, hi: MAX_LINKS as f64 });
     }
     for (name, v) in [("psi0", psi0), ("psiN", psi_n)] {
         if !v.is_finite() {
@@ -125,12 +160,9 @@ fn check(links: usize, psi0: f64, psi_n: f64, cost: &Cost) -> Result<(), Error> 
             if !(k.is_finite() && *k > 0.0) {
                 return Err(Error::OutOfRange { name: "K", value: *k, expected: "a finite K > 0" });
             }
-            if !(m.is_finite() && *m >= 2.0 && *m <= 64.0) {
-                return Err(Error::OutOfRange {
-                    name: "m",
-                    value: *m,
-                    expected: "2 <= m <= 64 (Newton needs a twice differentiable cost)",
-                });
+            // m ≥ 2: Newton needs a twice differentiable cost.
+            if !(m.is_finite() && (2.0..=MAX_BARRIER_EXPONENT).contains(m)) {
+                return Err(Error::OutOfBounds { name: "m", value: *m, lo: 2.0, hi: MAX_BARRIER_EXPONENT });
             }
         }
         _ => {}
@@ -382,8 +414,9 @@ pub fn shoot(links: usize, psi0: f64, psi1: f64, lambda: f64, cost: &Cost) -> Re
 /// solution of the paper's shooting sweep over `(Ψ1, λ)`.
 ///
 /// # Errors
-/// [`Error::OutOfRange`] for `links` outside `2..=100001`, weights of the
-/// wrong number or not positive, `K ≤ 0`, `m` outside `[2, 64]`;
+/// [`Error::OutOfBounds`] for `links` outside `2..=`[`MAX_LINKS`] or `m`
+/// outside `[2, `[`MAX_BARRIER_EXPONENT`]`]`; [`Error::OutOfRange`] for
+/// weights of the wrong number or not positive, `K ≤ 0`;
 /// [`Error::NonFinite`] for NaN/inf angles.
 pub fn trajectories(links: usize, psi0: f64, psi_n: f64, cost: &Cost) -> Result<Vec<Trajectory>, Error> {
     check(links, psi0, psi_n, cost)?;
@@ -587,4 +620,45 @@ fn sweep(links: usize, psi0: f64, psi_n: f64, cost: &Cost) -> Vec<Vec<f64>> {
         }
     }
     out
+}
+
+/// Every stationary trajectory of one problem (or, `fast`, the first
+/// minimum reached), the minimiser (the cheapest strict local minimum) and
+/// the status; [`TrajectorySet::message`] says it in words.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrajectorySet {
+    /// Stationary trajectories, sorted by cost.
+    pub solutions: Vec<Trajectory>,
+    /// Index of the minimiser.
+    pub minimizer: Option<usize>,
+    /// How the solve ended.
+    pub status: crate::Status,
+    /// Whether only the fast path ran (no shooting sweep).
+    pub fast: bool,
+}
+
+/// [`trajectories`] (or, `fast`, [`first_minimizer`]) with the minimiser
+/// and status.
+///
+/// # Errors
+/// As [`trajectories`].
+pub fn solve_trajectories(
+    links: usize,
+    psi0: f64,
+    psi_n: f64,
+    cost: &Cost,
+    fast: bool,
+) -> Result<TrajectorySet, Error> {
+    let solutions: Vec<Trajectory> = if fast {
+        first_minimizer(links, psi0, psi_n, cost)?.into_iter().collect()
+    } else {
+        trajectories(links, psi0, psi_n, cost)?
+    };
+    let minimizer = solutions.iter().position(|t| t.stable);
+    let status = match (solutions.is_empty(), minimizer) {
+        (true, _) => crate::Status::NoSolution,
+        (false, None) => crate::Status::NoStableMinimizer,
+        (false, Some(_)) => crate::Status::Ok,
+    };
+    Ok(TrajectorySet { solutions, minimizer, status, fast })
 }

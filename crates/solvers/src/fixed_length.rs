@@ -26,11 +26,14 @@
 //! resolutions, Richardson-extrapolated as in `free`.
 
 use crate::discrete::{link_angles, lowest_by_bisection, tridiag};
-use crate::free::{StationaryCurve, StationaryResult, DEGENERATE};
-use crate::tension::{dedupe_and_sort, solve_tension, Objective, TensionSolution, MAX_PERIODS};
+use crate::free::{StationaryCurve, StationaryResult};
+use crate::stability::verdict;
+use crate::interpolant::{dedupe_and_sort, Interpolant, Origin};
+use crate::problem::check_periods;
+use crate::tension::solve_tension;
 use nalgebra::{Matrix4, Vector4};
 use std::f64::consts::{PI, TAU};
-use truespline_core::{Elastica, Error, Pose};
+use truespline_core::{ChordFrame, Elastica, Error, Pose};
 
 /// Tensions (at unit chord) whose tension-problem solutions seed the search:
 /// 0 and 0.1·1.5^k, k = 0..24 (up to 1683). Branches can be closed loops within a factor
@@ -356,17 +359,8 @@ pub fn end_layer_tension(start: Pose, end: Pose, length: f64) -> Option<f64> {
 
 /// The chord `d` and the end tangent angles relative to it, in (−π, π].
 fn chord_frame(start: Pose, end: Pose) -> Result<(f64, f64, f64), Error> {
-    let d = crate::tension::Normalized::new(start, end, 0.0)?.chord;
-    let phi = (end.y - start.y).atan2(end.x - start.x);
-    let wrap = |t: f64| {
-        let w = (t - phi).rem_euclid(TAU);
-        if w > PI {
-            w - TAU
-        } else {
-            w
-        }
-    };
-    Ok((d, wrap(start.theta), wrap(end.theta)))
+    let f = ChordFrame::new(start, end)?;
+    Ok((f.chord, f.psi0, f.psi1))
 }
 
 /// Every stationary curve found of `∫κ²` among curves of length `length`
@@ -382,13 +376,11 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
     if !length.is_finite() {
         return Err(Error::NonFinite { name: "length" });
     }
-    if !(1..=MAX_PERIODS).contains(&periods) {
-        return Err(Error::OutOfRange { name: "periods", value: periods as f64, expected: "1 <= periods <= 64" });
-    }
+    check_periods(periods)?;
     let (d, psi0, psi1) = chord_frame(start, end)?;
     let lstar = length / d;
     let frame = Frame { psi0, psi1, periods };
-    let check = |c: Elastica| TensionSolution::verified(c, end, d, Objective::FixedLength, 0);
+    let check = |c: Elastica| Interpolant::verified(c, end, d, Origin::FixedLength, 0);
     if lstar < 1.0 - 1e-12 {
         return Err(Error::OutOfRange {
             name: "length",
@@ -443,7 +435,7 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
             frame.trace(*seed, dir, [lstar, lmax, sigma_max], &seeds, &mut hits, &mut passed);
         }
     }
-    let mut found: Vec<TensionSolution> = Vec::new();
+    let mut found: Vec<Interpolant> = Vec::new();
     for u in hits {
         let Some(unit) = frame.curve(&u) else { continue };
         if unit.period().is_finite() && lstar > periods as f64 * unit.period() * (1.0 + 1e-9) {
@@ -540,20 +532,11 @@ pub fn fixed_length_lowest_mode(curve: &Elastica, links: usize) -> Option<f64> {
 /// Stability verdict for a fixed-length stationary curve: two inertia
 /// counts decide where the mode is beyond ±0.5 units (then `NaN` is
 /// returned for it); else the sign of the lowest mode extrapolated from
-/// `links` and `2·links` (Richardson), `None` within [`DEGENERATE`] of zero.
+/// `links` and `2·links` (Richardson), `None` within [`crate::DEGENERATE`] of zero.
 pub fn fixed_length_stability(curve: &Elastica, links: usize) -> (Option<bool>, f64) {
-    if let Some(d) = discretised(curve, links) {
-        if d.extra(-0.5 * d.unit) == Some(false) {
-            return (Some(true), f64::NAN);
-        }
-        if d.extra(0.5 * d.unit) == Some(true) {
-            return (Some(false), f64::NAN);
-        }
-    }
-    let (Some(m1), Some(m2)) = (fixed_length_lowest_mode(curve, links), fixed_length_lowest_mode(curve, 2 * links))
-    else {
-        return (None, f64::NAN);
-    };
-    let mu = 2.0 * m2 - m1;
-    ((mu.abs() > DEGENERATE).then_some(mu > 0.0), mu)
+    let base = discretised(curve, links);
+    // `extra(t)`: the shifted KKT matrix has an extra negative eigenvalue,
+    // i.e. the lowest mode is below −t.
+    let below = |t: f64| base.as_ref()?.extra(-t * base.as_ref()?.unit);
+    verdict(below, |n| fixed_length_lowest_mode(curve, n), links)
 }

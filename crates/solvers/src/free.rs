@@ -24,7 +24,9 @@
 use crate::discrete::{
     least_squares_lambda, link_angles, lowest_reduced_eigenvalue, reduced_mode_below, solve_from, Cost,
 };
-use crate::tension::{solve_tension, TensionSolution};
+use crate::interpolant::Interpolant;
+use crate::stability::verdict;
+use crate::tension::solve_tension;
 use truespline_core::{Elastica, Error, Pose};
 
 /// Links of the discretisation that decides stability.
@@ -32,19 +34,13 @@ pub const STABILITY_LINKS: usize = 200;
 /// Largest difference (radians) between the polished discrete angles and the
 /// curve's tangent angles at the link midpoints for the polish to count.
 pub const SAME_CURVE: f64 = 0.05;
-/// An extrapolated lowest mode within this of zero counts as degenerate.
-/// Stable curves away from a fold have modes of order 1 (2.8 and 3.9 in the
-/// tests' examples); at Horn's symmetric data, a fold where a stable and an
-/// unstable branch meet, the mode is 0 (measured: 1.3e-1, 6.5e-2, 3.2e-2,
-/// 1.6e-2, 8.1e-3 on 100 … 1600 links).
-pub const DEGENERATE: f64 = 1e-2;
 
 /// One stationary curve of a variational problem with a stability verdict
 /// (free length here, fixed length in [`crate::solve_length`]).
 #[derive(Debug, Clone, Copy)]
 pub struct StationaryCurve {
     /// The elastica and how it was found.
-    pub solution: TensionSolution,
+    pub solution: Interpolant,
     /// Strict local minimum under admissible perturbations (`None`: undecided).
     pub stable: Option<bool>,
     /// The extrapolated lowest mode of the second variation (scaled; see
@@ -66,7 +62,7 @@ pub struct StationaryResult {
 
 impl StationaryResult {
     /// Each curve with its verdict from `stability`, and the minimiser.
-    pub(crate) fn classify(found: Vec<TensionSolution>, stability: impl Fn(&Elastica) -> (Option<bool>, f64)) -> Self {
+    pub(crate) fn classify(found: Vec<Interpolant>, stability: impl Fn(&Elastica) -> (Option<bool>, f64)) -> Self {
         let solutions: Vec<StationaryCurve> = found
             .into_iter()
             .map(|s| {
@@ -133,34 +129,19 @@ fn discretised(curve: &Elastica, links: usize, polish: bool) -> Option<(Vec<f64>
     Some((at, lam, 2.0 * c * (std::f64::consts::PI / (links - 1) as f64).powi(2)))
 }
 
-/// Quick verdicts: a mode this far from zero (in mode units) at `links`
-/// links, unpolished, decides without extrapolation (the discretisation
-/// moves it by about 0.07 at 200 links at Horn's fold, the worst case seen).
-const CLEAR_MODE: f64 = 0.5;
-
 /// Whether `curve` (a stationary curve of the free-length problem) is a
 /// strict local minimum of `∫κ²` under perturbations that keep its end
 /// points and end tangents: the sign of the lowest mode
 /// ([`free_length_lowest_mode`]) extrapolated to infinitely many links from
 /// `links` and `2·links` (Richardson, the discretisation error is O(1/N));
-/// `None` where it is within [`DEGENERATE`] of zero (the second variation
+/// `None` where it is within [`crate::DEGENERATE`] of zero (the second variation
 /// is degenerate: the test is undecided) or cannot be computed. Also
 /// returns the extrapolated mode.
 pub fn free_length_stability(curve: &Elastica, links: usize) -> (Option<bool>, f64) {
-    // Two inertia counts decide the clear cases (`lowest_mode` is then NaN).
-    if let Some((at, lam, unit)) = discretised(curve, links, false) {
-        let below = |t: f64| reduced_mode_below(&at, lam, &Cost::Length, t);
-        if below(CLEAR_MODE * unit) == Some(false) {
-            return (Some(true), f64::NAN);
-        }
-        if below(-CLEAR_MODE * unit) == Some(true) {
-            return (Some(false), f64::NAN);
-        }
-    }
-    let (Some(m1), Some(m2)) = (free_length_lowest_mode(curve, links), free_length_lowest_mode(curve, 2 * links))
-    else {
-        return (None, f64::NAN);
+    let base = discretised(curve, links, false);
+    let below = |t: f64| {
+        let (at, lam, unit) = base.as_ref()?;
+        reduced_mode_below(at, *lam, &Cost::Length, t * unit)
     };
-    let mu = 2.0 * m2 - m1;
-    ((mu.abs() > DEGENERATE).then_some(mu > 0.0), mu)
+    verdict(below, |n| free_length_lowest_mode(curve, n), links)
 }

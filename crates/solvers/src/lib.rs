@@ -1,5 +1,10 @@
 //! # truespline-solvers
 //!
+//! One contract reaches every two-pose solver: a [`Problem`] (poses,
+//! [`Model`], period limit) goes into [`solve`], a [`Solved`] (solutions,
+//! [`Status`], minimiser, [`Reason`]) comes out. Each side condition keeps
+//! its own module and entry point:
+//!
 //! Boundary-value solvers built on the exact elastic curve of
 //! `truespline-core`: Horn's free-length curves with their stability
 //! (`free`), Kallay's fixed-length curves (`fixed_length`), Brunnett & Wendt's Hermite interpolation by elastica
@@ -14,8 +19,11 @@ mod comparison;
 mod discrete;
 mod fixed_length;
 mod free;
+mod interpolant;
+mod problem;
 mod roots;
 mod scale_invariant;
+mod stability;
 mod supplement;
 mod tension;
 
@@ -25,19 +33,22 @@ pub use comparison::{
     Comparison, FamilyCurve,
 };
 pub use discrete::{
-    first_minimizer, shoot, trajectories, trajectory_cost, Cost, Trajectory, MAX_LINKS, TRAJECTORY_TOL,
+    first_minimizer, shoot, solve_trajectories, trajectories, trajectory_cost, Cost, Trajectory, TrajectorySet,
+    MAX_BARRIER_EXPONENT, MAX_LINKS, TRAJECTORY_TOL,
 };
 pub use fixed_length::{
     end_layer_tension, fixed_length_lowest_mode, fixed_length_stability, solve_length, LENGTH_STABILITY_LINKS,
 };
 pub use free::{
-    free_length_lowest_mode, free_length_stability, solve_free, StationaryCurve, StationaryResult, DEGENERATE,
-    SAME_CURVE, STABILITY_LINKS,
+    free_length_lowest_mode, free_length_stability, solve_free, StationaryCurve, StationaryResult, SAME_CURVE,
+    STABILITY_LINKS,
 };
+pub use interpolant::{Interpolant, Origin, ACCEPT};
+pub use problem::{solve, Model, Problem, Reason, Solution, Solved, Status, MAX_PERIODS};
 pub use scale_invariant::{solve_scale_invariant, ScaleInvariantResult};
+pub use stability::DEGENERATE;
 pub use supplement::supplement_length;
 pub use tension::{
     borderline_groups, borderline_polynomial, borderline_roots, objective_value, search_intervals, solve_tension,
-    solve_tension_sampled, special_values, Normalized, Objective, TensionResult, TensionSolution, ACCEPT, CELLS,
-    MAX_PERIODS, RESOLVABLE_TENSION,
+    solve_tension_sampled, special_values, Case, Normalized, Objective, TensionResult, CELLS, RESOLVABLE_TENSION,
 };

@@ -29,9 +29,11 @@
 //! checked directly. Each curve is then scaled to the caller's chord.
 
 use crate::roots::zeros_between;
-use crate::tension::{dedupe_and_sort, Objective, TensionSolution, CELLS, MAX_PERIODS};
+use crate::problem::check_periods;
+use crate::interpolant::{dedupe_and_sort, Interpolant, Origin};
+use crate::tension::CELLS;
 use std::f64::consts::{PI, TAU};
-use truespline_core::{Elastica, Error, Pose};
+use truespline_core::{ChordFrame, Elastica, Error, Pose};
 
 /// Relative tolerance on the curvature orbit when inverting κ (Theorem 7).
 const ORBIT_TOL: f64 = 1e-9;
@@ -44,9 +46,9 @@ const MIN_CELLS: usize = 8;
 pub struct ScaleInvariantResult {
     /// Start and end tangent angles relative to the chord, in (−π, π].
     pub psi: [f64; 2],
-    /// Solutions (objective [`Objective::ScaleInvariant`] or
-    /// [`Objective::Constant`] for arcs and the line), sorted by C*.
-    pub solutions: Vec<TensionSolution>,
+    /// Solutions (origin [`Origin::ScaleInvariant`], or
+    /// [`Origin::Constant`] for arcs and the line), sorted by C*.
+    pub solutions: Vec<Interpolant>,
     /// Objective evaluations used.
     pub evaluations: usize,
 }
@@ -105,7 +107,7 @@ impl Problem {
     }
 
     /// The curve scaled and placed in the caller's frame, if it meets the data.
-    fn verify(&self, c: &Elastica, obj: Objective, j: u32) -> Option<TensionSolution> {
+    fn verify(&self, c: &Elastica, origin: Origin, j: u32) -> Option<Interpolant> {
         let x = c.end().x;
         if !(x > 0.0) {
             return None;
@@ -114,15 +116,15 @@ impl Problem {
         let curve =
             Elastica::new(self.start, c.sigma() / (g * g), c.kappa0() / g, c.dkappa0() / (g * g), c.length() * g)
                 .ok()?;
-        self.check(curve, obj, j)
+        self.check(curve, origin, j)
     }
 
     /// `curve` (in the caller's frame), if it meets the end data to [`ACCEPT`].
-    fn check(&self, curve: Elastica, obj: Objective, j: u32) -> Option<TensionSolution> {
+    fn check(&self, curve: Elastica, origin: Origin, j: u32) -> Option<Interpolant> {
         if !(curve.length() > 0.0) {
             return None;
         }
-        TensionSolution::verified(curve, self.end, self.chord, obj, j)
+        Interpolant::verified(curve, self.end, self.chord, origin, j)
     }
 }
 
@@ -161,40 +163,9 @@ fn breaks(psi0: f64, psi1: f64) -> Vec<f64> {
 /// [`Error::NonFinite`] / [`Error::OutOfRange`] for NaN/inf data,
 /// coincident end points, `periods` outside `1..=64`.
 pub fn solve_scale_invariant(start: Pose, end: Pose, periods: u32) -> Result<ScaleInvariantResult, Error> {
-    for (name, v) in [
-        ("start.x", start.x),
-        ("start.y", start.y),
-        ("start.theta", start.theta),
-        ("end.x", end.x),
-        ("end.y", end.y),
-        ("end.theta", end.theta),
-    ] {
-        if !v.is_finite() {
-            return Err(Error::NonFinite { name });
-        }
-    }
-    if !(1..=MAX_PERIODS).contains(&periods) {
-        return Err(Error::OutOfRange { name: "periods", value: periods as f64, expected: "1 <= periods <= 64" });
-    }
-    let (dx, dy) = (end.x - start.x, end.y - start.y);
-    let chord = dx.hypot(dy);
-    if !(chord > 0.0) || chord < 1e-300 * (start.x.abs() + start.y.abs()).max(1.0) {
-        return Err(Error::OutOfRange {
-            name: "end",
-            value: chord,
-            expected: "an end point different from the start point",
-        });
-    }
-    let phi = dy.atan2(dx);
-    let wrap = |t: f64| {
-        let w = (t - phi).rem_euclid(TAU);
-        if w > PI {
-            w - TAU
-        } else {
-            w
-        }
-    };
-    let (psi0, psi1) = (wrap(start.theta), wrap(end.theta));
+    let frame = ChordFrame::new(start, end)?;
+    check_periods(periods)?;
+    let (chord, psi0, psi1) = (frame.chord, frame.psi0, frame.psi1);
     let mut pb = Problem { psi0, psi1, start, end, chord, evaluations: 0 };
     let cuts = breaks(psi0, psi1);
     let mut found = Vec::new();
@@ -204,7 +175,7 @@ pub fn solve_scale_invariant(start: Pose, end: Pose, periods: u32) -> Result<Sca
                 let n = ((4.85 * CELLS as f64 * (w[1] - w[0]) / TAU).ceil() as usize).max(MIN_CELLS);
                 let zeros = zeros_between(&mut |u| pb.objective(u, s1, j).map(|y| [y; 2]), w[0], w[1], n);
                 for u in zeros {
-                    if let Some(sol) = pb.curve(u, s1, j).and_then(|c| pb.verify(&c, Objective::ScaleInvariant, j)) {
+                    if let Some(sol) = pb.curve(u, s1, j).and_then(|c| pb.verify(&c, Origin::ScaleInvariant, j)) {
                         found.push(sol);
                     }
                 }
@@ -219,10 +190,10 @@ pub fn solve_scale_invariant(start: Pose, end: Pose, periods: u32) -> Result<Sca
 /// Circular arcs (symmetric data, `Ψ0 + Ψ1 ≡ 0 mod 2π` up to turns) with
 /// turning `ΔΨ = Ψ1 − Ψ0 + 2πm`, `0 < |ΔΨ| < 2π·periods`, and the
 /// segment (`Ψ0 ≡ Ψ1 ≡ 0`). For an arc `σ = κ²`, `C* = (ΔΨ)²`.
-fn constant_curvature(pb: &Problem, periods: u32) -> Vec<TensionSolution> {
+fn constant_curvature(pb: &Problem, periods: u32) -> Vec<Interpolant> {
     let mut out = Vec::new();
     let line = Elastica::new(pb.start, 0.0, 0.0, 0.0, pb.chord);
-    if let Some(sol) = line.ok().and_then(|c| pb.check(c, Objective::Constant, 0)) {
+    if let Some(sol) = line.ok().and_then(|c| pb.check(c, Origin::Constant, 0)) {
         out.push(sol);
     }
     let base = pb.psi1 - pb.psi0;
@@ -238,7 +209,7 @@ fn constant_curvature(pb: &Problem, periods: u32) -> Vec<TensionSolution> {
             continue;
         }
         if let Some(sol) =
-            Elastica::new(pb.start, k * k, k, 0.0, turn / k).ok().and_then(|c| pb.check(c, Objective::Constant, 0))
+            Elastica::new(pb.start, k * k, k, 0.0, turn / k).ok().and_then(|c| pb.check(c, Origin::Constant, 0))
         {
             out.push(sol);
         }

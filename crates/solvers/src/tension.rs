@@ -35,9 +35,11 @@
 //! checked directly. Completeness is tested against multi-start shooting.
 
 use crate::bounds::kappa_m_bound;
+use crate::interpolant::{dedupe_and_sort, Interpolant, Origin};
+use crate::problem::check_periods;
 use crate::roots::zeros_between;
 use std::f64::consts::{FRAC_PI_2, TAU};
-use truespline_core::{Elastica, Error, Pose, Regime};
+use truespline_core::{ChordFrame, Elastica, Error, Pose};
 
 /// Sampling density: the tanh-sinh points of each subinterval are spaced in
 /// its middle as `CELLS` uniform cells would be across the whole search
@@ -47,9 +49,6 @@ use truespline_core::{Elastica, Error, Pose, Regime};
 pub const CELLS: usize = 16;
 /// At least this many tanh-sinh cells per subinterval.
 const MIN_CELLS: usize = 8;
-/// A candidate is a solution when its end point misses by at most this
-/// (relative to the chord) and its end tangent by at most this (radians).
-pub const ACCEPT: f64 = 1e-9;
 /// Relative tolerance on (30) when inverting κ (Theorem 7).
 const ORBIT_TOL: f64 = 1e-9;
 /// Above this normalised tension σd² a solution whose middle runs along the
@@ -61,8 +60,6 @@ pub const RESOLVABLE_TENSION: f64 = 2000.0;
 
 /// Normalised coordinates below this count as 0 for BW's case split.
 const SNAP: f64 = 1e-12;
-/// At most this many periods may be asked for.
-pub const MAX_PERIODS: u32 = 64;
 
 /// BW's normalised data: start at 0 with tangent (0, 1), end `P`, `|P| = 1`,
 /// end tangent `V`, tension `σd²`; `d` the chord, `rot` the angle that
@@ -80,7 +77,7 @@ pub struct Normalized {
 }
 
 /// Which of the objective functions of BW section 4 a solution is a zero of.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Objective {
     /// Case 1 (P² ≠ 0), root `κ1 = (−V¹ + sqrt(·))/P²` of (17).
     Case1Plus,
@@ -90,48 +87,48 @@ pub enum Objective {
     Case2,
     /// Case 3 (P² = V¹ = 0), parameter κ0', with κ0 the given root of (24).
     Case3(usize),
-    /// A circle `κ ≡ ±sqrt(σ)` or the line, checked directly.
-    Constant,
-    /// The scale-invariant solver's `y(L) = 0` (see `solve_scale_invariant`).
-    ScaleInvariant,
-    /// Continued in length to the fixed-length problem (see `solve_length`).
-    FixedLength,
 }
 
-/// One interpolating elastica.
-#[derive(Debug, Clone, Copy)]
-pub struct TensionSolution {
-    /// The curve in the caller's frame.
-    pub curve: Elastica,
-    /// Objective function it is a zero of.
-    pub objective: Objective,
-    /// Further whole periods added to Theorem 7's L (0 for the first).
-    pub extra_periods: u32,
-    /// max(|x(L) − P|/d, |θ(L) − θ1| wrapped to (−π, π]).
-    pub end_error: f64,
+impl Objective {
+    /// Case 1's objective for the root of (17) called `branch`: `"plus"`
+    /// or `"minus"`.
+    ///
+    /// # Errors
+    /// [`Error::UnknownName`] for another name.
+    pub fn case1_branch(branch: &str) -> Result<Objective, Error> {
+        match branch {
+            "plus" => Ok(Objective::Case1Plus),
+            "minus" => Ok(Objective::Case1Minus),
+            _ => Err(Error::UnknownName { name: "branch", given: branch.into(), known: &["plus", "minus"] }),
+        }
+    }
 }
 
-impl TensionSolution {
-    /// `curve` as a solution for the end pose `end` (chord `chord`), if its
-    /// end misses by at most [`ACCEPT`]: the one verification every solver
-    /// applies in the caller's frame.
-    pub(crate) fn verified(
-        curve: Elastica,
-        end: Pose,
-        chord: f64,
-        objective: Objective,
-        extra_periods: u32,
-    ) -> Option<Self> {
-        let e = curve.end();
-        let dpos = (e.x - end.x).hypot(e.y - end.y) / chord;
-        let dang = e.theta - end.theta;
-        let end_error = dpos.max((dang - TAU * (dang / TAU).round()).abs());
-        (end_error <= ACCEPT).then_some(TensionSolution { curve, objective, extra_periods, end_error })
+/// Brunnett–Wendt's case split of the normalised data (section 4): which
+/// objective functions the search runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Case {
+    /// `P² ≠ 0`: parameter κ0, two roots κ1 of (17).
+    One,
+    /// `P² = 0, V¹ ≠ 0`: parameter κ0, `κ1 = C` (21).
+    Two,
+    /// `P² = V¹ = 0`: parameter κ0', κ0 a root of (24).
+    Three,
+}
+
+impl Case {
+    /// The paper's number of the case: 1, 2 or 3.
+    pub fn number(self) -> u8 {
+        match self {
+            Case::One => 1,
+            Case::Two => 2,
+            Case::Three => 3,
+        }
     }
 
-    /// Total energy ∫(κ² + σ) ds.
-    pub fn total_energy(&self) -> f64 {
-        self.curve.total_energy()
+    /// The case numbered `n` (1, 2 or 3).
+    pub fn from_number(n: u8) -> Option<Case> {
+        [Case::One, Case::Two, Case::Three].get(usize::from(n).checked_sub(1)?).copied()
     }
 }
 
@@ -140,10 +137,10 @@ impl TensionSolution {
 pub struct TensionResult {
     /// The normalised problem.
     pub normalized: Normalized,
-    /// BW's case: 1, 2 or 3.
-    pub case: u8,
+    /// BW's case split of the normalised data.
+    pub case: Case,
     /// Solutions, sorted by total energy.
-    pub solutions: Vec<TensionSolution>,
+    pub solutions: Vec<Interpolant>,
     /// Objective evaluations used.
     pub evaluations: usize,
 }
@@ -151,35 +148,18 @@ pub struct TensionResult {
 impl Normalized {
     /// Normalise `start → end` (BW section 4).
     pub fn new(start: Pose, end: Pose, sigma: f64) -> Result<Self, Error> {
-        for (name, v) in [
-            ("start.x", start.x),
-            ("start.y", start.y),
-            ("start.theta", start.theta),
-            ("end.x", end.x),
-            ("end.y", end.y),
-            ("end.theta", end.theta),
-            ("sigma", sigma),
-        ] {
-            if !v.is_finite() {
-                return Err(Error::NonFinite { name });
-            }
+        let chord = ChordFrame::new(start, end)?.chord;
+        if !sigma.is_finite() {
+            return Err(Error::NonFinite { name: "sigma" });
         }
         if sigma < 0.0 {
             return Err(Error::OutOfRange {
                 name: "sigma",
                 value: sigma,
-                expected: "sigma >= 0 (Brunnett-Wendt's bound on kappa_m needs it)",
+                expected: "sigma >= 0 (the tension sigma must be >= 0 for Brunnett-Wendt's bound on kappa_m)",
             });
         }
         let (dx, dy) = (end.x - start.x, end.y - start.y);
-        let chord = dx.hypot(dy);
-        if !(chord > 0.0) || chord < 1e-300 * (start.x.abs() + start.y.abs()).max(1.0) {
-            return Err(Error::OutOfRange {
-                name: "end",
-                value: chord,
-                expected: "an end point different from the start point",
-            });
-        }
         // Rotate by π/2 − θ0: the start tangent becomes (0, 1).
         let (s, c) = (FRAC_PI_2 - start.theta).sin_cos();
         let p = [(c * dx - s * dy) / chord, (s * dx + c * dy) / chord];
@@ -255,7 +235,6 @@ impl Normalized {
                 let (_, _, c) = self.abc(k0);
                 Some((k0, t, c, t * v[1]))
             }
-            Objective::Constant | Objective::ScaleInvariant | Objective::FixedLength => None,
         }
     }
 }
@@ -311,11 +290,11 @@ impl Search {
     }
 
     /// The candidate in the caller's frame, if it meets the end conditions.
-    fn verify(&self, c: &Elastica, obj: Objective, j: u32) -> Option<TensionSolution> {
+    fn verify(&self, c: &Elastica, origin: Origin, j: u32) -> Option<Interpolant> {
         let d = self.norm.chord;
         let curve =
             Elastica::new(self.start, self.sigma, c.kappa0() / d, c.dkappa0() / (d * d), c.length() * d).ok()?;
-        TensionSolution::verified(curve, self.end, d, obj, j)
+        Interpolant::verified(curve, self.end, d, origin, j)
     }
 }
 
@@ -349,11 +328,9 @@ pub fn solve_tension_sampled(
     cells: usize,
 ) -> Result<TensionResult, Error> {
     if !(4..=4096).contains(&cells) {
-        return Err(Error::OutOfRange { name: "cells", value: cells as f64, expected: "4 <= cells <= 4096" });
+        return Err(Error::OutOfBounds { name: "cells", value: cells as f64, lo: 4.0, hi: 4096.0 });
     }
-    if !(1..=MAX_PERIODS).contains(&periods) {
-        return Err(Error::OutOfRange { name: "periods", value: periods as f64, expected: "1 <= periods <= 64" });
-    }
+    check_periods(periods)?;
     let mut norm = Normalized::new(start, end, sigma)?;
     // Cases 2 and 3 (P² = 0, V¹ = 0) are exact conditions that rounding of the
     // rotation never meets: data within SNAP of them are solved in that case
@@ -367,11 +344,11 @@ pub fn solve_tension_sampled(
     let (p, v, s) = (norm.p, norm.v, norm.sigma);
     let bound = bound_for_periods(s, periods)?;
     let case = if p[1] != 0.0 {
-        1
+        Case::One
     } else if v[0] != 0.0 {
-        2
+        Case::Two
     } else {
-        3
+        Case::Three
     };
     let mut search = Search { norm, case3_k0: Vec::new(), evaluations: 0, start, end, sigma };
     // (objective, intervals, cuts: zeros of (40) and special values (45), width of the whole search range)
@@ -389,30 +366,20 @@ pub fn solve_tension_sampled(
         breaks
     };
     match case {
-        1 => {
-            let ivs = allowed_intervals(&norm, bound);
+        Case::One => {
+            let ivs = search_intervals(&norm, bound);
             let (bp, bm) = borderline_groups(&norm);
             families.push((Objective::Case1Plus, ivs.clone(), with_specials(bp), 2.0 * bound));
             families.push((Objective::Case1Minus, ivs, with_specials(bm), 2.0 * bound));
         }
-        2 => families.push((
+        Case::Two => families.push((
             Objective::Case2,
             vec![(-bound, bound)],
             with_specials(borderline_roots(&norm)),
             2.0 * bound,
         )),
-        _ => {
-            // (24): κ0² = σ, or (P¹κ0 + 2)² = σ(P¹)² + 4V².
-            let mut k0s = Vec::new();
-            if s > 0.0 {
-                k0s.extend([s.sqrt(), -s.sqrt()]);
-            } else {
-                k0s.push(0.0);
-            }
-            let rhs = s * p[0] * p[0] + 4.0 * v[1];
-            if rhs >= 0.0 {
-                k0s.extend([(-2.0 + rhs.sqrt()) / p[0], (-2.0 - rhs.sqrt()) / p[0]]);
-            }
+        Case::Three => {
+            let k0s = case3_kappa0(&norm);
             let dk_max = 0.5 * (bound * bound - s).max(0.0);
             for i in 0..k0s.len() {
                 if k0s[i].abs() <= bound {
@@ -435,7 +402,7 @@ pub fn solve_tension_sampled(
             search.case3_k0 = k0s;
         }
     }
-    let mut found: Vec<TensionSolution> = Vec::new();
+    let mut found: Vec<Interpolant> = Vec::new();
     for (obj, ivs, cuts, width) in &families {
         for j in 0..periods {
             for &(lo, hi) in ivs {
@@ -454,7 +421,7 @@ pub fn solve_tension_sampled(
                         }
                         for l in lengths {
                             let Ok(c) = c.with_length(l) else { continue };
-                            if let Some(sol) = search.verify(&c, *obj, j) {
+                            if let Some(sol) = search.verify(&c, Origin::Tension(*obj), j) {
                                 found.push(sol);
                             }
                         }
@@ -464,18 +431,18 @@ pub fn solve_tension_sampled(
         }
     }
     found.extend(constant_curvature_solutions(&search, periods));
-    dedupe_and_sort(&mut found, periods, TensionSolution::total_energy);
+    dedupe_and_sort(&mut found, periods, |s| s.curve.total_energy());
     Ok(TensionResult { normalized: norm, case, solutions: found, evaluations: search.evaluations })
 }
 
 /// Circles κ ≡ ±sqrt(σ) and the line through the data (Theorem 7 leaves
 /// their length undetermined, so they are checked directly).
-fn constant_curvature_solutions(search: &Search, periods: u32) -> Vec<TensionSolution> {
+fn constant_curvature_solutions(search: &Search, periods: u32) -> Vec<Interpolant> {
     let norm = &search.norm;
     let mut out = Vec::new();
     let mut try_curve = |k: f64, l: f64| {
         if let Ok(c) = Elastica::new(Pose::new(0.0, 0.0, FRAC_PI_2), norm.sigma, k, 0.0, l) {
-            if let Some(sol) = search.verify(&c, Objective::Constant, 0) {
+            if let Some(sol) = search.verify(&c, Origin::Constant, 0) {
                 out.push(sol);
             }
         }
@@ -496,8 +463,10 @@ fn constant_curvature_solutions(search: &Search, periods: u32) -> Vec<TensionSol
     out
 }
 
-/// The parts of `[-bound, bound]` where (18) (corrected) holds.
-fn allowed_intervals(norm: &Normalized, bound: f64) -> Vec<(f64, f64)> {
+/// The parts of `[-bound, bound]` where (18) (corrected) holds: the basic
+/// interval of Corollary 10 intersected with (18), the κ0 where case-1
+/// solutions can exist, for a given bound on |κ_m|.
+pub fn search_intervals(norm: &Normalized, bound: f64) -> Vec<(f64, f64)> {
     let (p, v, s) = (norm.p, norm.v, norm.sigma);
     let pv = p[0] * v[0] + p[1] * v[1];
     let (a2, a1, a0) = (p[1] * pv, 2.0 * p[1] * v[0], s * p[1] * (p[1] - pv) + v[0] * v[0]);
@@ -574,38 +543,6 @@ fn find_zeros(
         out.extend(zeros_between(&mut f, w[0], w[1], n));
     }
     out
-}
-
-/// Remove repeats (the same curve found from two objectives or twice), drop
-/// curves longer than `periods` periods, sort by `energy` (ties by length).
-pub(crate) fn dedupe_and_sort(
-    found: &mut Vec<TensionSolution>,
-    periods: u32,
-    energy: impl Fn(&TensionSolution) -> f64,
-) {
-    found.retain(|s| {
-        let t = s.curve.period();
-        let limit = if t.is_finite() { periods as f64 * t * (1.0 + 1e-9) } else { f64::INFINITY };
-        s.curve.length() <= limit || matches!(s.curve.regime(), Regime::Circle | Regime::Line)
-    });
-    found.sort_by(|a, b| energy(a).total_cmp(&energy(b)).then(a.curve.length().total_cmp(&b.curve.length())));
-    let mut out: Vec<TensionSolution> = Vec::new();
-    for s in found.drain(..) {
-        let same = |o: &TensionSolution| {
-            let (c, d) = (&s.curve, &o.curve);
-            // Solutions are verified to 1e-9; two within 1e-7 are one curve found twice.
-            (c.kappa0() - d.kappa0()).abs() <= 1e-7 * (1.0 + c.kappa0().abs())
-                && (c.dkappa0() - d.dkappa0()).abs() <= 1e-7 * (1.0 + c.dkappa0().abs() + c.kappa0().powi(2))
-                && (c.length() - d.length()).abs() <= 1e-7 * c.length()
-        };
-        // Keep the exact circle or line where a search also converged to it.
-        match out.iter().position(same) {
-            None => out.push(s),
-            Some(k) if s.objective == Objective::Constant => out[k] = s,
-            Some(_) => {}
-        }
-    }
-    *found = out;
 }
 
 /// Coefficients `[c8, c7, …, c0]` of BW's polynomial (40) in κ0, whose
@@ -711,10 +648,22 @@ pub fn special_values(norm: &Normalized) -> Vec<f64> {
     out
 }
 
-/// The basic interval of Corollary 10 intersected with (18) (corrected):
-/// the κ0 where case-1 solutions can exist, for a given bound on |κ_m|.
-pub fn search_intervals(norm: &Normalized, bound: f64) -> Vec<(f64, f64)> {
-    allowed_intervals(norm, bound)
+/// Case 3's values of κ0, the roots of (24): `κ0² = σ` (κ0 = 0 at σ = 0),
+/// or `(P¹κ0 + 2)² = σ(P¹)² + 4V²`; [`Objective::Case3`]`(i)` runs on the
+/// i-th.
+fn case3_kappa0(norm: &Normalized) -> Vec<f64> {
+    let (p, v, s) = (norm.p, norm.v, norm.sigma);
+    let mut k0s = Vec::new();
+    if s > 0.0 {
+        k0s.extend([s.sqrt(), -s.sqrt()]);
+    } else {
+        k0s.push(0.0);
+    }
+    let rhs = s * p[0] * p[0] + 4.0 * v[1];
+    if rhs >= 0.0 {
+        k0s.extend([(-2.0 + rhs.sqrt()) / p[0], (-2.0 - rhs.sqrt()) / p[0]]);
+    }
+    k0s
 }
 
 /// BW's objective function (35) for case 1/2 (or (36) in case 3), for
@@ -724,7 +673,7 @@ pub fn search_intervals(norm: &Normalized, bound: f64) -> Vec<(f64, f64)> {
 pub fn objective_value(norm: &Normalized, obj: Objective, j: u32, t: f64) -> Option<f64> {
     let mut search = Search {
         norm: *norm,
-        case3_k0: Vec::new(),
+        case3_k0: case3_kappa0(norm),
         evaluations: 0,
         start: Pose::new(0.0, 0.0, FRAC_PI_2),
         end: Pose::new(norm.p[0], norm.p[1], norm.v[1].atan2(norm.v[0])),

@@ -170,7 +170,7 @@ fn degenerate_data_lose_no_solution() {
 fn density_check(problems: std::ops::Range<u64>, data: impl Fn(u64) -> (f64, [f64; 2], f64) + Sync, periods: u32) {
     use rayon::prelude::*;
     let start = Pose::new(0.0, 0.0, FRAC_PI_2);
-    let key = |s: &truespline_solvers::TensionSolution| [s.curve.kappa0(), s.curve.dkappa0(), s.curve.length()];
+    let key = |s: &truespline_solvers::Interpolant| [s.curve.kappa0(), s.curve.dkappa0(), s.curve.length()];
     let same = |a: [f64; 3], b: [f64; 3]| a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-7 * (1.0 + x.abs()));
     let diffs: Vec<String> = problems
         .into_par_iter()

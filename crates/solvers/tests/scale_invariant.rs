@@ -5,7 +5,7 @@
 
 use std::f64::consts::{PI, TAU};
 use truespline_core::{Elastica, Pose};
-use truespline_solvers::{solve_scale_invariant, solve_tension, Objective};
+use truespline_solvers::{solve_scale_invariant, solve_tension, Origin};
 
 struct Lcg(u64);
 impl Lcg {
@@ -79,7 +79,7 @@ fn every_stationary_curve_satisfies_its_identities() {
                     && (t.curve.kappa0() - c.kappa0()).abs() <= 1e-6 * (1.0 + c.kappa0().abs()) * (1.0 + 1.0 / d)
             });
             assert!(
-                same || s.objective == Objective::Constant,
+                same || s.origin == Origin::Constant,
                 "not found by the tension solver at sigma {}: {c:?}",
                 c.sigma()
             );

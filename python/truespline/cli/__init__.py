@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
 
 from truespline import __version__
@@ -50,7 +51,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="truespline",
         description="Exact minimal-energy plane curves (elastica). Angles on the command line are "
-        "degrees, in JSON radians. Negative values for pose options need '=': --start=-1,0,90.",
+        "degrees, in JSON radians.",
     )
     p.add_argument("--version", action="version", version=f"truespline {__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
@@ -59,9 +60,28 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+#: A value that starts with a minus sign: a negative number or a list of
+#: numbers such as a pose ``-1,0,90``.
+_NEGATIVE_VALUE = re.compile(r"^-\.?\d[\d.,eE+-]*$")
+
+
+def _join_negative_values(argv: list[str]) -> list[str]:
+    """``--start -1,0,90`` as ``--start=-1,0,90``: argparse takes a token
+    that starts with ``-`` and is not a plain negative number for an option,
+    so a pose like ``-1,0,90`` after its option would be refused."""
+    out: list[str] = []
+    for a in argv:
+        prev = out[-1] if out else ""
+        if _NEGATIVE_VALUE.match(a) and prev.startswith("--") and "=" not in prev:
+            out[-1] = f"{prev}={a}"
+        else:
+            out.append(a)
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(_join_negative_values(sys.argv[1:] if argv is None else list(argv)))
     if not args.command:
         parser.print_help()
         return 2

@@ -1,0 +1,371 @@
+//! The curve: `Elastica` (one segment in closed form), its `Samples`, and
+//! the Jacobi elliptic functions and complete integrals it is built on.
+
+use crate::arrays::{map_values, points, shaped, PARALLEL_MIN};
+use crate::errors::py_err;
+use numpy::PyArrayDyn;
+use pyo3::prelude::*;
+use pyo3::types::PyTuple;
+use rayon::prelude::*;
+use truespline_core::{CurveState, Elastica, Error, JacobiParam, Pose};
+
+/// A hash of floats that agrees with `==`: `-0.0` hashes as `0.0` (NaN
+/// never compares equal, so its hash is free). FNV-1a over the bits.
+pub(crate) fn hash_f64s(values: &[f64]) -> u64 {
+    values.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, v| {
+        let v = if *v == 0.0 { 0.0 } else { *v };
+        (h ^ v.to_bits()).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+/// One plane elastic curve segment with tension σ, in closed form.
+///
+/// ``Elastica(sigma, kappa0, dkappa0, length, x0=0, y0=0, theta0=0)``: the
+/// curve with ``κ'' + κ³/2 − σκ/2 = 0`` (Brunnett–Wendt eq. 3), start point
+/// ``(x0, y0)``, start tangent angle ``theta0`` (radians), ``κ(0) = kappa0``,
+/// ``κ'(0) = dkappa0`` and arc length ``length ≥ 0``.
+#[pyclass(frozen, name = "Elastica", module = "truespline")]
+#[derive(Clone)]
+pub(crate) struct PyElastica {
+    pub(crate) inner: Elastica,
+}
+
+fn wrap(r: Result<Elastica, Error>) -> PyResult<PyElastica> {
+    r.map(|inner| PyElastica { inner }).map_err(py_err)
+}
+
+/// Uniform arc-length samples of a curve: arrays ``s, x, y, theta, kappa,
+/// dkappa, energy`` and ``points`` (n × 2).
+#[pyclass(frozen, name = "Samples", module = "truespline")]
+pub(crate) struct PySamples {
+    states: Vec<CurveState>,
+}
+
+impl PySamples {
+    fn field<'py>(&self, py: Python<'py>, f: fn(&CurveState) -> f64) -> Bound<'py, PyArrayDyn<f64>> {
+        let v: Vec<f64> = self.states.iter().map(f).collect();
+        let n = v.len();
+        shaped(py, v, &[n])
+    }
+}
+
+#[pymethods]
+impl PySamples {
+    #[getter]
+    fn s<'py>(&self, py: Python<'py>) -> Bound<'py, PyArrayDyn<f64>> {
+        self.field(py, |c| c.s)
+    }
+    #[getter]
+    fn x<'py>(&self, py: Python<'py>) -> Bound<'py, PyArrayDyn<f64>> {
+        self.field(py, |c| c.x)
+    }
+    #[getter]
+    fn y<'py>(&self, py: Python<'py>) -> Bound<'py, PyArrayDyn<f64>> {
+        self.field(py, |c| c.y)
+    }
+    #[getter]
+    fn theta<'py>(&self, py: Python<'py>) -> Bound<'py, PyArrayDyn<f64>> {
+        self.field(py, |c| c.theta)
+    }
+    #[getter]
+    fn kappa<'py>(&self, py: Python<'py>) -> Bound<'py, PyArrayDyn<f64>> {
+        self.field(py, |c| c.kappa)
+    }
+    #[getter]
+    fn dkappa<'py>(&self, py: Python<'py>) -> Bound<'py, PyArrayDyn<f64>> {
+        self.field(py, |c| c.dkappa)
+    }
+    #[getter]
+    fn energy<'py>(&self, py: Python<'py>) -> Bound<'py, PyArrayDyn<f64>> {
+        self.field(py, |c| c.energy)
+    }
+    /// Points as an (n, 2) array.
+    #[getter]
+    fn points<'py>(&self, py: Python<'py>) -> Bound<'py, PyArrayDyn<f64>> {
+        let v: Vec<f64> = self.states.iter().flat_map(|c| [c.x, c.y]).collect();
+        shaped(py, v, &[self.states.len(), 2])
+    }
+    fn __len__(&self) -> usize {
+        self.states.len()
+    }
+    fn __repr__(&self) -> String {
+        format!("Samples(n={})", self.states.len())
+    }
+}
+
+#[pymethods]
+impl PyElastica {
+    #[new]
+    #[pyo3(signature = (sigma, kappa0, dkappa0, length, x0 = 0.0, y0 = 0.0, theta0 = 0.0))]
+    fn new(sigma: f64, kappa0: f64, dkappa0: f64, length: f64, x0: f64, y0: f64, theta0: f64) -> PyResult<Self> {
+        wrap(Elastica::new(Pose::new(x0, y0, theta0), sigma, kappa0, dkappa0, length))
+    }
+
+    /// Tension σ.
+    #[getter]
+    fn sigma(&self) -> f64 {
+        self.inner.sigma()
+    }
+    /// κ(0).
+    #[getter]
+    fn kappa0(&self) -> f64 {
+        self.inner.kappa0()
+    }
+    /// κ'(0).
+    #[getter]
+    fn dkappa0(&self) -> f64 {
+        self.inner.dkappa0()
+    }
+    /// Arc length L.
+    #[getter]
+    fn length(&self) -> f64 {
+        self.inner.length()
+    }
+    /// Start pose ``(x0, y0, theta0)``, angle in radians.
+    #[getter]
+    fn start(&self) -> (f64, f64, f64) {
+        let p = self.inner.start();
+        (p.x, p.y, p.theta)
+    }
+    /// End pose ``(x, y, theta)`` at s = L.
+    #[getter]
+    fn end(&self) -> (f64, f64, f64) {
+        let e = self.inner.end();
+        (e.x, e.y, e.theta)
+    }
+    /// Euler class: ``"line"``, ``"circle"``, ``"non_inflectional"``,
+    /// ``"borderline"`` or ``"inflectional"`` (BW Theorem 2).
+    #[getter]
+    fn regime(&self) -> &'static str {
+        self.inner.regime().name()
+    }
+    /// Whether κ changes sign on the extended curve, ``κ_m² > 2σ``.
+    #[getter]
+    fn inflectional(&self) -> bool {
+        self.inner.is_inflectional()
+    }
+    /// ``κ_m`` with ``κ_m² = σ + sqrt(4κ0'² + (κ0² − σ)²)`` (BW Thm 2, supplement to Thm 7).
+    #[getter]
+    fn kappa_m(&self) -> f64 {
+        self.inner.kappa_m()
+    }
+    /// Jacobi parameter m: ``k²`` (BW eq. 5) or ``1/k²`` (BW eq. 6).
+    #[getter]
+    fn parameter(&self) -> f64 {
+        self.inner.parameter()
+    }
+    /// Elliptic modulus ``sqrt(parameter)``.
+    #[getter]
+    fn modulus(&self) -> f64 {
+        self.inner.modulus()
+    }
+    /// Period T of κ (BW appendix); ``inf`` for line and borderline.
+    #[getter]
+    fn period(&self) -> f64 {
+        self.inner.period()
+    }
+    /// Length in periods, L/T.
+    #[getter]
+    fn periods(&self) -> f64 {
+        self.inner.periods()
+    }
+    /// ``∫₀ᴸ κ² ds``.
+    #[getter]
+    fn bending_energy(&self) -> f64 {
+        self.inner.bending_energy()
+    }
+    /// ``∫₀ᴸ (κ² + σ) ds`` (BW eq. 1).
+    #[getter]
+    fn total_energy(&self) -> f64 {
+        self.inner.total_energy()
+    }
+
+    /// Curvature κ(s); ``s`` scalar or array, same shape out.
+    fn kappa<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let c = self.inner;
+        map_values(py, s, "s", 1, move |v, o| Ok(o[0] = c.state(v)?.kappa))
+    }
+    /// κ'(s).
+    fn dkappa<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let c = self.inner;
+        map_values(py, s, "s", 1, move |v, o| Ok(o[0] = c.state(v)?.dkappa))
+    }
+    /// Tangent angle θ(s) = θ0 + ψ(s), radians, continuous.
+    fn theta<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let c = self.inner;
+        map_values(py, s, "s", 1, move |v, o| Ok(o[0] = c.state(v)?.theta))
+    }
+    /// Turning angle ψ(s) = ∫₀ˢ κ = θ(s) − θ0.
+    fn psi<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let c = self.inner;
+        let t0 = c.start().theta;
+        map_values(py, s, "s", 1, move |v, o| Ok(o[0] = c.state(v)?.theta - t0))
+    }
+    /// Energy function E(s) = ∫₀ˢ κ².
+    fn energy<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let c = self.inner;
+        map_values(py, s, "s", 1, move |v, o| Ok(o[0] = c.state(v)?.energy))
+    }
+    /// Point x(s): shape ``s.shape + (2,)``.
+    fn point<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let c = self.inner;
+        map_values(py, s, "s", 2, move |v, o| {
+            let st = c.state(v)?;
+            o[0] = st.x;
+            o[1] = st.y;
+            Ok(())
+        })
+    }
+    /// All of it at once: shape ``s.shape + (6,)`` with columns
+    /// ``x, y, theta, kappa, dkappa, energy``.
+    fn evaluate<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let c = self.inner;
+        map_values(py, s, "s", 6, move |v, o| {
+            let st = c.state(v)?;
+            o.copy_from_slice(&[st.x, st.y, st.theta, st.kappa, st.dkappa, st.energy]);
+            Ok(())
+        })
+    }
+
+    /// ``n ≥ 2`` samples uniformly spaced in arc length.
+    fn sample(&self, py: Python<'_>, n: usize) -> PyResult<PySamples> {
+        let c = self.inner;
+        let states = py
+            .allow_threads(|| -> Result<Vec<CurveState>, Error> {
+                if n < PARALLEL_MIN {
+                    return c.sample(n);
+                }
+                let chunks: Vec<_> = (0..n).step_by(PARALLEL_MIN).map(|a| a..(a + PARALLEL_MIN).min(n)).collect();
+                let parts: Result<Vec<_>, _> = chunks.into_par_iter().map(|r| c.sample_range(n, r)).collect();
+                Ok(parts?.concat())
+            })
+            .map_err(py_err)?;
+        Ok(PySamples { states })
+    }
+    /// Arc lengths of the inflection points in [0, L] (zeros of κ).
+    fn inflection_points(&self) -> PyResult<Vec<f64>> {
+        self.inner.inflection_points().map_err(py_err)
+    }
+    /// Curvature extrema in [0, L] as ``(s, kappa, is_max)`` tuples.
+    fn curvature_extrema(&self) -> PyResult<Vec<(f64, f64, bool)>> {
+        Ok(self.inner.curvature_extrema().map_err(py_err)?.into_iter().map(|e| (e.s, e.kappa, e.is_max)).collect())
+    }
+    /// Exact bounding box ``(x_min, y_min, x_max, y_max)``.
+    fn bounding_box(&self) -> PyResult<(f64, f64, f64, f64)> {
+        let b = self.inner.bounding_box().map_err(py_err)?;
+        Ok((b.x_min, b.y_min, b.x_max, b.y_max))
+    }
+
+    /// Moved by ``(dx, dy)``.
+    fn translated(&self, dx: f64, dy: f64) -> PyResult<Self> {
+        wrap(self.inner.translated(dx, dy))
+    }
+    /// Rotated by ``angle`` radians about ``center``.
+    #[pyo3(signature = (angle, center = (0.0, 0.0)))]
+    fn rotated(&self, angle: f64, center: (f64, f64)) -> PyResult<Self> {
+        wrap(self.inner.rotated(angle, center.0, center.1))
+    }
+    /// Scaled by ``factor > 0`` about the origin (σ → σ/factor²).
+    fn scaled(&self, factor: f64) -> PyResult<Self> {
+        wrap(self.inner.scaled(factor))
+    }
+    /// Mirror image in the x axis.
+    fn mirrored(&self) -> PyResult<Self> {
+        wrap(self.inner.mirrored())
+    }
+    /// Same point set traversed from the end.
+    fn reversed(&self) -> PyResult<Self> {
+        wrap(self.inner.reversed())
+    }
+    /// The part on ``[a, b]``.
+    fn subsegment(&self, a: f64, b: f64) -> PyResult<Self> {
+        wrap(self.inner.subsegment(a, b))
+    }
+    /// Split at arc length ``s`` into two segments.
+    fn split(&self, s: f64) -> PyResult<(Self, Self)> {
+        let (a, b) = self.inner.split(s).map_err(py_err)?;
+        Ok((PyElastica { inner: a }, PyElastica { inner: b }))
+    }
+
+    /// Cubic Bézier control points, shape (n, 4, 2), within distance ``tol``.
+    #[pyo3(signature = (tol = 1e-6))]
+    fn to_bezier<'py>(&self, py: Python<'py>, tol: f64) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let c = self.inner;
+        let path = py.allow_threads(|| truespline_output::fit_bezier(&c, tol)).map_err(py_err)?;
+        let v: Vec<f64> = path.segments.iter().flat_map(|b| b.p.into_iter().flatten()).collect();
+        Ok(shaped(py, v, &[path.segments.len(), 4, 2]))
+    }
+    /// SVG path data (``M … C …``) of the Bézier fit within ``tol``, in the
+    /// curve's coordinates (y up).
+    #[pyo3(signature = (tol = 1e-6))]
+    fn to_svg_path(&self, py: Python<'_>, tol: f64) -> PyResult<String> {
+        let c = self.inner;
+        let path = py.allow_threads(|| truespline_output::fit_bezier(&c, tol)).map_err(py_err)?;
+        Ok(truespline_output::svg_path_data(&path))
+    }
+    /// ``n ≥ 2`` points at equal arc-length spacing, shape (n, 2).
+    fn to_polyline<'py>(&self, py: Python<'py>, n: usize) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let pts = truespline_output::polyline(&self.inner, n).map_err(py_err)?;
+        Ok(points(py, &pts))
+    }
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let c = slf.get().inner;
+        let p = c.start();
+        let args = PyTuple::new(slf.py(), [c.sigma(), c.kappa0(), c.dkappa0(), c.length(), p.x, p.y, p.theta])?;
+        Ok((slf.get_type().into_any(), args))
+    }
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other.downcast::<PyElastica>().map(|o| o.get().inner == self.inner).unwrap_or(false)
+    }
+    fn __hash__(&self) -> u64 {
+        let c = self.inner;
+        let p = c.start();
+        hash_f64s(&[c.sigma(), c.kappa0(), c.dkappa0(), c.length(), p.x, p.y, p.theta])
+    }
+    fn __repr__(&self) -> String {
+        let c = self.inner;
+        let p = c.start();
+        format!(
+            "Elastica(sigma={}, kappa0={}, dkappa0={}, length={}, x0={}, y0={}, theta0={})",
+            c.sigma(),
+            c.kappa0(),
+            c.dkappa0(),
+            c.length(),
+            p.x,
+            p.y,
+            p.theta
+        )
+    }
+}
+
+/// Jacobi elliptic functions for parameter ``m ∈ [0, 1]`` (pass ``mc = 1 − m``
+/// for precision near 1): returns ``(sn, cn, dn, am, d)`` where
+/// ``d = D(am u | m) = ∫₀ᵘ sn²`` (DLMF 19.2.6). ``u`` scalar or array.
+#[pyfunction]
+#[pyo3(signature = (u, m, mc = None))]
+pub(crate) fn jacobi<'py>(py: Python<'py>, u: &Bound<'py, PyAny>, m: f64, mc: Option<f64>) -> PyResult<Bound<'py, PyTuple>> {
+    let p = JacobiParam::new(m, mc.unwrap_or(1.0 - m)).map_err(py_err)?;
+    let all = map_values(py, u, "u", 5, move |v, o| {
+        let j = p.eval(v)?;
+        o.copy_from_slice(&[j.sn, j.cn, j.dn, j.am, j.d]);
+        Ok(())
+    })?;
+    let np = py.import("numpy")?;
+    let parts = np.call_method1("moveaxis", (all, -1, 0))?;
+    let list: Vec<Bound<'py, PyAny>> = (0..5).map(|i| parts.get_item(i)).collect::<PyResult<_>>()?;
+    let list = if u.extract::<f64>().is_ok() {
+        list.into_iter().map(|a| a.call_method0("item")).collect::<PyResult<Vec<_>>>()?
+    } else {
+        list
+    };
+    PyTuple::new(py, list)
+}
+
+/// Complete integrals ``(K(m), D(m))`` with ``D = (K − E)/m``; ``E = K − m D``.
+#[pyfunction]
+#[pyo3(signature = (m, mc = None))]
+pub(crate) fn complete_integrals(m: f64, mc: Option<f64>) -> PyResult<(f64, f64)> {
+    let p = JacobiParam::new(m, mc.unwrap_or(1.0 - m)).map_err(py_err)?;
+    Ok((p.quarter_period(), p.complete_d()))
+}

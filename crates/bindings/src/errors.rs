@@ -1,0 +1,86 @@
+//! Exceptions and argument conversion: every core error becomes one
+//! exception class under `TruesplineError` (a `ValueError`); arguments of
+//! the wrong kind raise `TypeError`. Values are checked in Rust, not here.
+
+use pyo3::create_exception;
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyInt};
+use truespline_core::{Error, Pose};
+
+create_exception!(truespline, TruesplineError, PyValueError, "Base class of truespline's errors (a ValueError).");
+create_exception!(truespline, NonFiniteError, TruesplineError, "An argument was NaN or infinite.");
+create_exception!(truespline, OutOfRangeError, TruesplineError, "An argument was outside its domain.");
+create_exception!(
+    truespline,
+    ArgumentError,
+    TruesplineError,
+    "An argument was missing, not applicable, of the wrong shape, or an unknown name."
+);
+create_exception!(
+    truespline,
+    SpecialFunctionError,
+    TruesplineError,
+    "A special function failed (a defect: please report)."
+);
+
+/// The exception for a core error, with its message.
+pub(crate) fn py_err(e: Error) -> PyErr {
+    let msg = e.to_string();
+    match e {
+        Error::NonFinite { .. } => NonFiniteError::new_err(msg),
+        Error::OutOfRange { .. } | Error::OutOfBounds { .. } | Error::NoCurve(_) => OutOfRangeError::new_err(msg),
+        Error::UnknownName { .. } | Error::Argument { .. } => ArgumentError::new_err(msg),
+        _ => SpecialFunctionError::new_err(msg),
+    }
+}
+
+/// An [`ArgumentError`] with this message (shapes and lengths of arrays).
+pub(crate) fn argument_error(msg: String) -> PyErr {
+    ArgumentError::new_err(msg)
+}
+
+/// A real number (not a bool, not a string), else `TypeError` naming it.
+pub(crate) fn real(obj: &Bound<'_, PyAny>, name: &str, what: &str) -> PyResult<f64> {
+    let wrong = || PyTypeError::new_err(format!("{name} must be {what}, got {obj}"));
+    if obj.is_instance_of::<PyBool>() {
+        return Err(wrong());
+    }
+    obj.extract::<f64>().map_err(|_| wrong())
+}
+
+/// A pose `(x, y, theta)` from any sequence of three real numbers (radians);
+/// finiteness is checked by the core.
+pub(crate) fn pose(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Pose> {
+    let wrong = || PyTypeError::new_err(format!("{name} must be three numbers (x, y, theta in radians), got {obj}"));
+    if obj.is_instance_of::<pyo3::types::PyString>() {
+        return Err(wrong());
+    }
+    let items: Vec<Bound<'_, PyAny>> = obj.try_iter().map_err(|_| wrong())?.collect::<PyResult<_>>().map_err(|_| wrong())?;
+    let [x, y, t] = items.as_slice() else { return Err(wrong()) };
+    let v = |o: &Bound<'_, PyAny>| real(o, name, "three numbers (x, y, theta in radians)");
+    Ok(Pose::new(v(x)?, v(y)?, v(t)?))
+}
+
+/// An integer count in `lo..=hi` (not a bool): `TypeError` for another
+/// kind, [`OutOfRangeError`] outside the range (however large).
+pub(crate) fn count(obj: &Bound<'_, PyAny>, name: &'static str, lo: u64, hi: u64) -> PyResult<u64> {
+    if obj.is_instance_of::<PyBool>() || !obj.is_instance_of::<PyInt>() {
+        return Err(PyTypeError::new_err(format!("{name} must be an integer from {lo} to {hi}, got {}", obj.repr()?)));
+    }
+    match obj.extract::<i128>() {
+        Ok(v) if (lo as i128..=hi as i128).contains(&v) => Ok(v as u64),
+        _ => Err(py_err(Error::OutOfBounds { name, value: obj.extract::<f64>().unwrap_or(f64::INFINITY), lo: lo as f64, hi: hi as f64 })),
+    }
+}
+
+/// Adds the exception classes to the module.
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("TruesplineError", py.get_type::<TruesplineError>())?;
+    m.add("NonFiniteError", py.get_type::<NonFiniteError>())?;
+    m.add("OutOfRangeError", py.get_type::<OutOfRangeError>())?;
+    m.add("ArgumentError", py.get_type::<ArgumentError>())?;
+    m.add("SpecialFunctionError", py.get_type::<SpecialFunctionError>())?;
+    Ok(())
+}

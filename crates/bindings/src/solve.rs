@@ -1,0 +1,481 @@
+//! The two-pose contract in Python: `Problem` in, `Solved` (a sequence of
+//! `Solution`) out, one problem at a time or a batch on all cores.
+
+use crate::arrays::shaped;
+use crate::curve::{hash_f64s, PyElastica};
+use crate::errors::{argument_error, count, pose, py_err, real};
+use numpy::PyReadonlyArrayDyn;
+use pyo3::exceptions::{PyIndexError, PyTypeError};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PySlice, PyTuple};
+use rayon::prelude::*;
+use truespline_core::{Elastica, Pose};
+use truespline_solvers::{Case, Interpolant, Model, Origin, Problem, Solution, Solved, MAX_PERIODS};
+
+/// One two-pose problem (see :func:`truespline.solve`).
+///
+/// ``Problem(start, end, model="tension", sigma=None, length=None,
+/// periods=1)``: from ``start = (x, y, θ)`` to ``end`` (radians) under
+/// ``model`` (``truespline.MODELS``): ``"tension"`` needs ``sigma ≥ 0``,
+/// ``"length"`` the total ``length``; solutions of at most ``periods``
+/// periods of κ. Validated on construction.
+#[pyclass(frozen, eq, name = "Problem", module = "truespline")]
+#[derive(Clone, PartialEq)]
+pub(crate) struct PyProblem {
+    pub(crate) inner: Problem,
+}
+
+fn pose_tuple(p: Pose) -> (f64, f64, f64) {
+    (p.x, p.y, p.theta)
+}
+
+#[pymethods]
+impl PyProblem {
+    #[new]
+    #[pyo3(signature = (start, end, model = "tension", sigma = None, length = None, periods = None))]
+    fn new(
+        start: &Bound<'_, PyAny>,
+        end: &Bound<'_, PyAny>,
+        model: &str,
+        sigma: Option<&Bound<'_, PyAny>>,
+        length: Option<&Bound<'_, PyAny>>,
+        periods: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let (a, b) = (pose(start, "start")?, pose(end, "end")?);
+        let sigma = sigma.map(|v| real(v, "sigma", "a number >= 0")).transpose()?;
+        let length = length.map(|v| real(v, "length", "a number >= the chord")).transpose()?;
+        let periods = match periods {
+            Some(p) => count(p, "periods", 1, MAX_PERIODS.into())? as u32,
+            None => 1,
+        };
+        let model = Model::new(model, sigma, length).map_err(py_err)?;
+        Problem::new(a, b, model, periods).map(|inner| PyProblem { inner }).map_err(py_err)
+    }
+    /// Start pose ``(x, y, theta)``.
+    #[getter]
+    fn start(&self) -> (f64, f64, f64) {
+        pose_tuple(self.inner.start)
+    }
+    /// End pose ``(x, y, theta)``.
+    #[getter]
+    fn end(&self) -> (f64, f64, f64) {
+        pose_tuple(self.inner.end)
+    }
+    /// The model's name, one of ``truespline.MODELS``.
+    #[getter]
+    fn model(&self) -> &'static str {
+        self.inner.model.name()
+    }
+    /// Tension σ (model ``"tension"``), else None.
+    #[getter]
+    fn sigma(&self) -> Option<f64> {
+        match self.inner.model {
+            Model::Tension { sigma } => Some(sigma),
+            _ => None,
+        }
+    }
+    /// Total length (model ``"length"``), else None.
+    #[getter]
+    fn length(&self) -> Option<f64> {
+        match self.inner.model {
+            Model::FixedLength { length } => Some(length),
+            _ => None,
+        }
+    }
+    /// Longest solution in periods of κ.
+    #[getter]
+    fn periods(&self) -> u32 {
+        self.inner.periods
+    }
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let p = slf.get();
+        let args = (p.start(), p.end(), p.model(), p.sigma(), p.length(), p.periods()).into_pyobject(slf.py())?;
+        Ok((slf.get_type().into_any(), args))
+    }
+    fn __hash__(&self) -> u64 {
+        let (a, b) = (self.inner.start, self.inner.end);
+        let param = self.sigma().or(self.length()).unwrap_or(0.0);
+        hash_f64s(&[a.x, a.y, a.theta, b.x, b.y, b.theta, param, self.inner.periods.into()]) ^ (self.model().len() as u64)
+    }
+    fn __repr__(&self) -> String {
+        let param = match self.inner.model {
+            Model::Tension { sigma } => format!(", sigma={sigma}"),
+            Model::FixedLength { length } => format!(", length={length}"),
+            _ => String::new(),
+        };
+        format!(
+            "Problem(start={:?}, end={:?}, model={:?}{param}, periods={})",
+            self.start(),
+            self.end(),
+            self.model(),
+            self.inner.periods
+        )
+    }
+}
+
+/// One solution of a solve: the curve (``.curve``, an :class:`Elastica`
+/// in the caller's coordinates), how it was found and, for free and fixed
+/// length, its stability.
+#[pyclass(frozen, eq, name = "Solution", module = "truespline")]
+#[derive(Clone, PartialEq)]
+pub(crate) struct PySolution {
+    inner: Solution,
+}
+
+impl PySolution {
+    fn curve_ref(&self) -> &Elastica {
+        &self.inner.interpolant.curve
+    }
+}
+
+#[pymethods]
+impl PySolution {
+    /// The curve, in the caller's coordinates.
+    #[getter]
+    fn curve(&self) -> PyElastica {
+        PyElastica { inner: *self.curve_ref() }
+    }
+    /// Tension σ (for fixed length the multiplier of the length).
+    #[getter]
+    fn sigma(&self) -> f64 {
+        self.curve_ref().sigma()
+    }
+    /// κ(0).
+    #[getter]
+    fn kappa0(&self) -> f64 {
+        self.curve_ref().kappa0()
+    }
+    /// κ'(0).
+    #[getter]
+    fn dkappa0(&self) -> f64 {
+        self.curve_ref().dkappa0()
+    }
+    /// Arc length L.
+    #[getter]
+    fn length(&self) -> f64 {
+        self.curve_ref().length()
+    }
+    /// ``∫κ² ds``.
+    #[getter]
+    fn bending_energy(&self) -> f64 {
+        self.curve_ref().bending_energy()
+    }
+    /// ``∫(κ² + σ) ds`` (BW eq. 1).
+    #[getter]
+    fn total_energy(&self) -> f64 {
+        self.curve_ref().total_energy()
+    }
+    /// Whether κ changes sign on the extended curve.
+    #[getter]
+    fn inflectional(&self) -> bool {
+        self.curve_ref().is_inflectional()
+    }
+    /// Length in periods of κ, L/T.
+    #[getter]
+    fn periods(&self) -> f64 {
+        self.curve_ref().periods()
+    }
+    /// For free and fixed length: whether the curve is a strict local
+    /// minimum of ``∫κ²`` with the ends clamped (and the length free or
+    /// fixed); ``None`` where undecided (a degenerate second variation)
+    /// and for the other models.
+    #[getter]
+    fn stable(&self) -> Option<bool> {
+        self.inner.stable
+    }
+    /// Bruckstein–Netravali's scale-invariant energy ``C* = L·∫κ² ds`` (eq. 2.8).
+    #[getter]
+    fn scale_invariant_energy(&self) -> f64 {
+        self.curve_ref().length() * self.curve_ref().bending_energy()
+    }
+    /// ``max(|x(L) − P|/chord, |θ(L) − θ1|)`` by the closed form.
+    #[getter]
+    fn end_error(&self) -> f64 {
+        self.inner.interpolant.end_error
+    }
+    /// Which equation it is a root of: Brunnett–Wendt's objective
+    /// functions (section 4) ``"case1_plus"``, ``"case1_minus"``,
+    /// ``"case2"``, ``"case3_<i>"``; ``"constant"`` (a circle or the line,
+    /// checked directly); ``"scale_invariant"`` (Bruckstein–Netravali's
+    /// y(L) = 0); ``"fixed_length"`` (Kallay's problem, by continuation).
+    #[getter]
+    fn objective(&self) -> String {
+        self.inner.interpolant.origin.name()
+    }
+    /// Rebuilds a solution from :meth:`__reduce__`'s state.
+    #[classmethod]
+    #[pyo3(signature = (curve, objective, extra_periods, end_error, stable = None))]
+    fn _from_state(
+        _cls: &Bound<'_, pyo3::types::PyType>,
+        curve: PyElastica,
+        objective: &str,
+        extra_periods: u32,
+        end_error: f64,
+        stable: Option<bool>,
+    ) -> PyResult<Self> {
+        let origin = Origin::from_name(objective)
+            .ok_or_else(|| argument_error(format!("unknown solution objective {objective:?}")))?;
+        let interpolant = Interpolant { curve: curve.inner, origin, extra_periods, end_error };
+        Ok(PySolution { inner: Solution { interpolant, stable } })
+    }
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let s = slf.get();
+        let i = &s.inner.interpolant;
+        let args = (s.curve(), s.objective(), i.extra_periods, i.end_error, s.inner.stable).into_pyobject(slf.py())?;
+        Ok((slf.get_type().getattr("_from_state")?, args))
+    }
+    fn __hash__(&self) -> u64 {
+        let c = self.curve_ref();
+        let p = c.start();
+        hash_f64s(&[c.sigma(), c.kappa0(), c.dkappa0(), c.length(), p.x, p.y, p.theta])
+    }
+    fn __repr__(&self) -> String {
+        let c = self.curve_ref();
+        format!(
+            "Solution(kappa0={}, dkappa0={}, length={}, total_energy={}, {}, end_error={:.2e})",
+            c.kappa0(),
+            c.dkappa0(),
+            c.length(),
+            c.total_energy(),
+            c.regime().name(),
+            self.inner.interpolant.end_error
+        )
+    }
+}
+
+/// The answer to one :class:`Problem`: a sequence of :class:`Solution`
+/// sorted by the model's energy (total energy ``∫(κ² + σ)`` for tension,
+/// ``∫κ²`` for free and fixed length, ``C* = L·∫κ²`` for scale-invariant),
+/// the ``minimizer`` (the first, or for free and fixed length the stable
+/// one of least energy), ``status`` (``"ok"``, ``"no_solution"``,
+/// ``"no_stable_minimizer"``), a ``message`` saying why, the ``problem``
+/// and Brunnett–Wendt's ``case`` (1, 2 or 3; None for other models).
+#[pyclass(frozen, name = "SolveResult", module = "truespline")]
+pub(crate) struct PySolved {
+    inner: Solved,
+    /// The solutions as Python objects, made once: `result[0] is
+    /// result.minimizer`.
+    items: Vec<Py<PySolution>>,
+}
+
+impl PySolved {
+    fn new(py: Python<'_>, inner: Solved) -> PyResult<Self> {
+        let items = inner.solutions.iter().map(|s| Py::new(py, PySolution { inner: *s })).collect::<PyResult<_>>()?;
+        Ok(PySolved { inner, items })
+    }
+    fn solution(&self, py: Python<'_>, i: usize) -> Py<PySolution> {
+        self.items[i].clone_ref(py)
+    }
+}
+
+#[pymethods]
+impl PySolved {
+    /// The solutions, a list of :class:`Solution`.
+    #[getter]
+    fn solutions(&self, py: Python<'_>) -> Vec<Py<PySolution>> {
+        (0..self.items.len()).map(|i| self.solution(py, i)).collect()
+    }
+    /// ``"ok"``, ``"no_solution"`` or ``"no_stable_minimizer"``.
+    #[getter]
+    fn status(&self) -> &'static str {
+        self.inner.status.name()
+    }
+    /// The status in words: the minimiser, or why there is none.
+    #[getter]
+    fn message(&self) -> String {
+        self.inner.message()
+    }
+    /// The problem solved.
+    #[getter]
+    fn problem(&self) -> PyProblem {
+        PyProblem { inner: self.inner.problem }
+    }
+    /// Brunnett–Wendt's case of the normalised data (1, 2 or 3; tension only).
+    #[getter]
+    fn case(&self) -> Option<u8> {
+        self.inner.case.map(Case::number)
+    }
+    /// Index of the minimiser in the solutions, or None.
+    #[getter]
+    fn minimizer_index(&self) -> Option<usize> {
+        self.inner.minimizer
+    }
+    /// The minimiser (see the class doc), or None.
+    #[getter]
+    fn minimizer(&self, py: Python<'_>) -> Option<Py<PySolution>> {
+        self.inner.minimizer.map(|i| self.solution(py, i))
+    }
+    fn __len__(&self) -> usize {
+        self.inner.solutions.len()
+    }
+    fn __getitem__<'py>(&self, py: Python<'py>, index: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let n = self.inner.solutions.len();
+        if let Ok(slice) = index.downcast::<PySlice>() {
+            let idx = slice.indices(n as isize)?;
+            let picked: Vec<Py<PySolution>> =
+                (0..idx.slicelength).map(|k| self.solution(py, (idx.start + k as isize * idx.step) as usize)).collect();
+            return Ok(picked.into_pyobject(py)?.into_any());
+        }
+        let i: isize = index.extract().map_err(|_| PyTypeError::new_err("solution indices must be integers or slices"))?;
+        let j = if i < 0 { i + n as isize } else { i };
+        if !(0..n as isize).contains(&j) {
+            return Err(PyIndexError::new_err(format!("solution index {i} out of range for {n} solution(s)")));
+        }
+        Ok(self.solution(py, j as usize).into_bound(py).into_any())
+    }
+    /// The JSON form shared by the CLI and the server (radians), from
+    /// ``truespline.schema``.
+    fn to_json<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
+        slf.py().import("truespline.schema")?.call_method1("solve_json", (slf,))
+    }
+    /// Rebuilds a result from :meth:`__reduce__`'s state.
+    #[classmethod]
+    #[pyo3(signature = (problem, solutions, minimizer = None, case = None))]
+    fn _from_state(
+        cls: &Bound<'_, pyo3::types::PyType>,
+        problem: PyProblem,
+        solutions: Vec<PySolution>,
+        minimizer: Option<usize>,
+        case: Option<u8>,
+    ) -> PyResult<Self> {
+        let solutions = solutions.into_iter().map(|s| s.inner).collect();
+        let case = case.and_then(Case::from_number);
+        PySolved::new(cls.py(), Solved::new(problem.inner, solutions, minimizer, case))
+    }
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let (s, py) = (slf.get(), slf.py());
+        let args = (s.problem(), s.solutions(py), s.inner.minimizer, s.case()).into_pyobject(py)?;
+        Ok((slf.get_type().getattr("_from_state")?, args))
+    }
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other.downcast::<PySolved>().is_ok_and(|o| o.get().inner == self.inner)
+    }
+    fn __hash__(&self) -> u64 {
+        let h = self.problem().__hash__();
+        self.inner.solutions.iter().fold(h, |h, s| h.rotate_left(5) ^ PySolution { inner: *s }.__hash__())
+    }
+    fn __repr__(&self) -> String {
+        format!("SolveResult(status={:?}, solutions={})", self.status(), self.inner.solutions.len())
+    }
+}
+
+/// Every solution of ``problem`` (a :class:`Problem`), GIL released.
+#[pyfunction]
+pub(crate) fn solve(py: Python<'_>, problem: PyProblem) -> PyResult<PySolved> {
+    let p = problem.inner;
+    let inner = py.allow_threads(|| truespline_solvers::solve(&p)).map_err(py_err)?;
+    PySolved::new(py, inner)
+}
+
+/// `n` values of a batch argument: an (n,) array, or `None` when absent.
+fn column(a: Option<PyReadonlyArrayDyn<'_, f64>>, name: &str, n: usize) -> PyResult<Option<Vec<f64>>> {
+    let Some(a) = a else { return Ok(None) };
+    let v = a.as_array();
+    if v.shape() != [n] {
+        return Err(argument_error(format!("{name} must have shape ({n},), one per problem; got {:?}", v.shape())));
+    }
+    Ok(Some(v.iter().copied().collect()))
+}
+
+/// Batch solve over ``n`` problems of one model, parallel on all cores with
+/// the GIL released. ``starts``, ``ends``: (n, 3) arrays (radians);
+/// ``sigma`` (tension) or ``length`` (fixed length): (n,) arrays. Returns
+/// flat arrays, one row per solution: ``problem`` (its index), ``sigma,
+/// kappa0, dkappa0, length, bending_energy, total_energy, periods,
+/// end_error, inflectional``, ``stable`` (1 true, 0 false, −1 undecided or
+/// not asked); per problem ``count`` (solutions, −1 on error) and
+/// ``error`` (message, empty if none). A bad problem does not stop the batch.
+#[pyfunction]
+#[pyo3(signature = (model, starts, ends, sigma = None, length = None, periods = None))]
+pub(crate) fn solve_many_raw<'py>(
+    py: Python<'py>,
+    model: &str,
+    starts: PyReadonlyArrayDyn<'py, f64>,
+    ends: PyReadonlyArrayDyn<'py, f64>,
+    sigma: Option<PyReadonlyArrayDyn<'py, f64>>,
+    length: Option<PyReadonlyArrayDyn<'py, f64>>,
+    periods: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let (sa, ea) = (starts.as_array(), ends.as_array());
+    let n = sa.shape().first().copied().unwrap_or(0);
+    if sa.shape() != [n, 3] || ea.shape() != [n, 3] {
+        return Err(argument_error(format!(
+            "starts and ends must both have shape (n, 3); got {:?} and {:?}",
+            sa.shape(),
+            ea.shape()
+        )));
+    }
+    let (sigma, length) = (column(sigma, "sigma", n)?, column(length, "length", n)?);
+    // The model's name and parameters, once for the batch.
+    Model::new(model, sigma.as_ref().map(|_| 0.0), length.as_ref().map(|_| 0.0)).map_err(py_err)?;
+    let periods = match periods {
+        Some(p) => count(p, "periods", 1, MAX_PERIODS.into())? as u32,
+        None => 1,
+    };
+    let at = |a: &numpy::ndarray::ArrayViewD<'_, f64>, i: usize| Pose::new(a[[i, 0]], a[[i, 1]], a[[i, 2]]);
+    let rows: Vec<(Pose, Pose, Option<f64>, Option<f64>)> = (0..n)
+        .map(|i| (at(&sa, i), at(&ea, i), sigma.as_ref().map(|v| v[i]), length.as_ref().map(|v| v[i])))
+        .collect();
+    let results: Vec<Result<Solved, String>> = py.allow_threads(|| {
+        rows.par_iter()
+            .map(|&(a, b, s, l)| {
+                let problem = Model::new(model, s, l).and_then(|m| Problem::new(a, b, m, periods));
+                problem.and_then(|p| truespline_solvers::solve(&p)).map_err(|e| e.to_string())
+            })
+            .collect()
+    });
+    batch_dict(py, &results)
+}
+
+/// The flat arrays of [`solve_many_raw`].
+fn batch_dict<'py>(py: Python<'py>, results: &[Result<Solved, String>]) -> PyResult<Bound<'py, PyDict>> {
+    const COLUMNS: [&str; 8] =
+        ["sigma", "kappa0", "dkappa0", "length", "bending_energy", "total_energy", "periods", "end_error"];
+    let mut cols: Vec<Vec<f64>> = vec![Vec::new(); COLUMNS.len()];
+    let (mut index, mut infl, mut stable, mut counts, mut errors) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    for (i, r) in results.iter().enumerate() {
+        match r {
+            Ok(solved) => {
+                counts.push(solved.solutions.len() as i64);
+                errors.push(String::new());
+                for s in &solved.solutions {
+                    let c = s.interpolant.curve;
+                    index.push(i as i64);
+                    infl.push(c.is_inflectional());
+                    stable.push(s.stable.map_or(-1i8, i8::from));
+                    let values = [
+                        c.sigma(),
+                        c.kappa0(),
+                        c.dkappa0(),
+                        c.length(),
+                        c.bending_energy(),
+                        c.total_energy(),
+                        c.periods(),
+                        s.interpolant.end_error,
+                    ];
+                    for (col, v) in cols.iter_mut().zip(values) {
+                        col.push(v);
+                    }
+                }
+            }
+            Err(e) => {
+                counts.push(-1);
+                errors.push(e.clone());
+            }
+        }
+    }
+    let out = PyDict::new(py);
+    for (name, col) in COLUMNS.iter().zip(cols) {
+        let n = col.len();
+        out.set_item(*name, shaped(py, col, &[n]))?;
+    }
+    let rows = index.len();
+    out.set_item("problem", shaped(py, index, &[rows]))?;
+    out.set_item("inflectional", shaped(py, infl, &[rows]))?;
+    out.set_item("stable", shaped(py, stable, &[rows]))?;
+    let problems = counts.len();
+    out.set_item("count", shaped(py, counts, &[problems]))?;
+    out.set_item("error", errors)?;
+    Ok(out)
+}

@@ -1,0 +1,411 @@
+//! The one contract through which every two-pose solver is reached: a
+//! [`Problem`] (two poses, a [`Model`], a period limit) goes into
+//! [`solve`], a [`Solved`] comes out with its solutions, [`Status`], the
+//! minimiser and, where there is none, the [`Reason`] as data. The prose of
+//! every status message is rendered here, in [`Solved::message`].
+//!
+//! Adding a model: a solver module, a [`Model`] variant (its name in
+//! [`Model::NAMES`], its parameters in [`Model::new`]) and its arm in
+//! [`solve`] and [`Solved::message`].
+
+use crate::discrete::TrajectorySet;
+use crate::fixed_length::{end_layer_tension, solve_length};
+use crate::free::{solve_free, StationaryResult};
+use crate::interpolant::Interpolant;
+use crate::scale_invariant::solve_scale_invariant;
+use crate::tension::{solve_tension, Case, Normalized, RESOLVABLE_TENSION};
+use truespline_core::{ChordFrame, Elastica, Error, Pose};
+
+/// At most this many periods of κ may be asked for (every solver's limit).
+pub const MAX_PERIODS: u32 = 64;
+
+/// `periods` in `1..=MAX_PERIODS`.
+///
+/// # Errors
+/// [`Error::OutOfBounds`] naming `periods`.
+pub(crate) fn check_periods(periods: u32) -> Result<(), Error> {
+    if (1..=MAX_PERIODS).contains(&periods) {
+        Ok(())
+    } else {
+        Err(Error::OutOfBounds { name: "periods", value: periods as f64, lo: 1.0, hi: MAX_PERIODS as f64 })
+    }
+}
+
+/// The side condition, with its data: which energy the curve minimises.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub enum Model {
+    /// Brunnett & Wendt 1994: `∫(κ² + σ) ds` with `σ ≥ 0` given; every
+    /// solution, sorted by it.
+    Tension {
+        /// Tension σ ≥ 0.
+        sigma: f64,
+    },
+    /// Horn 1983: `∫κ² ds` with the length free (σ = 0); stationary curves
+    /// with a stability verdict, sorted by energy.
+    Free,
+    /// Kallay 1986 (Bruckstein & Netravali eqs. 2.5–2.7): `∫κ² ds` at
+    /// length `L`; σ is the multiplier.
+    FixedLength {
+        /// Total length L ≥ the chord.
+        length: f64,
+    },
+    /// Bruckstein & Netravali 1990 eq. 2.8: `L·∫κ² ds`, length free.
+    ScaleInvariant,
+}
+
+impl Model {
+    /// The API names of the models, in this order: tension, free length,
+    /// fixed length, scale-invariant.
+    pub const NAMES: [&'static str; 4] = ["tension", "free", "length", "scale_invariant"];
+
+    /// The model called `name` (one of [`Model::NAMES`]) with its
+    /// parameter: `sigma` for `"tension"`, `length` for `"length"`; a
+    /// parameter the model does not take is ignored (a request may carry
+    /// both).
+    ///
+    /// # Errors
+    /// [`Error::UnknownName`] for another name; [`Error::Argument`] for a
+    /// missing parameter.
+    pub fn new(name: &str, sigma: Option<f64>, length: Option<f64>) -> Result<Model, Error> {
+        Ok(match name {
+            "tension" => Model::Tension {
+                sigma: sigma.ok_or(Error::Argument {
+                    name: "sigma",
+                    why: "sigma must be a number: model 'tension' needs sigma >= 0",
+                })?,
+            },
+            "length" => Model::FixedLength {
+                length: length.ok_or(Error::Argument {
+                    name: "length",
+                    why: "length must be a number: model 'length' needs length, the total length of the curve",
+                })?,
+            },
+            "free" => Model::Free,
+            "scale_invariant" => Model::ScaleInvariant,
+            _ => return Err(Error::UnknownName { name: "model", given: name.into(), known: &Model::NAMES }),
+        })
+    }
+
+    /// Its name, one of [`Model::NAMES`].
+    pub fn name(&self) -> &'static str {
+        match self {
+            Model::Tension { .. } => Model::NAMES[0],
+            Model::Free => Model::NAMES[1],
+            Model::FixedLength { .. } => Model::NAMES[2],
+            Model::ScaleInvariant => Model::NAMES[3],
+        }
+    }
+
+    /// Whether its solutions carry a stability verdict (the stationary
+    /// problems, free and fixed length).
+    pub fn has_stability(&self) -> bool {
+        matches!(self, Model::Free | Model::FixedLength { .. })
+    }
+
+    /// The energy its solutions are sorted by: `∫(κ² + σ)` (tension),
+    /// `∫κ²` (free, fixed length), `L·∫κ²` (scale-invariant).
+    pub fn energy(&self, curve: &Elastica) -> f64 {
+        match self {
+            Model::Tension { .. } => curve.total_energy(),
+            Model::Free | Model::FixedLength { .. } => curve.bending_energy(),
+            Model::ScaleInvariant => curve.length() * curve.bending_energy(),
+        }
+    }
+}
+
+/// One two-pose problem: from `start` to `end` (positions and tangent
+/// angles, radians), under `model`, solutions of at most `periods` periods
+/// of their curvature.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Problem {
+    /// Start pose.
+    pub start: Pose,
+    /// End pose.
+    pub end: Pose,
+    /// Side condition and its data.
+    pub model: Model,
+    /// Longest solution, in periods of κ (1 ..= [`MAX_PERIODS`]).
+    pub periods: u32,
+}
+
+impl Problem {
+    /// A validated problem: every check the solvers make on their data,
+    /// made once here (finite poses, distinct points, periods in range,
+    /// σ finite and ≥ 0, the length finite).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`], [`Error::OutOfRange`] or [`Error::OutOfBounds`]
+    /// naming the argument.
+    pub fn new(start: Pose, end: Pose, model: Model, periods: u32) -> Result<Self, Error> {
+        ChordFrame::new(start, end)?;
+        check_periods(periods)?;
+        match model {
+            Model::Tension { sigma } => {
+                Normalized::new(start, end, sigma)?;
+            }
+            Model::FixedLength { length } if !length.is_finite() => return Err(Error::NonFinite { name: "length" }),
+            _ => {}
+        }
+        Ok(Problem { start, end, model, periods })
+    }
+}
+
+/// How a solve ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Status {
+    /// Solutions found; the minimiser is named.
+    Ok,
+    /// No solution in the range searched.
+    NoSolution,
+    /// Stationary curves found, none a strict local minimum.
+    NoStableMinimizer,
+}
+
+impl Status {
+    /// Its API name: `"ok"`, `"no_solution"`, `"no_stable_minimizer"`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Status::Ok => "ok",
+            Status::NoSolution => "no_solution",
+            Status::NoStableMinimizer => "no_stable_minimizer",
+        }
+    }
+}
+
+/// Why there is no solution, or no stable one, as data.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Reason {
+    /// Every branch of the model's equations was searched over its whole
+    /// range without a root that meets the end conditions.
+    Exhausted,
+    /// None found, and solutions, if any, would need a normalised tension
+    /// `σd²` of about `tension`, above [`RESOLVABLE_TENSION`]: they cannot
+    /// be resolved in double precision.
+    Unresolvable {
+        /// The normalised tension σd².
+        tension: f64,
+    },
+    /// Stationary curves exist but none is a strict local minimum;
+    /// `undecided` of them have a degenerate second variation.
+    NoneStable {
+        /// Curves whose verdict is undecided.
+        undecided: usize,
+    },
+}
+
+/// One solution: the verified curve and, for the stationary problems, its
+/// stability (`None`: undecided, or not asked).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Solution {
+    /// The curve and how it was found.
+    pub interpolant: Interpolant,
+    /// Strict local minimum (free and fixed length only).
+    pub stable: Option<bool>,
+}
+
+/// The answer to a [`Problem`]: every solution, sorted by the model's
+/// energy ([`Model::energy`]), the minimiser, the status and the reason.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solved {
+    /// The problem as given.
+    pub problem: Problem,
+    /// Solutions, sorted by the model's energy (ties by length).
+    pub solutions: Vec<Solution>,
+    /// Index of the minimiser: the first solution, or for the stationary
+    /// problems the stable one of least energy.
+    pub minimizer: Option<usize>,
+    /// How the solve ended.
+    pub status: Status,
+    /// Why there is no (stable) solution; `None` when the status is ok.
+    pub reason: Option<Reason>,
+    /// Brunnett–Wendt's case of the data (tension only).
+    pub case: Option<Case>,
+}
+
+/// Every solution of `problem`, by the model's solver.
+///
+/// # Errors
+/// As [`Problem::new`], and the model's own refusals (a fixed length
+/// shorter than the chord).
+pub fn solve(problem: &Problem) -> Result<Solved, Error> {
+    let Problem { start, end, model, periods } = *problem;
+    let plain = |v: Vec<Interpolant>| -> Vec<Solution> {
+        v.into_iter().map(|interpolant| Solution { interpolant, stable: None }).collect()
+    };
+    let stationary = |r: StationaryResult| -> (Vec<Solution>, Option<usize>) {
+        let s = r.solutions.iter().map(|c| Solution { interpolant: c.solution, stable: c.stable }).collect();
+        (s, r.minimizer)
+    };
+    let (solutions, minimizer, case) = match model {
+        Model::Tension { sigma } => {
+            let r = solve_tension(start, end, sigma, periods)?;
+            let first = (!r.solutions.is_empty()).then_some(0);
+            (plain(r.solutions), first, Some(r.case))
+        }
+        Model::ScaleInvariant => {
+            let r = solve_scale_invariant(start, end, periods)?;
+            let first = (!r.solutions.is_empty()).then_some(0);
+            (plain(r.solutions), first, None)
+        }
+        Model::Free => {
+            let (s, m) = stationary(solve_free(start, end, periods)?);
+            (s, m, None)
+        }
+        Model::FixedLength { length } => {
+            let (s, m) = stationary(solve_length(start, end, length, periods)?);
+            (s, m, None)
+        }
+    };
+    Ok(Solved::new(*problem, solutions, minimizer, case))
+}
+
+/// The normalised tension beyond [`RESOLVABLE_TENSION`] that solutions of
+/// `p` would need, if that is why none can be found.
+fn unresolvable(p: &Problem) -> Option<f64> {
+    let t = match p.model {
+        Model::Tension { sigma } => Normalized::new(p.start, p.end, sigma).ok()?.sigma,
+        Model::FixedLength { length } => end_layer_tension(p.start, p.end, length)?,
+        Model::Free | Model::ScaleInvariant => return None,
+    };
+    (t > RESOLVABLE_TENSION).then_some(t)
+}
+
+impl Solved {
+    /// The answer from its parts, with the status and reason they imply:
+    /// no solutions is [`Status::NoSolution`], solutions without a
+    /// minimiser [`Status::NoStableMinimizer`].
+    pub fn new(problem: Problem, solutions: Vec<Solution>, minimizer: Option<usize>, case: Option<Case>) -> Self {
+        let minimizer = minimizer.filter(|i| *i < solutions.len());
+        let (status, reason) = match (solutions.is_empty(), minimizer) {
+            (true, _) => {
+                let reason = unresolvable(&problem).map_or(Reason::Exhausted, |t| Reason::Unresolvable { tension: t });
+                (Status::NoSolution, Some(reason))
+            }
+            (false, None) => {
+                let undecided = solutions.iter().filter(|s| s.stable.is_none()).count();
+                (Status::NoStableMinimizer, Some(Reason::NoneStable { undecided }))
+            }
+            (false, Some(_)) => (Status::Ok, None),
+        };
+        Solved { problem, solutions, minimizer, status, reason, case }
+    }
+
+    /// The status in words: how many solutions and which is the minimiser,
+    /// or why there is none (from [`Solved::reason`]).
+    pub fn message(&self) -> String {
+        let Problem { start, end, model, periods } = self.problem;
+        let n = self.solutions.len();
+        match (self.status, self.reason) {
+            (Status::Ok, _) => {
+                let what = match model {
+                    Model::Tension { .. } => "the first is the minimiser of the total energy".to_string(),
+                    Model::ScaleInvariant => "the first is the minimiser of C* = L*int(kappa^2)".to_string(),
+                    Model::Free | Model::FixedLength { .. } => format!(
+                        "solution {} is the minimiser: the stable one of least energy",
+                        self.minimizer.unwrap_or(0)
+                    ),
+                };
+                match model {
+                    Model::Tension { .. } | Model::ScaleInvariant => format!("{n} solution(s); {what}"),
+                    Model::Free => format!("{n} stationary curve(s); {what}"),
+                    Model::FixedLength { length } => format!("{n} stationary curve(s) of length {length}; {what}"),
+                }
+            }
+            (_, Some(Reason::NoneStable { undecided })) => {
+                let (what, tail) = match model {
+                    Model::FixedLength { length } => (format!(" of length {length}"), ""),
+                    // With the length free the infimum of ∫κ² is 0 (a curve of
+                    // length L turning by a bounded angle can have energy
+                    // O(1/L)), attained only by straight data: without a local
+                    // minimum the energy falls as the curve grows.
+                    _ => (String::new(), "; the energy decreases as the curve grows without bound"),
+                };
+                format!(
+                    "no stable minimiser: none of the {n} stationary curve(s){what} is a strict local minimum \
+                     ({undecided} with a degenerate second variation, the rest unstable){tail}"
+                )
+            }
+            (_, reason) => no_solution_message(model, start, end, periods, reason, self.case),
+        }
+    }
+}
+
+/// Why no curve of `model` joins the poses, in words.
+fn no_solution_message(model: Model, start: Pose, end: Pose, periods: u32, reason: Option<Reason>, case: Option<Case>) -> String {
+    let unresolvable = match reason {
+        Some(Reason::Unresolvable { tension }) => Some(tension),
+        _ => None,
+    };
+    match model {
+        Model::Tension { sigma } => match (unresolvable, Normalized::new(start, end, sigma)) {
+            (Some(t), _) => format!(
+                "no solution found, and none can be represented: at tension*chord^2 = {t} (above {RESOLVABLE_TENSION}) \
+                 an interpolating elastica runs so close to the borderline kappa_m^2 = 2*sigma that its curvature data \
+                 differ from it by less than double-precision rounding (the curvature decays like \
+                 exp(-sqrt(sigma/2)*s)); solutions may exist but cannot be resolved"
+            ),
+            (None, Ok(n)) => format!(
+                "no elastic curve with tension {sigma} and length of at most {periods} period(s) of its curvature \
+                 joins these poses: every objective function of Brunnett-Wendt case {} (normalised end point \
+                 ({:.6}, {:.6}), tension {:.6} at unit chord) was searched over the whole interval allowed by the \
+                 kappa_m bound and inequality (18) without a zero that meets the end conditions",
+                case.map_or(0, Case::number),
+                n.p[0],
+                n.p[1],
+                n.sigma
+            ),
+            (None, Err(e)) => e.to_string(),
+        },
+        Model::ScaleInvariant => {
+            let (psi0, psi1) = ChordFrame::new(start, end).map_or((f64::NAN, f64::NAN), |f| (f.psi0, f.psi1));
+            format!(
+                "no curve of stationary scale-invariant energy L*int(kappa^2) and length of at most {periods} \
+                 period(s) of its curvature joins these poses (tangent angles {psi0:.6} and {psi1:.6} rad relative \
+                 to the chord): the univariate objective y(L) was searched over the whole parameter circle without a \
+                 zero that meets the end conditions"
+            )
+        }
+        Model::Free => format!(
+            "no stationary curve of the free-length energy int(kappa^2) (a sigma = 0 elastica) of at most {periods} \
+             period(s) of its curvature joins these poses, so there is no curve of least energy among such curves"
+        ),
+        Model::FixedLength { length } => {
+            let mut m = format!(
+                "no stationary curve of length {length} and at most {periods} period(s) of its curvature was found \
+                 between these poses"
+            );
+            if let Some(t) = unresolvable {
+                m += &format!(
+                    "; this length is so near the chord that such curves turn at the ends in layers of tension about \
+                     {t:.3e}/chord^2, above the {RESOLVABLE_TENSION} that double precision resolves, so curves may \
+                     exist that cannot be computed"
+                );
+            }
+            m
+        }
+    }
+}
+
+impl TrajectorySet {
+    /// The status in words (Bruckstein & Netravali's discrete problem).
+    pub fn message(&self) -> String {
+        let n = self.solutions.len();
+        match (self.status, self.fast) {
+            (Status::NoSolution, true) => "fast path: Newton's method reached no local minimum from the linear start \
+                 or its detours; trajectory(..., fast=False) also runs the shooting sweep"
+                .into(),
+            (Status::NoSolution, false) => "no trajectory meets the data: no stationary angle sequence with \
+                 sum(sin psi) = 0 and a positive x-displacement was found"
+                .into(),
+            (Status::NoStableMinimizer, _) => format!("{n} stationary trajectories, none a local minimum"),
+            (Status::Ok, _) => {
+                let minima = self.solutions.iter().filter(|t| t.stable).count();
+                format!(
+                    "{n} stationary trajectories ({minima} local minima); solution {} is the minimiser",
+                    self.minimizer.unwrap_or(0)
+                )
+            }
+        }
+    }
+}

@@ -1,0 +1,44 @@
+//! The stability verdict shared by the free- and fixed-length solvers: the
+//! sign of the lowest mode of the discretised second variation, decided by
+//! two inertia counts where it is clearly away from zero, else extrapolated
+//! to the continuum from two resolutions (Richardson; the discretisation
+//! error is O(1/N)).
+
+/// An extrapolated lowest mode within this of zero counts as degenerate.
+/// Stable curves away from a fold have modes of order 1 (2.8 and 3.9 in the
+/// tests' examples); at Horn's symmetric data, a fold where a stable and an
+/// unstable branch meet, the mode is 0 (measured: 1.3e-1, 6.5e-2, 3.2e-2,
+/// 1.6e-2, 8.1e-3 on 100 … 1600 links).
+pub const DEGENERATE: f64 = 1e-2;
+
+/// Quick verdicts: a mode this far from zero (in mode units) at the base
+/// resolution, unpolished, decides without extrapolation (the
+/// discretisation moves it by about 0.07 at 200 links at Horn's fold, the
+/// worst case seen).
+const CLEAR_MODE: f64 = 0.5;
+
+/// `(stable, mode)`: `Some(true)` for a strict local minimum, `Some(false)`
+/// for a saddle, `None` where the extrapolated mode `μ = 2m(2N) − m(N)` is
+/// within [`DEGENERATE`] of zero or cannot be computed.
+///
+/// `mode_below(t)` says whether the lowest mode at `links` links lies below
+/// `t` mode units (an inertia count; `None` where the discretisation is
+/// unavailable); `lowest_mode(n)` is the lowest mode at `n` links in mode
+/// units. `mode` is NaN where the quick test decided.
+pub(crate) fn verdict(
+    mode_below: impl Fn(f64) -> Option<bool>,
+    lowest_mode: impl Fn(usize) -> Option<f64>,
+    links: usize,
+) -> (Option<bool>, f64) {
+    if mode_below(CLEAR_MODE) == Some(false) {
+        return (Some(true), f64::NAN);
+    }
+    if mode_below(-CLEAR_MODE) == Some(true) {
+        return (Some(false), f64::NAN);
+    }
+    let (Some(m1), Some(m2)) = (lowest_mode(links), lowest_mode(2 * links)) else {
+        return (None, f64::NAN);
+    };
+    let mu = 2.0 * m2 - m1;
+    ((mu.abs() > DEGENERATE).then_some(mu > 0.0), mu)
+}

@@ -1,0 +1,178 @@
+"""The JSON contract shared by the CLI, the server and the editor
+(pydantic v2 models; angles in radians).
+
+``truespline solve --json`` prints a :class:`SolveResponse`; ``POST
+/api/solve`` takes a :class:`SolveRequest` (the response's ``problem``
+plus drawing options) and answers a :class:`SolveResponse` whose solutions
+carry drawing data. ``truespline compare --json`` and the server's
+``comparison`` share :class:`Family`. Model names and limits come from the
+Rust core (``truespline.MODELS``, ``truespline.LIMITS``); value checks are
+the core's (a :class:`truespline.Problem` is built from every request), the
+models here check only the JSON's shape and types.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Optional
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from truespline._core import LIMITS, MODELS, Problem
+
+#: Most drawing samples per solution in one answer (bounds its size).
+MAX_DRAW_SAMPLES = 2000
+
+#: Numbers: finite floats; JSON integers are accepted, bools and strings not.
+Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
+#: Integers: bools and floats are not.
+Integer = Annotated[int, Field(strict=True)]
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="ignore", frozen=True)
+
+
+class Pose(_Model):
+    """A pose: position and tangent angle (radians)."""
+
+    x: Number
+    y: Number
+    theta: Number
+
+
+class ProblemModel(_Model):
+    """The ``problem`` object: two poses, the model and its parameter,
+    the period limit. ``sigma`` applies to ``"tension"``, ``length`` to
+    ``"length"``."""
+
+    start: Pose
+    end: Pose
+    model: Annotated[str, Field(strict=True, json_schema_extra={"enum": list(MODELS)})] = "tension"
+    sigma: Optional[Number] = None
+    length: Optional[Number] = None
+    periods: Annotated[int, Field(strict=True, json_schema_extra={"minimum": 1, "maximum": LIMITS["max_periods"]})] = 1
+
+    def to_problem(self) -> Problem:
+        """The validated core problem (raises the core's errors)."""
+        pose = (lambda p: (p.x, p.y, p.theta))
+        return Problem(pose(self.start), pose(self.end), self.model, sigma=self.sigma, length=self.length,
+                       periods=self.periods)
+
+    @classmethod
+    def of(cls, p: Problem) -> "ProblemModel":
+        """The JSON form of a core problem: ``sigma`` for tension, ``length``
+        for fixed length, absent otherwise."""
+        pose = (lambda t: Pose(x=t[0], y=t[1], theta=t[2]))
+        extra: dict[str, Any] = {}
+        if p.sigma is not None:
+            extra["sigma"] = p.sigma
+        if p.length is not None:
+            extra["length"] = p.length
+        return cls(start=pose(p.start), end=pose(p.end), model=p.model, periods=p.periods, **extra)
+
+
+class Samples(_Model):
+    """Drawing data: ``s, x, y, theta, kappa`` uniform in arc length."""
+
+    s: list[float]
+    x: list[float]
+    y: list[float]
+    theta: list[float]
+    kappa: list[float]
+
+
+class SolutionModel(_Model):
+    """One solution. ``stable`` only for free and fixed length;
+    ``samples`` and ``path`` (SVG path data) only from the server."""
+
+    sigma: float
+    kappa0: float
+    dkappa0: float
+    length: float
+    bending_energy: float
+    total_energy: float
+    inflectional: bool
+    periods: float
+    end_error: float
+    scale_invariant_energy: float
+    objective: str
+    regime: str
+    minimizer: bool
+    stable: Optional[bool] = None
+    samples: Optional[Samples] = None
+    path: Optional[str] = None
+
+
+class Family(_Model):
+    """A comparison family (biarc, clothoid, cubic, or an elastica row):
+    energy ∫κ², length, L·∫κ², its parameters; ``x``, ``y`` drawing data
+    from the server."""
+
+    family: str
+    status: str
+    energy: Optional[float] = None
+    length: Optional[float] = None
+    scale_invariant_energy: Optional[float] = None
+    params: dict[str, Any] = Field(default_factory=dict)
+    x: Optional[list[float]] = None
+    y: Optional[list[float]] = None
+
+
+class SolveResponse(_Model):
+    """The answer to one problem (``truespline solve --json``; the server
+    adds drawing data and, on request, ``comparison``)."""
+
+    problem: ProblemModel
+    status: str
+    message: str
+    case: Optional[int]
+    solutions: list[SolutionModel]
+    comparison: Optional[list[Family]] = None
+
+
+class SolveRequest(ProblemModel):
+    """``POST /api/solve``: a problem plus what the editor draws:
+    ``samples`` points per solution, ``bezier_tol`` (relative to the chord)
+    for an SVG path of each, ``compare`` for the comparison families."""
+
+    samples: Annotated[int, Field(strict=True, ge=2, le=MAX_DRAW_SAMPLES)] = 200
+    compare: Annotated[bool, Field(strict=True)] = False
+    bezier_tol: Optional[Annotated[float, Field(strict=True, ge=1e-9, le=0.1, allow_inf_nan=False)]] = None
+
+
+class Health(_Model):
+    """``GET /api/health``: alive, the version, the model names and the
+    limits (the editor takes its bounds from here)."""
+
+    status: str
+    version: str
+    models: list[str]
+    limits: dict[str, float]
+
+
+def solution_model(result, i: int, **drawing) -> SolutionModel:
+    """Solution ``i`` of a :class:`truespline.SolveResult` as JSON data."""
+    s = result[i]
+    stable = {"stable": s.stable} if result.problem.model in ("free", "length") else {}
+    return SolutionModel(sigma=s.sigma, kappa0=s.kappa0, dkappa0=s.dkappa0, length=s.length,
+                         bending_energy=s.bending_energy, total_energy=s.total_energy, inflectional=s.inflectional,
+                         periods=s.periods, end_error=s.end_error, scale_invariant_energy=s.scale_invariant_energy,
+                         objective=s.objective, regime=s.curve.regime, minimizer=i == result.minimizer_index,
+                         **stable, **drawing)
+
+
+def response(result, solutions: list[SolutionModel] | None = None, **extra) -> SolveResponse:
+    """The :class:`SolveResponse` of a result (its solutions, or the given ones)."""
+    sols = solutions if solutions is not None else [solution_model(result, i) for i in range(len(result))]
+    return SolveResponse(problem=ProblemModel.of(result.problem), status=result.status, message=result.message,
+                         case=result.case, solutions=sols, **extra)
+
+
+def dump(model: BaseModel) -> dict:
+    """The JSON dict of a model: fields not set are left out."""
+    return model.model_dump(mode="json", exclude_unset=True)
+
+
+def solve_json(result) -> dict:
+    """The JSON form of a :class:`truespline.SolveResult` (``SolveResult.to_json``)."""
+    return dump(response(result))
