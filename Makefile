@@ -13,14 +13,14 @@ STAMP  := $(VENV)/.deps-stamp
 BUILT  := $(VENV)/.built-stamp
 SOURCES := $(shell find crates python -name '*.rs' -o -name '*.py' -o -name 'Cargo.toml' 2>/dev/null) Cargo.toml pyproject.toml
 
-.PHONY: all build demo test test-rust test-python chromium bench clean
+.PHONY: all build demo test test-rust test-python chromium bench lint docs clean
 
 all: build
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install --quiet --upgrade pip
-	$(PIP) install --quiet "maturin>=1.5,<2" numpy matplotlib pytest scipy mpmath starlette uvicorn httpx httpx2 playwright
+	$(PIP) install --quiet "maturin>=1.5,<2" numpy matplotlib "pydantic>=2.5,<3" pytest scipy mpmath starlette uvicorn httpx httpx2 playwright ruff mypy sphinx
 	touch $@
 
 $(BUILT): $(STAMP) $(SOURCES)
@@ -46,6 +46,24 @@ test-python: build chromium
 	$(PY) -m pytest -q
 
 test: test-rust test-python
+
+# Formatting, lints, the type check and the stubs against the compiled module.
+lint: build
+	cargo fmt --all --check
+	cargo clippy --workspace --all-targets --release -- -D warnings
+	$(VENV)/bin/ruff check python tests bench
+	$(VENV)/bin/ruff format --check python tests bench
+	$(PY) -m mypy
+	$(PY) -m mypy.stubtest truespline._core
+
+# The API reference: Sphinx over the docstrings (a broken one fails the
+# build) and rustdoc of the crates, both with warnings as errors. The
+# bindings crate is left out of rustdoc (it documents the Python surface,
+# which Sphinx covers; rustdoc also fails inside the numpy crate there).
+docs: build
+	$(VENV)/bin/sphinx-build -q -W --keep-going -b html docs/api build/docs
+	RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --release --exclude truespline-python
+	@echo "API reference: build/docs/index.html"
 
 bench: build
 	cargo bench -p truespline-core --bench eval

@@ -18,7 +18,10 @@ from test_elastica_ode import FAMILIES, family_errors  # noqa: E402
 EPS = np.finfo(float).eps
 
 
-def main(path=os.path.join(HERE, "..", "docs", "accuracy.md")):
+DEFAULT_OUT = os.path.join(HERE, "..", "docs", "accuracy.md")
+
+
+def main(path=DEFAULT_OUT):
     lines = [
         "# Accuracy of the closed-form elastica",
         "",
@@ -37,8 +40,10 @@ def main(path=os.path.join(HERE, "..", "docs", "accuracy.md")):
         rows, err = family_errors(name)
         for q, v in err.items():
             v = v / EPS
-            lines.append(f"| {name} | {len(rows)} | {q} | {v.mean():.3g} | {np.median(v):.3g} | "
-                         f"{np.percentile(v, 99):.3g} | {v.max():.3g} |")
+            lines.append(
+                f"| {name} | {len(rows)} | {q} | {v.mean():.3g} | {np.median(v):.3g} | "
+                f"{np.percentile(v, 99):.3g} | {v.max():.3g} |"
+            )
     lines += [
         "",
         "Near the borderline κ_m² = 2σ the problem itself is ill-conditioned: the",

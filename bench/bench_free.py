@@ -49,8 +49,12 @@ def main():
         ok += bvp(probs[k][0][2], probs[k][1][2]).success
         k += 1
     sp = k / (time.perf_counter() - t)
-    print(f"truespline solve_free, 1 core   {ours:10.1f} problems/s  ({n} stationary curves, a stable minimiser on {stable} of {len(probs)})")
-    print(f"SciPy solve_bvp, straight start {sp:10.1f} problems/s  (one stationary curve, no stability; converged on {ok} of {k})")
+    print(
+        f"truespline solve_free, 1 core   {ours:10.1f} problems/s  ({n} stationary curves, a stable minimiser on {stable} of {len(probs)})"
+    )
+    print(
+        f"SciPy solve_bvp, straight start {sp:10.1f} problems/s  (one stationary curve, no stability; converged on {ok} of {k})"
+    )
 
 
 if __name__ == "__main__":

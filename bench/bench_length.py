@@ -42,11 +42,16 @@ def rate(fn, probs, budget):
 def main():
     warnings.simplefilter("ignore", RuntimeWarning)  # SciPy's failing runs overflow
     rng = np.random.default_rng(6)
-    probs = [(a, b, l) for a, b, l in zip(rng.uniform(-1.2, 1.2, 2000), rng.uniform(-1.2, 1.2, 2000), rng.uniform(1.1, 3.0, 2000))]
+    probs = [
+        (a, b, l)
+        for a, b, l in zip(rng.uniform(-1.2, 1.2, 2000), rng.uniform(-1.2, 1.2, 2000), rng.uniform(1.1, 3.0, 2000))
+    ]
     ours, ok1, n1 = rate(lambda a, b, l: ts.solve_length((0, 0, a), (1, 0, b), l).minimizer is not None, probs, 20)
     sp, ok2, n2 = rate(lambda a, b, l: bvp(a, b, l).success, probs, 10)
     print(f"truespline solve_length, 1 core    {ours:8.1f} problems/s  (a stable minimiser on {ok1} of {n1})")
-    print(f"SciPy solve_bvp, linear start        {sp:8.1f} problems/s  (one stationary curve, no stability; converged on {ok2} of {n2})")
+    print(
+        f"SciPy solve_bvp, linear start        {sp:8.1f} problems/s  (one stationary curve, no stability; converged on {ok2} of {n2})"
+    )
 
 
 if __name__ == "__main__":

@@ -21,8 +21,14 @@ def bvp(p0, p1):
     # y = (Ψ, Ψ', Y), parameter λ: 2Ψ'' = λ cos Ψ, Y' = sin Ψ, Y(0) = Y(1) = 0.
     s = np.linspace(0, 1, 21)
     y = np.vstack([p0 + (p1 - p0) * s, np.full_like(s, p1 - p0), np.zeros_like(s)])
-    return solve_bvp(lambda s, y, p: np.vstack([y[1], 0.5 * p[0] * np.cos(y[0]), np.sin(y[0])]),
-                     lambda ya, yb, p: np.array([ya[0] - p0, yb[0] - p1, ya[2], yb[2]]), s, y, p=[0.0], tol=1e-8)
+    return solve_bvp(
+        lambda s, y, p: np.vstack([y[1], 0.5 * p[0] * np.cos(y[0]), np.sin(y[0])]),
+        lambda ya, yb, p: np.array([ya[0] - p0, yb[0] - p1, ya[2], yb[2]]),
+        s,
+        y,
+        p=[0.0],
+        tol=1e-8,
+    )
 
 
 def main():
@@ -40,8 +46,12 @@ def main():
 
     sp = rate(scipy_one, probs, budget=5.0)
     sq = rate(lambda s, e: slsqp(100, s[2], e[2]), probs, budget=5.0)
-    print(f"truespline solve_scale_invariant, 1 core  {ours:10.1f} problems/s  ({n} solutions, {n / len(probs):.2f} per problem)")
-    print(f"SciPy solve_bvp (2.10), linear start      {sp:10.1f} problems/s  (one solution; converged on {ok[1]} of {ok[0]})")
+    print(
+        f"truespline solve_scale_invariant, 1 core  {ours:10.1f} problems/s  ({n} solutions, {n / len(probs):.2f} per problem)"
+    )
+    print(
+        f"SciPy solve_bvp (2.10), linear start      {sp:10.1f} problems/s  (one solution; converged on {ok[1]} of {ok[0]})"
+    )
     print(f"SciPy SLSQP, (2.8) on 100 links           {sq:10.1f} problems/s  (one discretised minimum)")
 
 

@@ -31,14 +31,23 @@ def main():
         times = []
         for i in range(400):
             a = 2 * math.pi * i / 400
-            req = {"start": {"x": -1, "y": 0, "theta": 1.0}, "end": {"x": 1 + 0.5 * math.cos(a), "y": 0.5 * math.sin(a), "theta": -0.8 + a},
-                   "model": model, "sigma": 2.0, "samples": 200}
+            req = {
+                "start": {"x": -1, "y": 0, "theta": 1.0},
+                "end": {"x": 1 + 0.5 * math.cos(a), "y": 0.5 * math.sin(a), "theta": -0.8 + a},
+                "model": model,
+                "sigma": 2.0,
+                "samples": 200,
+            }
             t = time.perf_counter()
-            with urllib.request.urlopen(urllib.request.Request(f"http://127.0.0.1:{port}/api/solve", data=json.dumps(req).encode())) as r:
+            with urllib.request.urlopen(
+                urllib.request.Request(f"http://127.0.0.1:{port}/api/solve", data=json.dumps(req).encode())
+            ) as r:
                 json.load(r)
             times.append(1e3 * (time.perf_counter() - t))
         times.sort()
-        print(f"{model:16s} round trip: median {statistics.median(times):6.2f} ms, 95th percentile {times[int(0.95 * len(times))]:6.2f} ms")
+        print(
+            f"{model:16s} round trip: median {statistics.median(times):6.2f} ms, 95th percentile {times[int(0.95 * len(times))]:6.2f} ms"
+        )
     srv.should_exit = True
 
 

@@ -27,12 +27,19 @@ def problems(n, seed=1):
 def scipy_shooting(end, sigma, starts=12):
     """The baseline a user would write: Newton (scipy.optimize.root, hybr) on
     (κ0, κ0', L) with DOP853 inside, from a few starting guesses."""
+
     def resid(u):
         k0, dk0, length = u
         if length <= 0:
             return [1e3, 1e3, 1e3]
-        sol = solve_ivp(lambda s, y: [math.cos(y[2]), math.sin(y[2]), y[3], y[4], -0.5 * y[3] ** 3 + 0.5 * sigma * y[3]],
-                        (0, length), [0, 0, math.pi / 2, k0, dk0], method="DOP853", rtol=1e-9, atol=1e-11)
+        sol = solve_ivp(
+            lambda s, y: [math.cos(y[2]), math.sin(y[2]), y[3], y[4], -0.5 * y[3] ** 3 + 0.5 * sigma * y[3]],
+            (0, length),
+            [0, 0, math.pi / 2, k0, dk0],
+            method="DOP853",
+            rtol=1e-9,
+            atol=1e-11,
+        )
         x, y, th = sol.y[0, -1], sol.y[1, -1], sol.y[2, -1]
         return [x - end[0], y - end[1], (th - end[2] + math.pi) % (2 * math.pi) - math.pi]
 
@@ -61,8 +68,10 @@ def main():
         scipy_shooting(ends[i], sig[i])
     sp = m / (time.perf_counter() - t)
     print(f"truespline solve_tension, 1 core        {one:10.1f} problems/s  (all solutions)")
-    print(f"truespline solve_tension_many, {os.cpu_count()} cores  {allc:10.1f} problems/s  "
-          f"({out['count'].sum()} solutions, {out['count'].mean():.2f} per problem)")
+    print(
+        f"truespline solve_tension_many, {os.cpu_count()} cores  {allc:10.1f} problems/s  "
+        f"({out['count'].sum()} solutions, {out['count'].mean():.2f} per problem)"
+    )
     print(f"SciPy shooting (12 starts, DOP853+hybr) {sp:10.2f} problems/s  (finds some solutions, no completeness)")
 
 

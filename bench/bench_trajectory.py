@@ -19,8 +19,13 @@ import truespline as ts
 def slsqp(links, a, b):
     n = links - 1
     full = lambda x: np.concatenate([[a], x, [b]])
-    return minimize(lambda x: float(np.sum(np.diff(full(x)) ** 2)), np.linspace(a, b, n + 1)[1:-1], method="SLSQP",
-                    constraints=[{"type": "eq", "fun": lambda x: np.sum(np.sin(full(x)))}], options={"maxiter": 500})
+    return minimize(
+        lambda x: float(np.sum(np.diff(full(x)) ** 2)),
+        np.linspace(a, b, n + 1)[1:-1],
+        method="SLSQP",
+        constraints=[{"type": "eq", "fun": lambda x: np.sum(np.sin(full(x)))}],
+        options={"maxiter": 500},
+    )
 
 
 def rate(fn, problems, budget=3.0):
@@ -33,7 +38,9 @@ def rate(fn, problems, budget=3.0):
 
 def main():
     rng = np.random.default_rng(3)
-    print(f"{'links':>6} {'truespline (all) /s':>20} {'fast (one) /s':>14} {'batch /s':>10} {'us/solve batch':>15} {'SciPy SLSQP (one) /s':>22}")
+    print(
+        f"{'links':>6} {'truespline (all) /s':>20} {'fast (one) /s':>14} {'batch /s':>10} {'us/solve batch':>15} {'SciPy SLSQP (one) /s':>22}"
+    )
     for links in (10, 100, 1000):
         probs = [(links, *rng.uniform(-1.2, 1.2, 2)) for _ in range(2000)]
         ours = rate(lambda n, a, b: ts.trajectory(n, a, b), probs)

@@ -39,7 +39,9 @@ def random_segments(seed: int = 20261214) -> dict[str, np.ndarray]:
     fam["generic"] = rows(rng.uniform(-50, 50, n), rng.normal(0, 3, n), rng.normal(0, 6, n), _near(rng, n, 0.05, 4))
     n = 1000
     fam["sigma_zero"] = rows(np.zeros(n), rng.normal(0, 3, n), rng.normal(0, 5, n), _near(rng, n, 0.05, 4))
-    fam["sigma_negative"] = rows(-rng.uniform(0, 100, n), rng.normal(0, 3, n), rng.normal(0, 8, n), _near(rng, n, 0.05, 3))
+    fam["sigma_negative"] = rows(
+        -rng.uniform(0, 100, n), rng.normal(0, 3, n), rng.normal(0, 8, n), _near(rng, n, 0.05, 3)
+    )
 
     # κ_m² within 1e-8 (relative) of 2σ, both sides: pick σ, κ0 with κ0² < 2σ,
     # and κ0' from 4κ0'² = N − κ0²(κ0² − 2σ), N = (κ_m² − 2σ) κ_m².
@@ -93,7 +95,10 @@ def random_segments(seed: int = 20261214) -> dict[str, np.ndarray]:
     n = 500
     lam = 10 ** rng.uniform(-4, 4, n)
     fam["scaled"] = rows(
-        rng.uniform(-20, 20, n) / lam**2, rng.normal(0, 2, n) / lam, rng.normal(0, 3, n) / lam**2, lam * rng.uniform(0.2, 3, n)
+        rng.uniform(-20, 20, n) / lam**2,
+        rng.normal(0, 2, n) / lam,
+        rng.normal(0, 3, n) / lam**2,
+        lam * rng.uniform(0.2, 3, n),
     )
     return fam
 
@@ -102,7 +107,9 @@ def frequency(rows: np.ndarray) -> np.ndarray:
     """A bound on how fast the normalised solution turns and oscillates:
     max(|κ0|L, sqrt(|σ|)L, sqrt(|κ0'|)L, 1) (κ_m ≤ |κ0| + sqrt(2|κ0'|) + sqrt(2|σ|))."""
     sig, k0, dk0, length = rows.T
-    return np.maximum.reduce([np.abs(k0) * length, np.sqrt(np.abs(sig)) * length, np.sqrt(np.abs(dk0)) * length, np.ones(len(rows))])
+    return np.maximum.reduce(
+        [np.abs(k0) * length, np.sqrt(np.abs(sig)) * length, np.sqrt(np.abs(dk0)) * length, np.ones(len(rows))]
+    )
 
 
 def _rk8(rows, steps, fractions):
@@ -120,7 +127,7 @@ def _rk8(rows, steps, fractions):
 
     def rhs(z):
         th, k, dk = z[2], z[3], z[4]
-        return np.stack([np.cos(th), np.sin(th), k, dk, -k**3 / 2 + sig * k / 2, k * k])
+        return np.stack([np.cos(th), np.sin(th), k, dk, -(k**3) / 2 + sig * k / 2, k * k])
 
     marks = {int(round(f * steps)): i for i, f in enumerate(fractions)}
     out = np.empty((len(fractions), 6, n), dtype=np.longdouble)

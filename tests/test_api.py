@@ -56,7 +56,11 @@ def test_samples(curve):
 def test_derived_numbers(curve):
     assert curve.total_energy == pytest.approx(curve.bending_energy + 2.0 * 3.0, rel=1e-15)
     assert curve.bending_energy == curve.energy(3.0)
-    assert curve.end == (pytest.approx(curve.point(3.0)[0], abs=0), pytest.approx(curve.point(3.0)[1], abs=0), curve.theta(3.0))
+    assert curve.end == (
+        pytest.approx(curve.point(3.0)[0], abs=0),
+        pytest.approx(curve.point(3.0)[1], abs=0),
+        curve.theta(3.0),
+    )
     km2 = 2.0 + math.hypot(2 * -1.3, 0.7**2 - 2.0)
     assert curve.kappa_m**2 == pytest.approx(km2, rel=1e-14)
     assert curve.modulus == pytest.approx(math.sqrt(curve.parameter), rel=1e-15)

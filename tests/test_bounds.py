@@ -13,7 +13,12 @@ def reference(sigma):
     if sigma == 0:
         return float(4 * mp.sqrt(2) * mp.ellipk(0.5))
     s = mp.mpf(sigma)
-    eps = mp.findroot(lambda e: s + e - 32 * mp.ellipk(1 - e / (2 * (s + e))) ** 2, (mp.mpf("1e-40"), 1e6), solver="bisect", verify=False)
+    eps = mp.findroot(
+        lambda e: s + e - 32 * mp.ellipk(1 - e / (2 * (s + e))) ** 2,
+        (mp.mpf("1e-40"), 1e6),
+        solver="bisect",
+        verify=False,
+    )
     return float(mp.sqrt(2 * s + eps))
 
 

@@ -54,7 +54,9 @@ def page(server):
 
 
 def api(server, problem):
-    req = urllib.request.Request(server + "/api/solve", data=json.dumps(problem).encode(), headers={"Content-Type": "application/json"})
+    req = urllib.request.Request(
+        server + "/api/solve", data=json.dumps(problem).encode(), headers={"Content-Type": "application/json"}
+    )
     with urllib.request.urlopen(req) as r:
         return json.load(r)
 
@@ -71,7 +73,9 @@ def as_drawn(res):
 
 
 def rows(pg):
-    return pg.eval_on_selector_all("#solutions tbody tr", "els => els.map(e => Array.from(e.cells).map(c => c.textContent))")
+    return pg.eval_on_selector_all(
+        "#solutions tbody tr", "els => els.map(e => Array.from(e.cells).map(c => c.textContent))"
+    )
 
 
 def state(pg):
@@ -81,8 +85,14 @@ def state(pg):
 def problem_of(st):
     import math
 
-    p = {"start": {"x": st["x0"], "y": st["y0"], "theta": math.radians(st["t0"])},
-         "end": {"x": st["x1"], "y": st["y1"], "theta": math.radians(st["t1"])}, "model": st["model"], "periods": st["periods"], "samples": 200, "compare": st["compare"]}
+    p = {
+        "start": {"x": st["x0"], "y": st["y0"], "theta": math.radians(st["t0"])},
+        "end": {"x": st["x1"], "y": st["y1"], "theta": math.radians(st["t1"])},
+        "model": st["model"],
+        "periods": st["periods"],
+        "samples": 200,
+        "compare": st["compare"],
+    }
     if st["model"] == "tension":
         p["sigma"] = st["sigma"]
     if st["model"] == "length":

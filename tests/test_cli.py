@@ -13,9 +13,25 @@ import truespline as ts
 from truespline.cli import main
 
 CURVE_KEYS = {
-    "sigma", "kappa0", "dkappa0", "length", "start", "end", "regime", "inflectional", "kappa_m", "parameter",
-    "period", "periods", "bending_energy", "total_energy", "inflection_points", "curvature_extrema",
-    "bounding_box", "svg_path", "svg_tolerance",
+    "sigma",
+    "kappa0",
+    "dkappa0",
+    "length",
+    "start",
+    "end",
+    "regime",
+    "inflectional",
+    "kappa_m",
+    "parameter",
+    "period",
+    "periods",
+    "bending_energy",
+    "total_energy",
+    "inflection_points",
+    "curvature_extrema",
+    "bounding_box",
+    "svg_path",
+    "svg_tolerance",
 }
 
 
@@ -26,8 +42,21 @@ def run(capsys, *argv):
 
 
 def test_curve_json_contract(capsys):
-    code, out, _ = run(capsys, "curve", "--sigma", "2", "--kappa0", "0.7", "--dkappa0=-1.3", "--length", "3",
-                       "--start=1,-2,30", "--json", "--samples", "5")
+    code, out, _ = run(
+        capsys,
+        "curve",
+        "--sigma",
+        "2",
+        "--kappa0",
+        "0.7",
+        "--dkappa0=-1.3",
+        "--length",
+        "3",
+        "--start=1,-2,30",
+        "--json",
+        "--samples",
+        "5",
+    )
     assert code == 0
     d = json.loads(out)
     assert CURVE_KEYS <= set(d) and len(d["points"]) == 5
@@ -44,8 +73,22 @@ def test_infinite_period_is_null(capsys):
 
 def test_text_svg_png(capsys, tmp_path):
     svg, png = tmp_path / "c.svg", tmp_path / "c.png"
-    code, out, _ = run(capsys, "curve", "--sigma", "0", "--kappa0", "0", "--dkappa0", "1", "--length", "4",
-                       "--svg", str(svg), "--png", str(png))
+    code, out, _ = run(
+        capsys,
+        "curve",
+        "--sigma",
+        "0",
+        "--kappa0",
+        "0",
+        "--dkappa0",
+        "1",
+        "--length",
+        "4",
+        "--svg",
+        str(svg),
+        "--png",
+        str(png),
+    )
     assert code == 0 and "bending energy" in out
     root = ET.parse(svg).getroot()
     assert root.tag.endswith("svg") and any(e.tag.endswith("path") for e in root.iter())
@@ -58,7 +101,22 @@ def test_text_svg_png(capsys, tmp_path):
         (["curve", "--sigma", "nan", "--kappa0", "0", "--dkappa0", "0", "--length", "1"], "finite"),
         (["curve", "--sigma", "0", "--kappa0", "0", "--dkappa0", "0", "--length", "-1"], "length"),
         (["curve", "--sigma", "0", "--kappa0", "0", "--dkappa0", "0", "--length", "1", "--start", "1,2"], "X,Y,DEG"),
-        (["curve", "--sigma", "0", "--kappa0", "0", "--dkappa0", "0", "--length", "1", "--svg", "/nonexistent/dir/x.svg"], "error"),
+        (
+            [
+                "curve",
+                "--sigma",
+                "0",
+                "--kappa0",
+                "0",
+                "--dkappa0",
+                "0",
+                "--length",
+                "1",
+                "--svg",
+                "/nonexistent/dir/x.svg",
+            ],
+            "error",
+        ),
         (["curve", "--sigma", "0", "--kappa0", "0", "--dkappa0", "1", "--length", "1", "--tol", "0"], "tol"),
         (["curve", "--sigma", "0"], "required"),
         (["frobnicate"], "invalid choice"),
@@ -85,6 +143,10 @@ def test_installed_entry_point():
     exe = os.path.join(os.path.dirname(sys.executable), "truespline")
     r = subprocess.run([exe, "--help"], capture_output=True, text=True, timeout=60)
     assert r.returncode == 0 and "curve" in r.stdout and "reproduce" in r.stdout
-    r = subprocess.run([exe, "curve", "--sigma", "0", "--kappa0", "0", "--dkappa0", "0", "--length", "-1"],
-                       capture_output=True, text=True, timeout=60)
+    r = subprocess.run(
+        [exe, "curve", "--sigma", "0", "--kappa0", "0", "--dkappa0", "0", "--length", "-1"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1

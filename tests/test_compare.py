@@ -62,8 +62,12 @@ def test_biarc_meets_the_data_and_is_the_least_energy_biarc():
         grid = np.linspace(-math.pi, math.pi, 4001)
         vals = np.array([energy(t) for t in grid])
         i = int(np.argmin(vals))
-        ref = minimize_scalar(energy, bounds=(grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]), method="bounded",
-                              options={"xatol": 1e-12}).fun
+        ref = minimize_scalar(
+            energy,
+            bounds=(grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]),
+            method="bounded",
+            options={"xatol": 1e-12},
+        ).fun
         assert f["energy"] <= ref * (1 + 1e-9)
 
 
@@ -105,8 +109,12 @@ def test_cubic_energy_and_optimal_handles():
         ref = cubic_energy_ref(s, e, a, b)
         assert f["energy"] == pytest.approx(ref, rel=1e-8)
         # A local minimum: SciPy from our handles does not go lower (to 1e-7).
-        r = minimize(lambda v: cubic_energy_ref(s, e, *np.exp(v)), np.log([a, b]), method="Nelder-Mead",
-                     options={"xatol": 1e-10, "fatol": 1e-14, "maxiter": 400})
+        r = minimize(
+            lambda v: cubic_energy_ref(s, e, *np.exp(v)),
+            np.log([a, b]),
+            method="Nelder-Mead",
+            options={"xatol": 1e-10, "fatol": 1e-14, "maxiter": 400},
+        )
         assert r.fun >= ref * (1 - 1e-7)
         checked += 1
     assert checked >= 6
@@ -124,7 +132,13 @@ def test_cli_compare_json(capsys, tmp_path):
     svg = tmp_path / "c.svg"
     assert main(["compare", "--start", "0,0,30", "--end", "1,0.2,-20", "--json", "--svg", str(svg)]) == 0
     out = json.loads(capsys.readouterr().out)
-    assert [f["family"].split(" ")[0] for f in out["families"]] == ["elastica,", "elastica,", "biarc", "clothoid", "cubic"]
+    assert [f["family"].split(" ")[0] for f in out["families"]] == [
+        "elastica,",
+        "elastica,",
+        "biarc",
+        "clothoid",
+        "cubic",
+    ]
     assert all(f["status"] == "ok" and f["energy"] > 0 for f in out["families"])
     import xml.etree.ElementTree as ET
 

@@ -45,7 +45,7 @@ class Perturbed:
     def energy(self, c):
         c = np.asarray(c, dtype=float)
         lc = c[0] if self.lc else 0.0
-        t = self.th + sum(ci * b for ci, b in zip(c[int(self.lc):], self.basis))
+        t = self.th + sum(ci * b for ci, b in zip(c[int(self.lc) :], self.basis))
         x = np.zeros(2)  # solved: (a, b) or (a1, a2)
         for _ in range(40):
             shape = [self.corr[0], self.corr[1]] if self.lc else [self.corr[0]]
@@ -67,11 +67,13 @@ class Perturbed:
         h = np.zeros((n, n))
         for i in range(n):
             for j in range(i, n):
+
                 def f(si, sj):
                     c = np.zeros(n)
                     c[i] += si * eps
                     c[j] += sj * eps
                     return self.energy(c)
+
                 h[i, j] = h[j, i] = (f(1, 1) - f(1, -1) - f(-1, 1) + f(-1, -1)) / (4 * eps * eps)
         return np.linalg.eigh(h)
 
@@ -174,8 +176,15 @@ def test_cli_free_json_contract(capsys):
     assert out["solutions"][0]["stable"] is None and not any(s["minimizer"] for s in out["solutions"])
 
 
-@pytest.mark.parametrize("args, exc", [(((0, 0, 0), (0, 0, 1)), ValueError), (((0, 0, math.inf), (1, 0, 0)), ValueError),
-                                       (((0, 0, 0), (1, 0, 0), 0), ValueError), (("abc", (1, 0, 0)), TypeError)])
+@pytest.mark.parametrize(
+    "args, exc",
+    [
+        (((0, 0, 0), (0, 0, 1)), ValueError),
+        (((0, 0, math.inf), (1, 0, 0)), ValueError),
+        (((0, 0, 0), (1, 0, 0), 0), ValueError),
+        (("abc", (1, 0, 0)), TypeError),
+    ],
+)
 def test_bad_input(args, exc):
     with pytest.raises(exc):
         ts.solve_free(*args)
@@ -187,9 +196,11 @@ def test_scaling_free_length_and_scale_invariant(scale):
     # and the stability verdicts unchanged (free, fixed length, scale-invariant).
     s, e = (0.2, -0.1, 0.3), (1.2, 0.1, -0.5)
     S = lambda p: (p[0] * scale, p[1] * scale, p[2])
-    for base, big in [(ts.solve_free(s, e), ts.solve_free(S(s), S(e))),
-                      (ts.solve_length(s, e, 1.7), ts.solve_length(S(s), S(e), 1.7 * scale)),
-                      (ts.solve_scale_invariant(s, e), ts.solve_scale_invariant(S(s), S(e)))]:
+    for base, big in [
+        (ts.solve_free(s, e), ts.solve_free(S(s), S(e))),
+        (ts.solve_length(s, e, 1.7), ts.solve_length(S(s), S(e), 1.7 * scale)),
+        (ts.solve_scale_invariant(s, e), ts.solve_scale_invariant(S(s), S(e))),
+    ]:
         assert len(base) == len(big) >= 1 and base.minimizer_index == big.minimizer_index
         for a, b in zip(base, big):
             assert b.length == pytest.approx(a.length * scale, rel=1e-9)
@@ -211,8 +222,11 @@ def test_batch_matches_single_calls(model):
     for i in range(n):
         if i == 3:
             continue
-        single = {"free": lambda: ts.solve_free(starts[i], ends[i]), "length": lambda: ts.solve_length(starts[i], ends[i], lengths[i]),
-                  "scale_invariant": lambda: ts.solve_scale_invariant(starts[i], ends[i])}[model]()
+        single = {
+            "free": lambda: ts.solve_free(starts[i], ends[i]),
+            "length": lambda: ts.solve_length(starts[i], ends[i], lengths[i]),
+            "scale_invariant": lambda: ts.solve_scale_invariant(starts[i], ends[i]),
+        }[model]()
         rows = np.flatnonzero(out["problem"] == i)
         assert out["count"][i] == len(single) == len(rows)
         for r, s in zip(rows, single):

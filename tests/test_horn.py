@@ -54,10 +54,14 @@ def test_whewell_cesaro_and_cartesian_forms(horn_curve):
         sh = s - half
         phi = math.acos(math.sqrt(math.cos(psi)))
         assert float(math.sqrt(2) * C * mp.ellipf(phi, 0.5)) == pytest.approx(sh, rel=1e-12, abs=1e-13)  # Whewell
-        assert float(math.sqrt(2) * C * mp.ellipf(mp.acos(-C * kap), 0.5)) == pytest.approx(sh, rel=1e-12, abs=1e-13)  # Cesàro
+        assert float(math.sqrt(2) * C * mp.ellipf(mp.acos(-C * kap), 0.5)) == pytest.approx(
+            sh, rel=1e-12, abs=1e-13
+        )  # Cesàro
         assert y / (2 * C) == pytest.approx(math.sqrt(math.cos(psi)), rel=1e-12)  # y = 2c·sqrt(cos ψ)
         ph = mp.acos(y / (2 * C))
-        assert float(math.sqrt(2) * C * (2 * mp.ellipe(ph, 0.5) - mp.ellipf(ph, 0.5))) == pytest.approx(x, rel=1e-11, abs=1e-12)  # Cartesian
+        assert float(math.sqrt(2) * C * (2 * mp.ellipe(ph, 0.5) - mp.ellipf(ph, 0.5))) == pytest.approx(
+            x, rel=1e-11, abs=1e-12
+        )  # Cartesian
         assert -kap == pytest.approx(y / (2 * C * C), rel=1e-12)  # −κ = y/(2c²): curvature linear in height
 
 
@@ -82,14 +86,24 @@ def test_multi_arc_optimum_by_direct_minimisation(n, horn):
 
     def ew(p):
         r = np.concatenate([[1.0], np.exp(p[: n - 1])])
-        inc = np.exp(p[n - 1:])
+        inc = np.exp(p[n - 1 :])
         alpha = np.concatenate([[0.0], np.cumsum(inc) / inc.sum() * (math.pi / 2)])
         d = np.diff(alpha)
         w = np.sum(r * (np.cos(alpha[:-1]) - np.cos(alpha[1:])))
         return np.sum(d / r) * w
 
-    best = min((minimize(ew, np.concatenate([np.linspace(0, -1.0 * k, n)[1:], np.zeros(n)]), method="BFGS",
-                         options={"gtol": 1e-12, "maxiter": 10000}) for k in (0.5, 1.0, 1.5)), key=lambda r: r.fun)
+    best = min(
+        (
+            minimize(
+                ew,
+                np.concatenate([np.linspace(0, -1.0 * k, n)[1:], np.zeros(n)]),
+                method="BFGS",
+                options={"gtol": 1e-12, "maxiter": 10000},
+            )
+            for k in (0.5, 1.0, 1.5)
+        ),
+        key=lambda r: r.fun,
+    )
     ours = next(c for c in ts.horn_comparisons([n]) if c["name"] == f"{n} arcs")["energy"]
     assert best.fun == pytest.approx(ours, rel=1e-9)
     assert ours <= horn + 1e-6

@@ -59,7 +59,9 @@ def test_horns_curve_at_its_own_length_has_zero_tension():
     length = 2 * 0.5 * g**4 / (2 * math.pi) ** 2
     res = ts.solve_length((-1, 0, math.pi / 2), (1, 0, -math.pi / 2), length)
     best = res.minimizer
-    assert abs(best.sigma) < 1e-9 and best.bending_energy == pytest.approx(2 / (g**2 / (2 * math.pi) ** 1.5) ** 2, rel=1e-12)
+    assert abs(best.sigma) < 1e-9 and best.bending_energy == pytest.approx(
+        2 / (g**2 / (2 * math.pi) ** 1.5) ** 2, rel=1e-12
+    )
     assert best.stable is True  # with the length fixed, Horn's curve is a strict minimum
 
 
@@ -84,14 +86,21 @@ def discrete_minimum(s, e, length, n=400):
         g = 2 * np.diff(p) / h
         return g[:-1] - g[1:]
 
-    cons = [{"type": "eq", "fun": lambda x: np.array([w @ np.cos(full(x)) - d[0], w @ np.sin(full(x)) - d[1]]),
-             "jac": lambda x: np.vstack([-w[1:-1] * np.sin(x), w[1:-1] * np.cos(x)])}]
+    cons = [
+        {
+            "type": "eq",
+            "fun": lambda x: np.array([w @ np.cos(full(x)) - d[0], w @ np.sin(full(x)) - d[1]]),
+            "jac": lambda x: np.vstack([-w[1:-1] * np.sin(x), w[1:-1] * np.cos(x)]),
+        }
+    ]
     best = None
     e2 = s[2] + math.remainder(e[2] - s[2], 2 * math.pi)
     for amp in (1.5, -1.5):
         t = np.linspace(0, 1, n + 1)[1:-1]
         x0 = s[2] + (e2 - s[2]) * t + amp * np.sin(2 * math.pi * t)
-        r = minimize(energy, x0, jac=energy_grad, constraints=cons, method="SLSQP", options={"maxiter": 500, "ftol": 1e-14})
+        r = minimize(
+            energy, x0, jac=energy_grad, constraints=cons, method="SLSQP", options={"maxiter": 500, "ftol": 1e-14}
+        )
         if r.success and np.abs(cons[0]["fun"](r.x)).max() < 1e-9 and (best is None or r.fun < best.fun):
             best = r
     return best
@@ -106,7 +115,12 @@ def test_agrees_with_direct_discretised_minimisation():
         ours = ts.solve_length(s, e, length)
         # The discrete local minimum is one of our stable stationary curves, to 1e-4 in energy.
         assert any(abs(x.bending_energy - r.fun) <= 1e-4 * x.bending_energy for x in ours if x.stable is not False), (
-            s, e, length, r.fun, [(x.bending_energy, x.stable) for x in ours])
+            s,
+            e,
+            length,
+            r.fun,
+            [(x.bending_energy, x.stable) for x in ours],
+        )
         matched += 1
     assert matched >= 4
 
@@ -149,7 +163,12 @@ def test_near_chord_lengths_say_the_end_layers_cannot_be_resolved():
     res = ts.solve_length((0, 0, p0), (1, 0, p1), length)
     t = 2 * (4 * (math.sin(p0 / 4) ** 2 + math.sin(p1 / 4) ** 2) / (length - 1)) ** 2
     said = re.search(r"tension about ([0-9.e+-]+)/chord", res.message)
-    assert res.status == "no_solution" and said and float(said.group(1)) == pytest.approx(t, rel=1e-3) and "cannot be computed" in res.message
+    assert (
+        res.status == "no_solution"
+        and said
+        and float(said.group(1)) == pytest.approx(t, rel=1e-3)
+        and "cannot be computed" in res.message
+    )
     # Aligned tangents: the buckled strips (σ < 0) are found and no layer is needed.
     res = ts.solve_length((0, 0, 0), (1, 0, 0), 1.01)
     assert res.status == "ok" and all(s.sigma < 0 for s in res) and "layers" not in res.message

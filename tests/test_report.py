@@ -48,7 +48,9 @@ def test_barrier_pushes_the_largest_turn_below_k():
 
     base = ts.trajectory(100, math.pi / 2, 0.0)
     k = 0.8 * float(np.abs(np.diff(base.psi)).max())
-    largest = [float(np.abs(np.diff(ts.trajectory(100, math.pi / 2, 0.0, barrier=(k, m)).psi)).max()) for m in (2, 4, 8, 16)]
+    largest = [
+        float(np.abs(np.diff(ts.trajectory(100, math.pi / 2, 0.0, barrier=(k, m)).psi)).max()) for m in (2, 4, 8, 16)
+    ]
     assert largest == sorted(largest, reverse=True)
     assert largest[0] > k and all(x < k for x in largest[1:])
 

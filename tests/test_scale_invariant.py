@@ -127,8 +127,9 @@ def test_no_solution_of_brute_force_shooting_is_missed():
         for k0, length in brute_force(psi0, psi1, chord):
             found += 1
             # RK4 at h = 1/500 is accurate to ~1e-7 here; matches within 1e-5.
-            assert any(abs(k0 - k) <= 1e-5 * (1 + abs(k)) / min(chord, 1) and abs(length - l) <= 1e-5 * l for k, l in ours), (
-                start, end, k0, length, ours)
+            assert any(
+                abs(k0 - k) <= 1e-5 * (1 + abs(k)) / min(chord, 1) and abs(length - l) <= 1e-5 * l for k, l in ours
+            ), (start, end, k0, length, ours)
     assert found >= 12
 
 
@@ -150,8 +151,19 @@ def test_cli_scale_invariant_json_contract(capsys):
     out = json.loads(capsys.readouterr().out)
     assert out["status"] == "ok" and out["problem"]["model"] == "scale_invariant"
     s = out["solutions"][0]
-    for key in ("sigma", "kappa0", "dkappa0", "length", "bending_energy", "total_energy", "inflectional", "periods",
-                "end_error", "scale_invariant_energy", "minimizer"):
+    for key in (
+        "sigma",
+        "kappa0",
+        "dkappa0",
+        "length",
+        "bending_energy",
+        "total_energy",
+        "inflectional",
+        "periods",
+        "end_error",
+        "scale_invariant_energy",
+        "minimizer",
+    ):
         assert key in s
     assert abs(s["scale_invariant_energy"] - math.radians(80) ** 2) < 1e-12
 
@@ -164,13 +176,16 @@ def test_cli_needs_exactly_one_model(capsys):
     capsys.readouterr()
 
 
-@pytest.mark.parametrize("args, exc, match", [
-    (((0, 0, 0), (0, 0, 1)), ValueError, "different from the start"),
-    (((0, 0, math.nan), (1, 0, 1)), ValueError, "finite"),
-    (((0, 0, 0), (1, 0, 1), 0), ValueError, "periods"),
-    (((0, 0), (1, 0, 1)), TypeError, "three numbers"),
-    (((0, 0, 0), (1, 0, 1), 1.5), TypeError, "periods"),
-])
+@pytest.mark.parametrize(
+    "args, exc, match",
+    [
+        (((0, 0, 0), (0, 0, 1)), ValueError, "different from the start"),
+        (((0, 0, math.nan), (1, 0, 1)), ValueError, "finite"),
+        (((0, 0, 0), (1, 0, 1), 0), ValueError, "periods"),
+        (((0, 0), (1, 0, 1)), TypeError, "three numbers"),
+        (((0, 0, 0), (1, 0, 1), 1.5), TypeError, "periods"),
+    ],
+)
 def test_bad_input(args, exc, match):
     with pytest.raises(exc, match=match):
         ts.solve_scale_invariant(*args)

@@ -14,7 +14,12 @@ import truespline as ts
 import truespline.compare  # noqa: F401  (ts.compare_json below)
 from truespline.server.app import MAX_BODY, create_app
 
-GOOD = {"start": {"x": -1, "y": 0, "theta": 1.0}, "end": {"x": 1, "y": 0.2, "theta": -0.8}, "model": "tension", "sigma": 2.0}
+GOOD = {
+    "start": {"x": -1, "y": 0, "theta": 1.0},
+    "end": {"x": 1, "y": 0.2, "theta": -0.8},
+    "model": "tension",
+    "sigma": 2.0,
+}
 
 
 @pytest.fixture(scope="module")
@@ -38,9 +43,12 @@ def test_solve_matches_the_library_and_the_cli_schema(client, model):
     assert r.status_code == 200
     out = r.json()
     start, end = ((p["x"], p["y"], p["theta"]) for p in (req["start"], req["end"]))
-    lib = {"tension": lambda: ts.solve_tension(start, end, 2.0), "free": lambda: ts.solve_free(start, end),
-           "length": lambda: ts.solve_length(start, end, 3.0),
-           "scale_invariant": lambda: ts.solve_scale_invariant(start, end)}[model]()
+    lib = {
+        "tension": lambda: ts.solve_tension(start, end, 2.0),
+        "free": lambda: ts.solve_free(start, end),
+        "length": lambda: ts.solve_length(start, end, 3.0),
+        "scale_invariant": lambda: ts.solve_scale_invariant(start, end),
+    }[model]()
     ref = lib.to_json()
     assert out["status"] == ref["status"] and len(out["solutions"]) == len(ref["solutions"]) >= 1
     for got, want, sol in zip(out["solutions"], ref["solutions"], lib):
@@ -73,22 +81,29 @@ def test_no_solution_is_a_200_with_status(client):
     assert r.status_code == 200 and r.json()["status"] in ("ok", "no_solution") and r.json()["message"]
 
 
-@pytest.mark.parametrize("body, status, match", [
-    (b"{", 400, "malformed JSON"),
-    (b"[1, 2]", 400, "JSON object"),
-    (json.dumps(dict(GOOD, model="spline")).encode(), 400, "unknown model"),
-    (json.dumps(GOOD).replace("1.0", "NaN").encode(), 400, "non-finite"),
-    (json.dumps(GOOD).replace("2.0", "Infinity").encode(), 400, "non-finite"),
-    (json.dumps(dict(GOOD, sigma=-1)).encode(), 400, "sigma must be >= 0"),
-    (json.dumps(dict(GOOD, sigma="2")).encode(), 400, "must be a number"),
-    (json.dumps(dict(GOOD, periods=0)).encode(), 400, "periods"),
-    (json.dumps(dict(GOOD, start={"x": 1, "y": 0.2, "theta": 0})).replace('"x": -1', '"x": 1').encode(), 400, "different from the start"),
-    (json.dumps(dict(GOOD, start=[0, 0, 0])).encode(), 400, "start must be an object"),
-    (json.dumps(dict(GOOD, bezier_tol=0)).encode(), 400, "bezier_tol"),
-    (json.dumps(dict(GOOD, model="length", length=1.0)).encode(), 400, "at least the chord"),
-    (json.dumps(dict(GOOD, model="length")).encode(), 400, "length must be a number"),
-    (json.dumps(dict(GOOD, pad="x" * (MAX_BODY + 1))).encode(), 413, "over"),
-])
+@pytest.mark.parametrize(
+    "body, status, match",
+    [
+        (b"{", 400, "malformed JSON"),
+        (b"[1, 2]", 400, "JSON object"),
+        (json.dumps(dict(GOOD, model="spline")).encode(), 400, "unknown model"),
+        (json.dumps(GOOD).replace("1.0", "NaN").encode(), 400, "non-finite"),
+        (json.dumps(GOOD).replace("2.0", "Infinity").encode(), 400, "non-finite"),
+        (json.dumps(dict(GOOD, sigma=-1)).encode(), 400, "sigma must be >= 0"),
+        (json.dumps(dict(GOOD, sigma="2")).encode(), 400, "must be a number"),
+        (json.dumps(dict(GOOD, periods=0)).encode(), 400, "periods"),
+        (
+            json.dumps(dict(GOOD, start={"x": 1, "y": 0.2, "theta": 0})).replace('"x": -1', '"x": 1').encode(),
+            400,
+            "different from the start",
+        ),
+        (json.dumps(dict(GOOD, start=[0, 0, 0])).encode(), 400, "start must be an object"),
+        (json.dumps(dict(GOOD, bezier_tol=0)).encode(), 400, "bezier_tol"),
+        (json.dumps(dict(GOOD, model="length", length=1.0)).encode(), 400, "at least the chord"),
+        (json.dumps(dict(GOOD, model="length")).encode(), 400, "length must be a number"),
+        (json.dumps(dict(GOOD, pad="x" * (MAX_BODY + 1))).encode(), 413, "over"),
+    ],
+)
 def test_bad_requests_get_4xx_with_a_message(client, body, status, match):
     r = client.post("/api/solve", content=body, headers={"Content-Type": "application/json"})
     assert r.status_code == status and match in r.json()["error"]
@@ -106,10 +121,16 @@ def _fuzz(rng):
             p.pop(rng.choice(["x", "y", "theta"]))
         return p
 
-    req = {"start": pose(), "end": pose(), "model": rng.choice(["tension"] * 5 + ["scale_invariant"] * 3 + ["free"] * 2 + ["length"] * 2 + ["fixed", 3, None]),
-           "sigma": number() if rng.random() < 0.1 else rng.uniform(0, 200),
-           "length": number() if rng.random() < 0.1 else rng.uniform(0.5, 8),
-           "periods": rng.choice([1] * 8 + [2, 0, 65, 1.5, "1", None])}
+    req = {
+        "start": pose(),
+        "end": pose(),
+        "model": rng.choice(
+            ["tension"] * 5 + ["scale_invariant"] * 3 + ["free"] * 2 + ["length"] * 2 + ["fixed", 3, None]
+        ),
+        "sigma": number() if rng.random() < 0.1 else rng.uniform(0, 200),
+        "length": number() if rng.random() < 0.1 else rng.uniform(0.5, 8),
+        "periods": rng.choice([1] * 8 + [2, 0, 65, 1.5, "1", None]),
+    }
     for k in list(req):
         if rng.random() < 0.03:
             del req[k]

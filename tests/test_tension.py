@@ -135,7 +135,17 @@ def test_cli_solve_json_contract(capsys):
     assert code == 0
     d = json.loads(capsys.readouterr().out)
     assert {"problem", "status", "message", "solutions"} <= set(d) and d["status"] == "ok"
-    keys = {"sigma", "kappa0", "dkappa0", "length", "bending_energy", "total_energy", "inflectional", "periods", "end_error"}
+    keys = {
+        "sigma",
+        "kappa0",
+        "dkappa0",
+        "length",
+        "bending_energy",
+        "total_energy",
+        "inflectional",
+        "periods",
+        "end_error",
+    }
     assert all(keys <= set(s) for s in d["solutions"]) and d["solutions"][0]["minimizer"]
     assert d["problem"]["start"]["theta"] == pytest.approx(math.pi / 2)
 
@@ -149,7 +159,9 @@ def test_cli_solve_files_and_text(capsys, tmp_path):
     import xml.etree.ElementTree as ET
 
     svg, png = tmp_path / "s.svg", tmp_path / "s.png"
-    code = main(["solve", "--start", "0,0,0", "--end", "1,0.3,57.3", "--tension", "2", "--svg", str(svg), "--png", str(png)])
+    code = main(
+        ["solve", "--start", "0,0,0", "--end", "1,0.3,57.3", "--tension", "2", "--svg", str(svg), "--png", str(png)]
+    )
     out = capsys.readouterr().out
     assert code == 0 and "minimiser" in out
     root = ET.parse(svg).getroot()

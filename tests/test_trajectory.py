@@ -24,6 +24,7 @@ def cost_fn(kind, weights=None, barrier=None):
             return float(np.sum(np.asarray(weights) * d * d))
         s = float(np.sum(d * d))
         return s * float(np.sum(np.cos(psi))) if kind == "length" else s
+
     return f
 
 
@@ -36,9 +37,17 @@ def slsqp_minima(links, a, b, f, starts=12, seed=0):
     out = []
     for k in range(starts):
         x0 = lin[1:-1] + (0 if k == 0 else rng.normal(0, 0.6, n - 1) * np.sin(np.pi * np.arange(1, n) / n))
-        r = minimize(lambda x: f(full(x)), x0, method="SLSQP", tol=1e-14, options={"maxiter": 2000, "ftol": 1e-15},
-                     constraints=[{"type": "eq", "fun": lambda x: np.sum(np.sin(full(x)))},
-                                  {"type": "ineq", "fun": lambda x: np.sum(np.cos(full(x)))}])
+        r = minimize(
+            lambda x: f(full(x)),
+            x0,
+            method="SLSQP",
+            tol=1e-14,
+            options={"maxiter": 2000, "ftol": 1e-15},
+            constraints=[
+                {"type": "eq", "fun": lambda x: np.sum(np.sin(full(x)))},
+                {"type": "ineq", "fun": lambda x: np.sum(np.cos(full(x)))},
+            ],
+        )
         if r.success and abs(np.sum(np.sin(full(r.x)))) < 1e-10 and np.sum(np.cos(full(r.x))) > 1e-6:
             out.append((r.fun, full(r.x)))
     return out
@@ -90,21 +99,24 @@ def test_convergence_towards_the_continuous_cost_bound():
     # Symmetric data: the optimum is the discrete circle, N·C*_D = (Δψ)² exactly.
     for links in (10, 100, 1000):
         r = ts.trajectory(links, 0.7, -0.7)
-        assert abs((links - 1) * r.cost - 1.4 ** 2) < 1e-11
+        assert abs((links - 1) * r.cost - 1.4**2) < 1e-11
 
 
-@pytest.mark.parametrize("kwargs,err", [
-    (dict(links=1, psi0=0, psiN=1), ValueError),
-    (dict(links=10, psi0=math.nan, psiN=1), ValueError),
-    (dict(links=10, psi0=0, psiN=math.inf), ValueError),
-    (dict(links=10, psi0="a", psiN=1), TypeError),
-    (dict(links=2.5, psi0=0, psiN=1), TypeError),
-    (dict(links=10, psi0=0, psiN=1, weights=[1.0] * 8), ValueError),
-    (dict(links=10, psi0=0, psiN=1, weights=[1.0] * 8 + [-1.0]), ValueError),
-    (dict(links=10, psi0=0, psiN=1, barrier=(0.0, 4)), ValueError),
-    (dict(links=10, psi0=0, psiN=1, barrier=(1.0, 0.5)), ValueError),
-    (dict(links=10, psi0=0, psiN=1, cost="nope"), ValueError),
-])
+@pytest.mark.parametrize(
+    "kwargs,err",
+    [
+        (dict(links=1, psi0=0, psiN=1), ValueError),
+        (dict(links=10, psi0=math.nan, psiN=1), ValueError),
+        (dict(links=10, psi0=0, psiN=math.inf), ValueError),
+        (dict(links=10, psi0="a", psiN=1), TypeError),
+        (dict(links=2.5, psi0=0, psiN=1), TypeError),
+        (dict(links=10, psi0=0, psiN=1, weights=[1.0] * 8), ValueError),
+        (dict(links=10, psi0=0, psiN=1, weights=[1.0] * 8 + [-1.0]), ValueError),
+        (dict(links=10, psi0=0, psiN=1, barrier=(0.0, 4)), ValueError),
+        (dict(links=10, psi0=0, psiN=1, barrier=(1.0, 0.5)), ValueError),
+        (dict(links=10, psi0=0, psiN=1, cost="nope"), ValueError),
+    ],
+)
 def test_bad_input(kwargs, err):
     with pytest.raises(err):
         ts.trajectory(**kwargs)
@@ -126,19 +138,34 @@ def test_cli_json_contract():
 
 def test_cli_weights_barrier_svg(tmp_path):
     svg = tmp_path / "t.svg"
-    r = run_cli("--links", "10", "--start-angle=-45", "--end-angle", "30", "--weights", ",".join(["1"] * 3 + ["10"] * 3 + ["1"] * 3),
-                "--svg", str(svg))
+    r = run_cli(
+        "--links",
+        "10",
+        "--start-angle=-45",
+        "--end-angle",
+        "30",
+        "--weights",
+        ",".join(["1"] * 3 + ["10"] * 3 + ["1"] * 3),
+        "--svg",
+        str(svg),
+    )
     assert r.returncode == 0, r.stderr
     import xml.etree.ElementTree as ET
+
     assert ET.parse(svg).getroot().tag.endswith("svg")
     r = run_cli("--links", "10", "--start-angle", "0", "--end-angle", "30", "--barrier", "0.5,4", "--json")
     assert json.loads(r.stdout)["status"] == "ok"
 
 
-@pytest.mark.parametrize("args", [["--links", "1", "--start-angle", "0", "--end-angle", "1"],
-                                  ["--links", "10", "--start-angle", "nan", "--end-angle", "1"],
-                                  ["--links", "10", "--start-angle", "0", "--end-angle", "1", "--weights", "1,2"],
-                                  ["--links", "10", "--start-angle", "0", "--end-angle", "1", "--barrier", "x"]])
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["--links", "1", "--start-angle", "0", "--end-angle", "1"],
+        ["--links", "10", "--start-angle", "nan", "--end-angle", "1"],
+        ["--links", "10", "--start-angle", "0", "--end-angle", "1", "--weights", "1,2"],
+        ["--links", "10", "--start-angle", "0", "--end-angle", "1", "--barrier", "x"],
+    ],
+)
 def test_cli_bad_input_exits_2(args):
     r = run_cli(*args)
     # Exit 2; the error itself is one line (argparse puts its usage line before it).

@@ -22,17 +22,27 @@ from truespline._core import (
     NonFiniteError,
     OutOfRangeError,
     Samples,
+    Solution,
     SpecialFunctionError,
     TruesplineError,
     complete_integrals,
     horn_comparisons,
     jacobi,
     kappa_m_bound,
-    Solution,
 )
-from truespline.solve import Problem, SolveResult, solve, solve_free, solve_length, solve_many, solve_scale_invariant, solve_tension, solve_tension_many
-from truespline.trajectory import TrajectoryResult, trajectory, trajectory_many
 from truespline.compare import CompareRow, compare, compare_json
+from truespline.solve import (
+    Problem,
+    SolveResult,
+    solve,
+    solve_free,
+    solve_length,
+    solve_many,
+    solve_scale_invariant,
+    solve_tension,
+    solve_tension_many,
+)
+from truespline.trajectory import TrajectoryResult, trajectory, trajectory_many
 
 __all__ = [
     "Elastica",

@@ -47,8 +47,16 @@ def _elastica_row(name, res, extra) -> CompareRow:
         return CompareRow(name, res.message)
     c = best.curve
     smp = c.sample(400)
-    return CompareRow(name, "ok", best.bending_energy, best.length, best.scale_invariant_energy,
-                      {"sigma": best.sigma, "kappa0": best.kappa0, "dkappa0": best.dkappa0, **extra(best)}, smp.points, c)
+    return CompareRow(
+        name,
+        "ok",
+        best.bending_energy,
+        best.length,
+        best.scale_invariant_energy,
+        {"sigma": best.sigma, "kappa0": best.kappa0, "dkappa0": best.dkappa0, **extra(best)},
+        smp.points,
+        c,
+    )
 
 
 def compare(start, end) -> list[CompareRow]:
@@ -72,15 +80,28 @@ def compare(start, end) -> list[CompareRow]:
 def comparison_families(start, end) -> list[CompareRow]:
     """Rows for the biarc, clothoid and cubic only (see :func:`compare`)."""
     a, b = _poses(start, end)
-    names = {"biarc": "biarc (least energy)", "clothoid": "clothoid (G1 Euler spiral)", "cubic": "cubic Bezier (energy-optimal handles)"}
+    names = {
+        "biarc": "biarc (least energy)",
+        "clothoid": "clothoid (G1 Euler spiral)",
+        "cubic": "cubic Bezier (energy-optimal handles)",
+    }
     keys = {"biarc": ("k1", "l1", "k2", "l2"), "clothoid": ("kappa0", "dkappa", "length"), "cubic": ("alpha", "beta")}
     rows = []
     for f in _core.compare_families(a, b):
         if "error" in f:
             rows.append(CompareRow(names[f["name"]], f["error"]))
         else:
-            rows.append(CompareRow(names[f["name"]], "ok", f["energy"], f["length"], f["energy"] * f["length"],
-                                   dict(zip(keys[f["name"]], f["params"])), np.asarray(f["points"])))
+            rows.append(
+                CompareRow(
+                    names[f["name"]],
+                    "ok",
+                    f["energy"],
+                    f["length"],
+                    f["energy"] * f["length"],
+                    dict(zip(keys[f["name"]], f["params"])),
+                    np.asarray(f["points"]),
+                )
+            )
     return rows
 
 
@@ -90,8 +111,15 @@ def family(row: CompareRow, drawn: bool = False):
     from truespline.schema import Family
 
     xy = {"x": row.points[:, 0].tolist(), "y": row.points[:, 1].tolist()} if drawn and row.points is not None else {}
-    return Family(family=row.family, status=row.status, energy=row.energy, length=row.length,
-                  scale_invariant_energy=row.scale_invariant_energy, params=row.params, **xy)
+    return Family(
+        family=row.family,
+        status=row.status,
+        energy=row.energy,
+        length=row.length,
+        scale_invariant_energy=row.scale_invariant_energy,
+        params=row.params,
+        **xy,
+    )
 
 
 def compare_json(start, end) -> dict:
@@ -99,5 +127,7 @@ def compare_json(start, end) -> dict:
     from truespline.schema import Pose, dump
 
     a, b = _poses(start, end)
-    return {"problem": {"start": dump(Pose(x=a[0], y=a[1], theta=a[2])), "end": dump(Pose(x=b[0], y=b[1], theta=b[2]))},
-            "families": [dump(family(r)) for r in compare(a, b)]}
+    return {
+        "problem": {"start": dump(Pose(x=a[0], y=a[1], theta=a[2])), "end": dump(Pose(x=b[0], y=b[1], theta=b[2]))},
+        "families": [dump(family(r)) for r in compare(a, b)],
+    }

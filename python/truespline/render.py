@@ -64,14 +64,17 @@ def svg_document(curves: Sequence[Elastica], tol: float = 1e-6, width_px: int = 
     """A standalone SVG drawing the curves as exact-to-`tol` Bézier paths,
     y axis up, with start (filled) and end (open) points marked."""
     boxes = [c.bounding_box() for c in curves]
-    parts, stroke = _svg_frame(min(b[0] for b in boxes), min(b[1] for b in boxes), max(b[2] for b in boxes),
-                               max(b[3] for b in boxes), width_px)
+    parts, stroke = _svg_frame(
+        min(b[0] for b in boxes), min(b[1] for b in boxes), max(b[2] for b in boxes), max(b[3] for b in boxes), width_px
+    )
     for i, c in enumerate(curves):
         col = PALETTE[i % len(PALETTE)]
         parts.append(f'<path d="{c.to_svg_path(tol)}" fill="none" stroke="{col}" stroke-width="{stroke}"/>')
         (x0, y0, _), (x1, y1, _) = c.start, c.end
         parts.append(f'<circle cx="{x0}" cy="{y0}" r="{2.5 * stroke}" fill="{col}"/>')
-        parts.append(f'<circle cx="{x1}" cy="{y1}" r="{2.5 * stroke}" fill="white" stroke="{col}" stroke-width="{stroke}"/>')
+        parts.append(
+            f'<circle cx="{x1}" cy="{y1}" r="{2.5 * stroke}" fill="white" stroke="{col}" stroke-width="{stroke}"/>'
+        )
     parts += ["</g>", "</svg>", ""]
     return "\n".join(parts)
 
@@ -84,8 +87,10 @@ def polyline_svg(polys, best: int | None = None, width_px: int = 640) -> str:
     parts, stroke = _svg_frame(min(xs), min(ys), max(xs), max(ys), width_px)
     for i, poly in enumerate(polys):
         pts = " ".join(f"{x},{y}" for x, y in poly)
-        parts.append(f'<polyline points="{pts}" fill="none" stroke="{PALETTE[i % len(PALETTE)]}" '
-                     f'stroke-width="{stroke * (2.5 if i == best else 1)}"/>')
+        parts.append(
+            f'<polyline points="{pts}" fill="none" stroke="{PALETTE[i % len(PALETTE)]}" '
+            f'stroke-width="{stroke * (2.5 if i == best else 1)}"/>'
+        )
     parts += ["</g>", "</svg>", ""]
     return "\n".join(parts)
 

@@ -54,15 +54,16 @@ class ProblemModel(_Model):
 
     def to_problem(self) -> Problem:
         """The validated core problem (raises the core's errors)."""
-        pose = (lambda p: (p.x, p.y, p.theta))
-        return Problem(pose(self.start), pose(self.end), self.model, sigma=self.sigma, length=self.length,
-                       periods=self.periods)
+        pose = lambda p: (p.x, p.y, p.theta)
+        return Problem(
+            pose(self.start), pose(self.end), self.model, sigma=self.sigma, length=self.length, periods=self.periods
+        )
 
     @classmethod
     def of(cls, p: Problem) -> "ProblemModel":
         """The JSON form of a core problem: ``sigma`` for tension, ``length``
         for fixed length, absent otherwise."""
-        pose = (lambda t: Pose(x=t[0], y=t[1], theta=t[2]))
+        pose = lambda t: Pose(x=t[0], y=t[1], theta=t[2])
         extra: dict[str, Any] = {}
         if p.sigma is not None:
             extra["sigma"] = p.sigma
@@ -154,18 +155,36 @@ def solution_model(result, i: int, **drawing) -> SolutionModel:
     """Solution ``i`` of a :class:`truespline.SolveResult` as JSON data."""
     s = result[i]
     stable = {"stable": s.stable} if result.problem.model in ("free", "length") else {}
-    return SolutionModel(sigma=s.sigma, kappa0=s.kappa0, dkappa0=s.dkappa0, length=s.length,
-                         bending_energy=s.bending_energy, total_energy=s.total_energy, inflectional=s.inflectional,
-                         periods=s.periods, end_error=s.end_error, scale_invariant_energy=s.scale_invariant_energy,
-                         objective=s.objective, regime=s.curve.regime, minimizer=i == result.minimizer_index,
-                         **stable, **drawing)
+    return SolutionModel(
+        sigma=s.sigma,
+        kappa0=s.kappa0,
+        dkappa0=s.dkappa0,
+        length=s.length,
+        bending_energy=s.bending_energy,
+        total_energy=s.total_energy,
+        inflectional=s.inflectional,
+        periods=s.periods,
+        end_error=s.end_error,
+        scale_invariant_energy=s.scale_invariant_energy,
+        objective=s.objective,
+        regime=s.curve.regime,
+        minimizer=i == result.minimizer_index,
+        **stable,
+        **drawing,
+    )
 
 
 def response(result, solutions: list[SolutionModel] | None = None, **extra) -> SolveResponse:
     """The :class:`SolveResponse` of a result (its solutions, or the given ones)."""
     sols = solutions if solutions is not None else [solution_model(result, i) for i in range(len(result))]
-    return SolveResponse(problem=ProblemModel.of(result.problem), status=result.status, message=result.message,
-                         case=result.case, solutions=sols, **extra)
+    return SolveResponse(
+        problem=ProblemModel.of(result.problem),
+        status=result.status,
+        message=result.message,
+        case=result.case,
+        solutions=sols,
+        **extra,
+    )
 
 
 def dump(model: BaseModel) -> dict:

@@ -18,7 +18,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from truespline import _core
-from truespline._core import Problem, SolveResult, Solution, solve
+from truespline._core import Problem, Solution, SolveResult, solve
 
 Sequence.register(SolveResult)
 

@@ -4,7 +4,7 @@ from (0, 0) to the positive x-axis, scaled to ΔX = 1.
 
 Costs, Δi = Ψi − Ψi−1: ``"scale_invariant"`` Σ Δi² (3.3); ``"length"``
 Σ Δi²/l at ΔX = 1 (3.1 with both constraints 3.2: Horn's free length,
-discretised); ``weights`` Σ Wi Δi² (4.2); ``barrier=(K, m)`` Σ |Δi/K|^m
+discretised); ``weights`` Σ Wi Δi² (4.2); ``barrier=(K, m)`` ``Σ |Δi/K|^m``
 (4.6–4.7, recursion corrected: see the Rust crate's ``discrete`` module).
 The numerics are in ``truespline-solvers``.
 """
@@ -58,17 +58,27 @@ class TrajectoryResult:
         null when there is none; every stationary trajectory in ``solutions``)."""
 
         def plain(s):
-            return {"psi": s["psi"].tolist(), "points": s["points"].tolist(), "lambda": s["lambda"], "cost": s["cost"],
-                    "residual": s["residual"], "stable": s["stable"]}
+            return {
+                "psi": s["psi"].tolist(),
+                "points": s["points"].tolist(),
+                "lambda": s["lambda"],
+                "cost": s["cost"],
+                "residual": s["residual"],
+                "stable": s["stable"],
+            }
 
-        top = plain(self.solutions[self.best]) if self.best is not None else {
-            "psi": None, "points": None, "lambda": None, "cost": None, "residual": None}
+        top = (
+            plain(self.solutions[self.best])
+            if self.best is not None
+            else {"psi": None, "points": None, "lambda": None, "cost": None, "residual": None}
+        )
         top.pop("stable", None)
         return {"status": self.status, "message": self.message, **top, "solutions": [plain(s) for s in self.solutions]}
 
 
-def trajectory(links: int, psi0: float, psiN: float, cost: str = "scale_invariant", weights=None, barrier=None,
-               fast: bool = False) -> TrajectoryResult:
+def trajectory(
+    links: int, psi0: float, psiN: float, cost: str = "scale_invariant", weights=None, barrier=None, fast: bool = False
+) -> TrajectoryResult:
     """Every stationary discrete trajectory with ``links`` links (N + 1 in
     the paper's notation), first direction ``psi0`` and last ``psiN``
     (radians), under ``ΔY = Σ sin Ψi = 0`` and ``ΔX > 0``, sorted by cost;
@@ -116,7 +126,7 @@ def trajectory_many(links: int, psi0, psiN, cost: str = "scale_invariant", weigh
     a = np.ascontiguousarray(np.asarray(psi0, dtype=float).ravel())
     b = np.ascontiguousarray(np.asarray(psiN, dtype=float).ravel())
     w = None if weights is None else np.asarray(weights, dtype=float).ravel().tolist()
-    bar = None if barrier is None else tuple(float(v) for v in barrier)
+    bar = None if barrier is None else (float(barrier[0]), float(barrier[1]))
     out = _core.trajectory_many_raw(links, a, b, cost, w, bar)
     psi = out["psi"]
     steps = np.stack([np.cos(psi), np.sin(psi)], axis=-1)

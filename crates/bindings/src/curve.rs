@@ -183,28 +183,43 @@ impl PyElastica {
     /// Curvature κ(s); ``s`` scalar or array, same shape out.
     fn kappa<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let c = self.inner;
-        map_values(py, s, "s", 1, move |v, o| Ok(o[0] = c.state(v)?.kappa))
+        map_values(py, s, "s", 1, move |v, o| {
+            o[0] = c.state(v)?.kappa;
+            Ok(())
+        })
     }
     /// κ'(s).
     fn dkappa<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let c = self.inner;
-        map_values(py, s, "s", 1, move |v, o| Ok(o[0] = c.state(v)?.dkappa))
+        map_values(py, s, "s", 1, move |v, o| {
+            o[0] = c.state(v)?.dkappa;
+            Ok(())
+        })
     }
     /// Tangent angle θ(s) = θ0 + ψ(s), radians, continuous.
     fn theta<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let c = self.inner;
-        map_values(py, s, "s", 1, move |v, o| Ok(o[0] = c.state(v)?.theta))
+        map_values(py, s, "s", 1, move |v, o| {
+            o[0] = c.state(v)?.theta;
+            Ok(())
+        })
     }
     /// Turning angle ψ(s) = ∫₀ˢ κ = θ(s) − θ0.
     fn psi<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let c = self.inner;
         let t0 = c.start().theta;
-        map_values(py, s, "s", 1, move |v, o| Ok(o[0] = c.state(v)?.theta - t0))
+        map_values(py, s, "s", 1, move |v, o| {
+            o[0] = c.state(v)?.theta - t0;
+            Ok(())
+        })
     }
     /// Energy function E(s) = ∫₀ˢ κ².
     fn energy<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let c = self.inner;
-        map_values(py, s, "s", 1, move |v, o| Ok(o[0] = c.state(v)?.energy))
+        map_values(py, s, "s", 1, move |v, o| {
+            o[0] = c.state(v)?.energy;
+            Ok(())
+        })
     }
     /// Point x(s): shape ``s.shape + (2,)``.
     fn point<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
@@ -344,7 +359,12 @@ impl PyElastica {
 /// ``d = D(am u | m) = ∫₀ᵘ sn²`` (DLMF 19.2.6). ``u`` scalar or array.
 #[pyfunction]
 #[pyo3(signature = (u, m, mc = None))]
-pub(crate) fn jacobi<'py>(py: Python<'py>, u: &Bound<'py, PyAny>, m: f64, mc: Option<f64>) -> PyResult<Bound<'py, PyTuple>> {
+pub(crate) fn jacobi<'py>(
+    py: Python<'py>,
+    u: &Bound<'py, PyAny>,
+    m: f64,
+    mc: Option<f64>,
+) -> PyResult<Bound<'py, PyTuple>> {
     let p = JacobiParam::new(m, mc.unwrap_or(1.0 - m)).map_err(py_err)?;
     let all = map_values(py, u, "u", 5, move |v, o| {
         let j = p.eval(v)?;

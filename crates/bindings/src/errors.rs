@@ -56,7 +56,8 @@ pub(crate) fn pose(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Pose> {
     if obj.is_instance_of::<pyo3::types::PyString>() {
         return Err(wrong());
     }
-    let items: Vec<Bound<'_, PyAny>> = obj.try_iter().map_err(|_| wrong())?.collect::<PyResult<_>>().map_err(|_| wrong())?;
+    let items: Vec<Bound<'_, PyAny>> =
+        obj.try_iter().map_err(|_| wrong())?.collect::<PyResult<_>>().map_err(|_| wrong())?;
     let [x, y, t] = items.as_slice() else { return Err(wrong()) };
     let v = |o: &Bound<'_, PyAny>| real(o, name, "three numbers (x, y, theta in radians)");
     Ok(Pose::new(v(x)?, v(y)?, v(t)?))
@@ -70,7 +71,12 @@ pub(crate) fn count(obj: &Bound<'_, PyAny>, name: &'static str, lo: u64, hi: u64
     }
     match obj.extract::<i128>() {
         Ok(v) if (lo as i128..=hi as i128).contains(&v) => Ok(v as u64),
-        _ => Err(py_err(Error::OutOfBounds { name, value: obj.extract::<f64>().unwrap_or(f64::INFINITY), lo: lo as f64, hi: hi as f64 })),
+        _ => Err(py_err(Error::OutOfBounds {
+            name,
+            value: obj.extract::<f64>().unwrap_or(f64::INFINITY),
+            lo: lo as f64,
+            hi: hi as f64,
+        })),
     }
 }
 

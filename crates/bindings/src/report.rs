@@ -15,7 +15,10 @@ use truespline_core::Pose;
 /// parameter, points`` ((k, 2) array).
 #[pyfunction]
 #[pyo3(signature = (arcs = vec![3, 4, 5, 6, 8, 16, 32, 64]))]
-pub(crate) fn horn_comparisons<'py>(py: Python<'py>, arcs: Vec<usize>) -> PyResult<Vec<Bound<'py, pyo3::types::PyDict>>> {
+pub(crate) fn horn_comparisons<'py>(
+    py: Python<'py>,
+    arcs: Vec<usize>,
+) -> PyResult<Vec<Bound<'py, pyo3::types::PyDict>>> {
     use truespline_solvers as s;
     let mut curves =
         vec![s::semicircle(), s::two_arc().map_err(py_err)?, s::best_ellipse().map_err(py_err)?, s::cornu()];

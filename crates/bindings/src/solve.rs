@@ -95,7 +95,8 @@ impl PyProblem {
     fn __hash__(&self) -> u64 {
         let (a, b) = (self.inner.start, self.inner.end);
         let param = self.sigma().or(self.length()).unwrap_or(0.0);
-        hash_f64s(&[a.x, a.y, a.theta, b.x, b.y, b.theta, param, self.inner.periods.into()]) ^ (self.model().len() as u64)
+        hash_f64s(&[a.x, a.y, a.theta, b.x, b.y, b.theta, param, self.inner.periods.into()])
+            ^ (self.model().len() as u64)
     }
     fn __repr__(&self) -> String {
         let param = match self.inner.model {
@@ -316,12 +317,16 @@ impl PySolved {
                 (0..idx.slicelength).map(|k| self.solution(py, (idx.start + k as isize * idx.step) as usize)).collect();
             return Ok(picked.into_pyobject(py)?.into_any());
         }
-        let i: isize = index.extract().map_err(|_| PyTypeError::new_err("solution indices must be integers or slices"))?;
+        let i: isize =
+            index.extract().map_err(|_| PyTypeError::new_err("solution indices must be integers or slices"))?;
         let j = if i < 0 { i + n as isize } else { i };
         if !(0..n as isize).contains(&j) {
             return Err(PyIndexError::new_err(format!("solution index {i} out of range for {n} solution(s)")));
         }
         Ok(self.solution(py, j as usize).into_bound(py).into_any())
+    }
+    fn __iter__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        Ok(pyo3::types::PyList::new(py, self.solutions(py))?.as_any().try_iter()?.into_any())
     }
     /// The JSON form shared by the CLI and the server (radians), from
     /// ``truespline.schema``.
@@ -413,9 +418,8 @@ pub(crate) fn solve_many_raw<'py>(
         None => 1,
     };
     let at = |a: &numpy::ndarray::ArrayViewD<'_, f64>, i: usize| Pose::new(a[[i, 0]], a[[i, 1]], a[[i, 2]]);
-    let rows: Vec<(Pose, Pose, Option<f64>, Option<f64>)> = (0..n)
-        .map(|i| (at(&sa, i), at(&ea, i), sigma.as_ref().map(|v| v[i]), length.as_ref().map(|v| v[i])))
-        .collect();
+    let rows: Vec<(Pose, Pose, Option<f64>, Option<f64>)> =
+        (0..n).map(|i| (at(&sa, i), at(&ea, i), sigma.as_ref().map(|v| v[i]), length.as_ref().map(|v| v[i]))).collect();
     let results: Vec<Result<Solved, String>> = py.allow_threads(|| {
         rows.par_iter()
             .map(|&(a, b, s, l)| {

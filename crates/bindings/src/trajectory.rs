@@ -10,7 +10,12 @@ use rayon::prelude::*;
 use truespline_solvers::{Cost, Trajectory, MAX_LINKS};
 
 /// The cost and link count from their Python form, checked.
-fn cost_of(links: &Bound<'_, PyAny>, cost: &str, weights: Option<Vec<f64>>, barrier: Option<(f64, f64)>) -> PyResult<(usize, Cost)> {
+fn cost_of(
+    links: &Bound<'_, PyAny>,
+    cost: &str,
+    weights: Option<Vec<f64>>,
+    barrier: Option<(f64, f64)>,
+) -> PyResult<(usize, Cost)> {
     let links = count(links, "links", 2, MAX_LINKS as u64)? as usize;
     Ok((links, Cost::new(cost, weights, barrier).map_err(py_err)?))
 }
@@ -36,7 +41,6 @@ fn trajectory_dict<'py>(py: Python<'py>, t: &Trajectory) -> PyResult<Bound<'py, 
 /// (4.2) or ``barrier = (K, m)`` (4.7) select the variants.
 #[pyfunction]
 #[pyo3(signature = (links, psi0, psi_n, cost = "scale_invariant", weights = None, barrier = None, fast = false))]
-#[allow(clippy::too_many_arguments)]
 pub(crate) fn trajectory_raw<'py>(
     py: Python<'py>,
     links: &Bound<'py, PyAny>,
@@ -49,7 +53,8 @@ pub(crate) fn trajectory_raw<'py>(
 ) -> PyResult<(&'static str, String, Option<usize>, Vec<Bound<'py, PyDict>>)> {
     let (psi0, psi_n) = (real(psi0, "psi0", "a number (radians)")?, real(psi_n, "psiN", "a number (radians)")?);
     let (links, c) = cost_of(links, cost, weights, barrier)?;
-    let set = py.allow_threads(|| truespline_solvers::solve_trajectories(links, psi0, psi_n, &c, fast)).map_err(py_err)?;
+    let set =
+        py.allow_threads(|| truespline_solvers::solve_trajectories(links, psi0, psi_n, &c, fast)).map_err(py_err)?;
     let dicts = set.solutions.iter().map(|t| trajectory_dict(py, t)).collect::<PyResult<_>>()?;
     Ok((set.status.name(), set.message(), set.minimizer, dicts))
 }

@@ -101,7 +101,12 @@ const INV_PHI: f64 = 0.618_033_988_749_894_8;
 ///
 /// # Errors
 /// The first error `g` returns.
-pub fn golden_min<E>(mut g: impl FnMut(f64) -> Result<f64, E>, lo: f64, hi: f64, steps: usize) -> Result<(f64, f64), E> {
+pub fn golden_min<E>(
+    mut g: impl FnMut(f64) -> Result<f64, E>,
+    lo: f64,
+    hi: f64,
+    steps: usize,
+) -> Result<(f64, f64), E> {
     let (mut lo, mut hi) = (lo, hi);
     let (mut x1, mut x2) = (hi - INV_PHI * (hi - lo), lo + INV_PHI * (hi - lo));
     let (mut f1, mut f2) = (g(x1)?, g(x2)?);

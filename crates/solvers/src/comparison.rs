@@ -11,8 +11,8 @@
 //! Written here: these are Horn's own constructions (no library has them);
 //! the root finding is plain bisection, run to the last bit.
 
-use std::f64::consts::{FRAC_PI_2, PI};
 use std::convert::Infallible;
+use std::f64::consts::{FRAC_PI_2, PI};
 use truespline_core::{golden_min, wrap_angle, ChordFrame, Error, Pose};
 
 /// A comparison curve (one quadrant, width 1).

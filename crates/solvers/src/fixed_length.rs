@@ -27,9 +27,9 @@
 
 use crate::discrete::{link_angles, lowest_by_bisection, tridiag};
 use crate::free::{StationaryCurve, StationaryResult};
-use crate::stability::verdict;
 use crate::interpolant::{dedupe_and_sort, Interpolant, Origin};
 use crate::problem::check_periods;
+use crate::stability::verdict;
 use crate::tension::solve_tension;
 use nalgebra::{Matrix4, Vector4};
 use std::f64::consts::{PI, TAU};
@@ -134,8 +134,8 @@ impl Frame {
                 jac[i][j] = (ra[i] - rb[i]) / (2.0 * h);
             }
         }
-        for i in 0..3 {
-            jac[i][LEN] = at.dl[i];
+        for (row, dl) in jac.iter_mut().zip(at.dl) {
+            row[LEN] = dl;
         }
         Some(jac)
     }
@@ -354,7 +354,7 @@ pub fn end_layer_tension(start: Pose, end: Pose, length: f64) -> Option<f64> {
     // The shorter way round: |ψ| ≤ π.
     let turn = |p: f64| (0.25 * p.abs()).sin().powi(2);
     let a = 4.0 * (turn(psi0) + turn(psi1)) / (length / d - 1.0);
-    (a.is_finite() && a > 0.0).then(|| 2.0 * a * a)
+    (a.is_finite() && a > 0.0).then_some(2.0 * a * a)
 }
 
 /// The chord `d` and the end tangent angles relative to it, in (−π, π].

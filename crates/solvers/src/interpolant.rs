@@ -83,11 +83,7 @@ impl Interpolant {
 
 /// Remove repeats (the same curve found from two objectives or twice), drop
 /// curves longer than `periods` periods, sort by `energy` (ties by length).
-pub(crate) fn dedupe_and_sort(
-    found: &mut Vec<Interpolant>,
-    periods: u32,
-    energy: impl Fn(&Interpolant) -> f64,
-) {
+pub(crate) fn dedupe_and_sort(found: &mut Vec<Interpolant>, periods: u32, energy: impl Fn(&Interpolant) -> f64) {
     found.retain(|s| {
         let t = s.curve.period();
         let limit = if t.is_finite() { periods as f64 * t * (1.0 + 1e-9) } else { f64::INFINITY };

@@ -332,7 +332,14 @@ impl Solved {
 }
 
 /// Why no curve of `model` joins the poses, in words.
-fn no_solution_message(model: Model, start: Pose, end: Pose, periods: u32, reason: Option<Reason>, case: Option<Case>) -> String {
+fn no_solution_message(
+    model: Model,
+    start: Pose,
+    end: Pose,
+    periods: u32,
+    reason: Option<Reason>,
+    case: Option<Case>,
+) -> String {
     let unresolvable = match reason {
         Some(Reason::Unresolvable { tension }) => Some(tension),
         _ => None,

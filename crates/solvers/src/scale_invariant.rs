@@ -28,9 +28,9 @@
 //! `C* = (ΔΨ)²`, the equality case of 2.12) and the straight line are
 //! checked directly. Each curve is then scaled to the caller's chord.
 
-use crate::roots::zeros_between;
-use crate::problem::check_periods;
 use crate::interpolant::{dedupe_and_sort, Interpolant, Origin};
+use crate::problem::check_periods;
+use crate::roots::zeros_between;
 use crate::tension::CELLS;
 use std::f64::consts::{PI, TAU};
 use truespline_core::{ChordFrame, Elastica, Error, Pose};

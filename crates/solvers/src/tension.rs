@@ -298,6 +298,10 @@ impl Search {
     }
 }
 
+/// One objective's search: the objective, its intervals, the cuts (zeros of
+/// (40) and special values (45)) and the width of the whole search range.
+type Family = (Objective, Vec<(f64, f64)>, Vec<f64>, f64);
+
 /// `n · bound(σ/n²)`: the κ_m bound when L ≤ nT (T ≥ 1/n), by scaling.
 fn bound_for_periods(sigma: f64, n: u32) -> Result<f64, Error> {
     let n = n as f64;
@@ -352,7 +356,7 @@ pub fn solve_tension_sampled(
     };
     let mut search = Search { norm, case3_k0: Vec::new(), evaluations: 0, start, end, sigma };
     // (objective, intervals, cuts: zeros of (40) and special values (45), width of the whole search range)
-    let mut families: Vec<(Objective, Vec<(f64, f64)>, Vec<f64>, f64)> = Vec::new();
+    let mut families: Vec<Family> = Vec::new();
     let mut specials = special_values(&norm);
     if s == 0.0 {
         // At σ = 0, κ0 → 0 is a pole of f (the length grows without bound,
@@ -381,13 +385,12 @@ pub fn solve_tension_sampled(
         Case::Three => {
             let k0s = case3_kappa0(&norm);
             let dk_max = 0.5 * (bound * bound - s).max(0.0);
-            for i in 0..k0s.len() {
-                if k0s[i].abs() <= bound {
+            for (i, &k0) in k0s.iter().enumerate() {
+                if k0.abs() <= bound {
                     // κ0' ranges over ±(bound² − σ)/2, far wider than where solutions
                     // lie: sample 8 times as densely (case 3 data are exceptional).
                     // Where κ0² = σ, κ0' = 0 is the circle or line: L is undetermined
                     // there and f has a pole; split the interval at it.
-                    let k0 = k0s[i];
                     let mut cuts = if (k0 * k0 - s).abs() <= 1e-12 * (1.0 + s) { vec![0.0] } else { Vec::new() };
                     // The borderline crossings (κ_m² = 2σ, where f has logarithmic
                     // cusps; the zeros of (40) in case 1): N = 4κ0'² + κ0²(κ0² − 2σ) = 0.

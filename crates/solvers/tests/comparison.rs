@@ -105,6 +105,6 @@ fn multi_arc_curves_reproduce_horn_and_converge_to_the_exact_curve() {
     }
 }
 
-/// Γ(1/4) to 17 digits (Horn quotes 3.6256099082…): the exact curve's
+/// Γ(1/4) to double precision (Horn quotes 3.6256099082…): the exact curve's
 /// quadrant energy is 1/c², c = Γ(1/4)²/(2π)^{3/2}.
-const GAMMA_QUARTER: f64 = 3.625_609_908_221_908_3;
+const GAMMA_QUARTER: f64 = 3.625_609_908_221_908;

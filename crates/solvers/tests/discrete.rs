@@ -34,6 +34,8 @@ fn symmetric_data_give_the_regular_polygon_arc() {
 }
 
 #[test]
+// Test data: -1.5707963 is an angle near -pi/2 on purpose, not the constant.
+#[allow(clippy::approx_constant)]
 fn every_solution_is_a_kkt_point_above_the_bound_and_shooting_reproduces_it() {
     let mut count = 0;
     for links in [4, 10, 30, 100] {

@@ -29,7 +29,9 @@ fn worked_example() {
     println!("evaluations {}", r.evaluations);
     // The paper's solution of f2 (κ0 = −4.852 in its normalisation, |P| = 1.00022 here).
     let d = r.normalized.chord;
-    assert!(r.solutions.iter().any(|s| s.origin == Origin::Tension(Objective::Case1Minus) || s.origin == Origin::Tension(Objective::Case1Plus)));
+    assert!(r.solutions.iter().any(
+        |s| s.origin == Origin::Tension(Objective::Case1Minus) || s.origin == Origin::Tension(Objective::Case1Plus)
+    ));
     assert!(r.solutions.iter().any(|s| (s.curve.kappa0() * d + 4.852).abs() < 5e-3), "kappa0 = -4.852 found");
 }
 
@@ -41,6 +43,8 @@ fn normalized_paper() -> truespline_solvers::Normalized {
 }
 
 #[test]
+// The paper's printed roots include −2.718, a root of (40), not e.
+#[allow(clippy::approx_constant)]
 fn worked_example_intermediate_numbers() {
     let n = normalized_paper();
     // Î with the paper's bound 11.5: [−11.5, −2.71] ∪ [−0.356, 11.5] (BW prints

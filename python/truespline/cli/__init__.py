@@ -26,7 +26,9 @@ def parse_pose(text: str) -> tuple[float, float, float]:
     try:
         x, y, deg = (float(p) for p in parts)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected X,Y,DEG (three numbers separated by commas), got {text!r}") from None
+        raise argparse.ArgumentTypeError(
+            f"expected X,Y,DEG (three numbers separated by commas), got {text!r}"
+        ) from None
     if not all(math.isfinite(v) for v in (x, y, deg)):
         raise argparse.ArgumentTypeError(f"pose values must be finite numbers, got {text!r}")
     return x, y, math.radians(deg)

@@ -6,10 +6,13 @@ from __future__ import annotations
 def register(sub) -> None:
     from truespline.cli import parse_pose
 
-    p = sub.add_parser("compare", help="elastica next to biarc, clothoid and cubic between two poses",
-                       description="Energy int(kappa^2), length and L*int(kappa^2) of the free-length and scale-invariant "
-                       "elastica and of the least-energy biarc, the G1 clothoid and the least-energy cubic between "
-                       "--start and --end (angles in degrees; JSON in radians).")
+    p = sub.add_parser(
+        "compare",
+        help="elastica next to biarc, clothoid and cubic between two poses",
+        description="Energy int(kappa^2), length and L*int(kappa^2) of the free-length and scale-invariant "
+        "elastica and of the least-energy biarc, the G1 clothoid and the least-energy cubic between "
+        "--start and --end (angles in degrees; JSON in radians).",
+    )
     p.add_argument("--start", type=parse_pose, required=True, metavar="X,Y,DEG")
     p.add_argument("--end", type=parse_pose, required=True, metavar="X,Y,DEG")
     p.add_argument("--json", action="store_true", help="print JSON (radians)")

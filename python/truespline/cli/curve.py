@@ -21,11 +21,15 @@ def register(sub) -> None:
     p.add_argument("--kappa0", type=finite_float, required=True, help="curvature at the start")
     p.add_argument("--dkappa0", type=finite_float, required=True, help="curvature derivative at the start")
     p.add_argument("--length", type=finite_float, required=True, help="arc length L >= 0")
-    p.add_argument("--start", type=parse_pose, default=(0.0, 0.0, 0.0), metavar="X,Y,DEG", help="start pose (default 0,0,0)")
+    p.add_argument(
+        "--start", type=parse_pose, default=(0.0, 0.0, 0.0), metavar="X,Y,DEG", help="start pose (default 0,0,0)"
+    )
     p.add_argument("--json", action="store_true", help="print JSON (radians) instead of text")
     p.add_argument("--svg", metavar="FILE", help="write an SVG drawing (exact Bezier path)")
     p.add_argument("--png", metavar="FILE", help="write a PNG of the curve and its curvature")
-    p.add_argument("--tol", type=finite_float, default=1e-6, help="Bezier distance tolerance for SVG output (default 1e-6)")
+    p.add_argument(
+        "--tol", type=finite_float, default=1e-6, help="Bezier distance tolerance for SVG output (default 1e-6)"
+    )
     p.add_argument("--samples", type=int, default=0, help="also list this many points (JSON 'points')")
     p.set_defaults(run=run)
 

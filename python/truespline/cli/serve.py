@@ -4,8 +4,11 @@ from __future__ import annotations
 
 
 def register(sub) -> None:
-    p = sub.add_parser("serve", help="the browser editor: drag the ends, see every minimal-energy curve live",
-                       description="Serve the editor and its JSON API (POST /api/solve, GET /api/health).")
+    p = sub.add_parser(
+        "serve",
+        help="the browser editor: drag the ends, see every minimal-energy curve live",
+        description="Serve the editor and its JSON API (POST /api/solve, GET /api/health).",
+    )
     p.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1, this machine only)")
     p.add_argument("--port", type=int, default=8765, help="port (default 8765)")
     p.set_defaults(run=run)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 
 def register(sub) -> None:
+    from truespline import LIMITS
     from truespline.cli import finite_float, parse_pose
 
     p = sub.add_parser(
@@ -18,10 +19,27 @@ def register(sub) -> None:
     p.add_argument("--end", type=parse_pose, required=True, metavar="X,Y,DEG")
     model = p.add_mutually_exclusive_group(required=True)
     model.add_argument("--tension", type=finite_float, metavar="S", help="tension sigma >= 0")
-    model.add_argument("--scale-invariant", action="store_true", help="free length, energy L*int(kappa^2) (Bruckstein-Netravali 2.8)")
-    model.add_argument("--free", action="store_true", help="free length, energy int(kappa^2) (Horn): stationary curves and their stability")
-    model.add_argument("--length", type=finite_float, metavar="L", help="fixed length L, energy int(kappa^2) (Kallay): sigma is the multiplier")
-    p.add_argument("--periods", type=int, default=1, metavar="N", help="longest solution in periods of kappa (1..64, default 1)")
+    model.add_argument(
+        "--scale-invariant", action="store_true", help="free length, energy L*int(kappa^2) (Bruckstein-Netravali 2.8)"
+    )
+    model.add_argument(
+        "--free",
+        action="store_true",
+        help="free length, energy int(kappa^2) (Horn): stationary curves and their stability",
+    )
+    model.add_argument(
+        "--length",
+        type=finite_float,
+        metavar="L",
+        help="fixed length L, energy int(kappa^2) (Kallay): sigma is the multiplier",
+    )
+    p.add_argument(
+        "--periods",
+        type=int,
+        default=1,
+        metavar="N",
+        help=f"longest solution in periods of kappa (1..{LIMITS['max_periods']}, default 1)",
+    )
     p.add_argument("--json", action="store_true", help="print JSON (radians)")
     p.add_argument("--svg", metavar="FILE", help="write an SVG of all solutions")
     p.add_argument("--png", metavar="FILE", help="write a PNG of all solutions and their curvature")
@@ -57,12 +75,16 @@ def run(args) -> int:
         return 0
     print(f"{res.status}: {res.message}")
     if curves:
-        print(f"{'#':>2} {'sigma':>12} {'kappa0':>14} {'dkappa0':>14} {'length':>12} {'bending E':>12} {'total E':>12} "
-              f"{'L*bending E':>12} {'periods':>8} {'stable':>7}  regime")
+        print(
+            f"{'#':>2} {'sigma':>12} {'kappa0':>14} {'dkappa0':>14} {'length':>12} {'bending E':>12} {'total E':>12} "
+            f"{'L*bending E':>12} {'periods':>8} {'stable':>7}  regime"
+        )
         for i, s in enumerate(res):
-            print(f"{i:>2} {s.sigma:12.8g} {s.kappa0:14.8g} {s.dkappa0:14.8g} {s.length:12.8g} {s.bending_energy:12.8g} "
-                  f"{s.total_energy:12.8g} {s.scale_invariant_energy:12.8g} {s.periods:8.4f} {('-' if s.stable is None else str(s.stable)):>7}  {s.curve.regime}"
-                  f"{'  (minimiser)' if i == res.minimizer_index else ''}")
+            print(
+                f"{i:>2} {s.sigma:12.8g} {s.kappa0:14.8g} {s.dkappa0:14.8g} {s.length:12.8g} {s.bending_energy:12.8g} "
+                f"{s.total_energy:12.8g} {s.scale_invariant_energy:12.8g} {s.periods:8.4f} {('-' if s.stable is None else str(s.stable)):>7}  {s.curve.regime}"
+                f"{'  (minimiser)' if i == res.minimizer_index else ''}"
+            )
     for name in (args.svg, args.png):
         if name and curves:
             print(f"wrote {name}")

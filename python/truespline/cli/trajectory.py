@@ -54,9 +54,14 @@ def run(args) -> int:
     from truespline.render import polyline_svg
     from truespline.trajectory import trajectory
 
-    res = trajectory(args.links, math.radians(args.start_angle), math.radians(args.end_angle),
-                     cost="length" if args.length_constrained else "scale_invariant",
-                     weights=args.weights, barrier=args.barrier)
+    res = trajectory(
+        args.links,
+        math.radians(args.start_angle),
+        math.radians(args.end_angle),
+        cost="length" if args.length_constrained else "scale_invariant",
+        weights=args.weights,
+        barrier=args.barrier,
+    )
     if args.svg and res.solutions:
         with open(args.svg, "w", encoding="utf-8") as f:
             f.write(polyline_svg([s["points"] for s in res.solutions], res.best))
@@ -66,9 +71,10 @@ def run(args) -> int:
     print(f"{res.status}: {res.message}")
     for i, s in enumerate(res.solutions):
         mark = "  (minimiser)" if i == res.best else ""
-        print(f"{i:>2} cost {s['cost']:.12g}  lambda {s['lambda']:.8g}  residual {s['residual']:.1e}  "
-              f"{'stable' if s['stable'] else 'unstable'}{mark}")
+        print(
+            f"{i:>2} cost {s['cost']:.12g}  lambda {s['lambda']:.8g}  residual {s['residual']:.1e}  "
+            f"{'stable' if s['stable'] else 'unstable'}{mark}"
+        )
     if args.svg and res.solutions:
         print(f"wrote {args.svg}")
     return 0
-

@@ -28,7 +28,9 @@ def table(headers, rows, left=1) -> str:
     """An HTML table; the first `left` columns are left-aligned text."""
     h = "".join(f'<th class="{"l" if i < left else ""}">{html.escape(str(x))}</th>' for i, x in enumerate(headers))
     body = "".join(
-        "<tr>" + "".join(f'<td class="{"l" if i < left else ""}">{html.escape(str(x))}</td>' for i, x in enumerate(r)) + "</tr>"
+        "<tr>"
+        + "".join(f'<td class="{"l" if i < left else ""}">{html.escape(str(x))}</td>' for i, x in enumerate(r))
+        + "</tr>"
         for r in rows
     )
     return f"<table><tr>{h}</tr>{body}</table>"

@@ -37,10 +37,20 @@ def _continuous() -> str:
     for p0, p1 in [(PI / 2, -PI / 2), (0.6, -0.6), (0.3, 0.1), (-0.7, 0.2), (1.0, 0.5), (PI / 2, PI / 2)]:
         res = solve_scale_invariant((0.0, 0.0, p0), (1.0, 0.0, p1))
         b = res.minimizer
+        assert b is not None, "symmetric data have a minimiser"
         turn = float(b.curve.theta(b.length) - b.curve.theta(0.0))
         disc = [(n - 1) * trajectory(n, p0, p1).cost for n in (10, 100, 1000)]
-        rows.append([f"({p0:.4g}, {p1:.4g})", len(res), b.curve.regime, f"{b.scale_invariant_energy:.10f}", f"{turn * turn:.10f}",
-                     f"{b.sigma * b.length - b.bending_energy:.1e}"] + [f"{d:.6f}" for d in disc])
+        rows.append(
+            [
+                f"({p0:.4g}, {p1:.4g})",
+                len(res),
+                b.curve.regime,
+                f"{b.scale_invariant_energy:.10f}",
+                f"{turn * turn:.10f}",
+                f"{b.sigma * b.length - b.bending_energy:.1e}",
+            ]
+            + [f"{d:.6f}" for d in disc]
+        )
     return (
         "<h3>Continuous curves of least C* = L·∫κ² (eqs. 2.8–2.12)</h3>"
         "<p>Unit chord, tangent angles Ψ0, Ψ1 relative to it. Every stationary curve is an elastica with "
@@ -50,7 +60,20 @@ def _continuous() -> str:
         "arcs of symmetric data) and to the discrete optimum (N+1 links, N·C*_D with N turns). "
         "Misprints corrected: the induced ΔX below (2.9) is ∫cos Ψ, and the first integral (2.11) is "
         "Ψ'² = λ sin Ψ + η.</p>"
-        + table(["(Ψ0, Ψ1)", "solutions", "minimiser", "C*", "(ΔΨ)²", "σL − ∫κ²", "discrete, 10 links", "100 links", "1000 links"], rows)
+        + table(
+            [
+                "(Ψ0, Ψ1)",
+                "solutions",
+                "minimiser",
+                "C*",
+                "(ΔΨ)²",
+                "σL − ∫κ²",
+                "discrete, 10 links",
+                "100 links",
+                "1000 links",
+            ],
+            rows,
+        )
         + "<p class='note'>The discrete optimum converges to the continuous one at first order in N (measured order "
         "1.00 between 640 and 1280 links, tests/test_scale_invariant.py): the discrete end directions are those "
         "of the first and last links, half a link from the ends.</p>"
@@ -145,24 +168,40 @@ def _weights_and_barrier(out_dir) -> str:
 def build(out_dir: str) -> str:
     from truespline.report import table
 
-    parts = [_continuous(), "<h3>Discrete optimal trajectories: figures 3–8</h3><p>Panel (a): the minimiser for each "
-             "end direction ΨN on a grid over (−π, π), scaled to ΔX = 1. Panels (b), (c): the paper's shooting "
-             "functions (3.6) over its Ψ1 range for its λ values; trajectories are where δ = 0 with ψ in [−π, π] "
-             "(shaded).</p>"]
+    parts = [
+        _continuous(),
+        "<h3>Discrete optimal trajectories: figures 3–8</h3><p>Panel (a): the minimiser for each "
+        "end direction ΨN on a grid over (−π, π), scaled to ΔX = 1. Panels (b), (c): the paper's shooting "
+        "functions (3.6) over its Ψ1 range for its λ values; trajectories are where δ = 0 with ψ in [−π, π] "
+        "(shaded).</p>",
+    ]
     rows = []
     for fig, p0, links, lam, p1r in FIGURES:
         name, measured = _family(fig, p0, links, lam, p1r, out_dir)
         parts.append(f"<img src='{name}' alt='figure {fig}'>")
         m1 = [m[0] for m in measured]
         ml = [m[1] for m in measured]
-        rows.append([fig, f"{p0:.4f}", links, f"[{p1r[0]:.4f}, {p1r[1]:.4f}]", f"[{min(m1):.4f}, {max(m1):.4f}]",
-                     f"[{lam[0]}, {lam[1]}]", f"[{min(ml):.5f}, {max(ml):.5f}]"])
+        rows.append(
+            [
+                fig,
+                f"{p0:.4f}",
+                links,
+                f"[{p1r[0]:.4f}, {p1r[1]:.4f}]",
+                f"[{min(m1):.4f}, {max(m1):.4f}]",
+                f"[{lam[0]}, {lam[1]}]",
+                f"[{min(ml):.5f}, {max(ml):.5f}]",
+            ]
+        )
     parts.append(
         "<p>Ranges of the first direction Ψ1 and of λ (the multiplier of Σ sin Ψi in (3.4), unit links): the paper's "
         "captions (the ranges it plotted) next to those of our minimisers to "
         f"{len(END_ANGLES)} end directions over (−π, π). The paper's summary: about π/2 around Ψ0 and λ in "
         "[−1, 1] for 10 links; about 0.2 rad and λ in [−0.01, 0.01] for 100 links.</p>"
-        + table(["figure", "Ψ0", "links", "Ψ1 range (paper)", "Ψ1 range (ours)", "λ range (paper)", "λ range (ours)"], rows, left=0)
+        + table(
+            ["figure", "Ψ0", "links", "Ψ1 range (paper)", "Ψ1 range (ours)", "λ range (paper)", "λ range (ours)"],
+            rows,
+            left=0,
+        )
     )
     parts.append(_weights_and_barrier(out_dir))
     return "<h2>Bruckstein &amp; Netravali: scale-invariant energy and discrete trajectories</h2>" + "".join(parts)

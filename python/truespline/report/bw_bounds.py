@@ -25,8 +25,13 @@ def build(out_dir: str) -> str:
     b = np.array([kappa_m_bound(v)[0] for v in s])
     fig, ax = plt.subplots(figsize=(6.5, 3.6))
     ax.plot(s, b, color="#0072B2", label="optimal bound of eq. 37 (ours)")
-    ax.step([0] + [p[0] for p in PAPER_TABLE], [PAPER_TABLE[0][1]] + [p[1] for p in PAPER_TABLE], where="pre",
-            color="#D55E00", label="BW's table")
+    ax.step(
+        [0] + [p[0] for p in PAPER_TABLE],
+        [PAPER_TABLE[0][1]] + [p[1] for p in PAPER_TABLE],
+        where="pre",
+        color="#D55E00",
+        label="BW's table",
+    )
     ax.set_xscale("symlog", linthresh=1)
     ax.set_xlabel("σ (chord 1)")
     ax.set_ylabel("bound on |κ_m|")

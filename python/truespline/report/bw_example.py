@@ -44,7 +44,10 @@ def build(out_dir: str) -> str:
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.3))
     k = np.linspace(-11.5, 11.5, 4001)
     colors = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9"]
-    for ax, branch, roots, name in [(axes[0], "plus", r1, "f1 (κ1 = (−V¹ + √·)/P²)"), (axes[1], "minus", r2, "f2 (κ1 = (−V¹ − √·)/P²)")]:
+    for ax, branch, roots, name in [
+        (axes[0], "plus", r1, "f1 (κ1 = (−V¹ + √·)/P²)"),
+        (axes[1], "minus", r2, "f2 (κ1 = (−V¹ − √·)/P²)"),
+    ]:
         f = np.array(_core.tension_objective(start, end, sigma, branch, k.tolist()))
         ax.plot(k, f, color="0.2", lw=1.0)
         ax.axhline(0, color="0.6", lw=0.7)
@@ -75,11 +78,32 @@ def build(out_dir: str) -> str:
         ["roots of (40) for f1, R1", fmt(PAPER["R1"]), fmt(r1)],
         ["roots of (40) for f2, R2", fmt(PAPER["R2"]), fmt(r2)],
         ["special values (45)", fmt(PAPER["special"]), fmt(special)],
-        ["solution of f2", f"{PAPER['solution']}", ", ".join(f"{s.kappa0 * chord:.4f}" for s in res if s.objective == "case1_minus")],
-        ["solutions of f1", "(not discussed)", ", ".join(f"{s.kappa0 * chord:.4f}" for s in res if s.objective == "case1_plus")],
+        [
+            "solution of f2",
+            f"{PAPER['solution']}",
+            ", ".join(f"{s.kappa0 * chord:.4f}" for s in res if s.objective == "case1_minus"),
+        ],
+        [
+            "solutions of f1",
+            "(not discussed)",
+            ", ".join(f"{s.kappa0 * chord:.4f}" for s in res if s.objective == "case1_plus"),
+        ],
     ]
-    sol_rows = [[i, s.objective, f"{s.kappa0:.8f}", f"{s.dkappa0:.8f}", f"{s.length:.8f}", f"{s.bending_energy:.8f}",
-                 f"{s.total_energy:.8f}", s.curve.regime, f"{s.periods:.4f}", f"{s.end_error:.1e}"] for i, s in enumerate(res)]
+    sol_rows = [
+        [
+            i,
+            s.objective,
+            f"{s.kappa0:.8f}",
+            f"{s.dkappa0:.8f}",
+            f"{s.length:.8f}",
+            f"{s.bending_energy:.8f}",
+            f"{s.total_energy:.8f}",
+            s.curve.regime,
+            f"{s.periods:.4f}",
+            f"{s.end_error:.1e}",
+        ]
+        for i, s in enumerate(res)
+    ]
     return (
         "<h2>Brunnett–Wendt: the worked example (section 5, figure 1)</h2>"
         f"<p>P = {P}, V = {V}, σ = {SIGMA} (normalised; the printed data are rounded to 3 digits, so |P| = {chord:.5f}; "
@@ -89,7 +113,9 @@ def build(out_dir: str) -> str:
         "dots the zeros that are solutions.</p>"
         + table(["quantity", "paper", "truespline"], rows)
         + '<img src="bw_example.svg" alt="BW figure 1">'
-        + table(["#", "objective", "κ0", "κ0'", "L", "∫κ²", "∫κ²+σ", "regime", "periods", "end error"], sol_rows, left=2)
+        + table(
+            ["#", "objective", "κ0", "κ0'", "L", "∫κ²", "∫κ²+σ", "regime", "periods", "end error"], sol_rows, left=2
+        )
         + "<p>How this relates to the paper's text: BW's walk-through follows only the second objective function f2, "
         "and its statement that κ0 = −4.852 is 'the only solution found' refers to f2. The complete list has "
         f"{len(res)} solutions of length ≤ one period: the f2 zero −4.852 and "

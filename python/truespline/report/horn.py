@@ -50,8 +50,21 @@ def _comparison(cur, out_dir):
     for c in curves:
         e, l, h, p = HORN_COMPARISON[c["name"]]
         param = {"two arcs": f"θ = {c['parameter']:.9f}", "ellipse": f"e = {c['parameter']:.7f}"}.get(c["name"], "")
-        rows.append([c["name"], e, f"{c['energy']:.10f}", f"{c['energy'] / (math.pi / 2):.8f}", l, f"{c['length']:.8f}", h,
-                     f"{c['height']:.8f}", p, param, f"{c['energy'] / exact_e - 1:.2e}"])
+        rows.append(
+            [
+                c["name"],
+                e,
+                f"{c['energy']:.10f}",
+                f"{c['energy'] / (math.pi / 2):.8f}",
+                l,
+                f"{c['length']:.8f}",
+                h,
+                f"{c['height']:.8f}",
+                p,
+                param,
+                f"{c['energy'] / exact_e - 1:.2e}",
+            ]
+        )
     plt = pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(13, 5.2))
     ex = _exact_quadrant(cur)
@@ -76,7 +89,22 @@ def _comparison(cur, out_dir):
         "(SciPy BFGS, in the tests) finds our values, and ours converge to the exact energy at O(1/n²) (the error drops "
         "four-fold per doubling). His energy ratios for the ellipse (0.93422368) and the Cornu curve (0.9178877) are his "
         "rounded energies divided by π/2; ours are 0.934223701 and 0.917887812.</p>"
-        + table(["curve", "E (Horn)", "E", "E/(π/2)", "L (Horn)", "L", "H (Horn)", "H", "parameter (Horn)", "parameter", "E/E_exact − 1"], rows)
+        + table(
+            [
+                "curve",
+                "E (Horn)",
+                "E",
+                "E/(π/2)",
+                "L (Horn)",
+                "L",
+                "H (Horn)",
+                "H",
+                "parameter (Horn)",
+                "parameter",
+                "E/E_exact − 1",
+            ],
+            rows,
+        )
         + "<img src='horn_comparison.svg' alt='comparison curves'>"
     )
 
@@ -87,8 +115,13 @@ def _family_and_fold(out_dir):
     fig, ax = plt.subplots(1, 3, figsize=(16, 5))
     for s in fam:
         smp = s.curve.sample(1500)
-        ax[0].plot(smp.x, smp.y, lw=1.2, label=f"{s.periods:.1f} cycles, E = {s.bending_energy:.4f} = "
-                   f"{s.bending_energy / fam[0].bending_energy:.0f}·E₁")
+        ax[0].plot(
+            smp.x,
+            smp.y,
+            lw=1.2,
+            label=f"{s.periods:.1f} cycles, E = {s.bending_energy:.4f} = "
+            f"{s.bending_energy / fam[0].bending_energy:.0f}·E₁",
+        )
     ax[0].set_aspect("equal")
     ax[0].legend(fontsize=7)
     ax[0].set_title("Horn's figure 6: stationary curves, same data and length")
@@ -102,8 +135,11 @@ def _family_and_fold(out_dir):
             branches[s.stable].append((p, s.bending_energy / 2))
         if abs(p - 1.2) < 0.013 and len(res) == 2:
             shown = {"stable": res[0].curve, "saddle": res[1].curve}
-    for k, (lab, col) in {True: ("stable (minimum)", "#009E73"), False: ("unstable (saddle)", "#D55E00"),
-                          None: ("degenerate (Horn's curve)", "k")}.items():
+    for k, (lab, col) in {
+        True: ("stable (minimum)", "#009E73"),
+        False: ("unstable (saddle)", "#D55E00"),
+        None: ("degenerate (Horn's curve)", "k"),
+    }.items():
         if branches[k]:
             a = np.array(branches[k])
             ax[1].plot(a[:, 0], a[:, 1], "o" if k is None else ".", color=col, label=lab, ms=7 if k is None else 3)
@@ -149,7 +185,9 @@ def _stability_map(out_dir):
             if res.minimizer is not None:
                 grid[j, i] = res.minimizer.bending_energy
     fig, ax = plt.subplots(figsize=(7, 6))
-    im = ax.pcolormesh(np.degrees(ang), np.degrees(ang), np.log10(np.maximum(grid, 1e-3)), shading="nearest", cmap="viridis")
+    im = ax.pcolormesh(
+        np.degrees(ang), np.degrees(ang), np.log10(np.maximum(grid, 1e-3)), shading="nearest", cmap="viridis"
+    )
     fig.colorbar(im, ax=ax, label="log10 E of the minimiser (white: no stable minimiser)")
     ax.set_xlabel("start angle from the chord (degrees)")
     ax.set_ylabel("end angle from the chord (degrees)")
@@ -171,6 +209,7 @@ def fixed_length_branch(lengths):
     rows = []
     for length in lengths:
         best = solve_length(*DATA, float(length)).minimizer
+        assert best is not None, "these lengths have a stable minimiser"
         rows.append((length, best.bending_energy, best.sigma) if best else (length, math.nan, math.nan))
     return np.array(rows)
 
@@ -222,7 +261,9 @@ def build(out_dir: str) -> str:
         "E": cur.bending_energy / 2,
     }
     ours["E·L"] = ours["E"] * ours["L"]
-    rows = [[k, PRINTED[k], f"{closed[k]:.12f}", f"{ours[k]:.12f}", f"{abs(ours[k] / closed[k] - 1):.1e}"] for k in PRINTED]
+    rows = [
+        [k, PRINTED[k], f"{closed[k]:.12f}", f"{ours[k]:.12f}", f"{abs(ours[k] / closed[k] - 1):.1e}"] for k in PRINTED
+    ]
     return (
         "<h2>Horn: the curve of least energy</h2>"
         "<p>Through (−1, 0) and (1, 0) with vertical tangents. Horn's E, L, H are for one quadrant of width 1 "

@@ -22,8 +22,14 @@ FIGURE_EIGHT_K2 = 0.8261147659849703
 def gallery() -> list[tuple[str, Elastica]]:
     """(label, curve) for each class, two periods long where periodic."""
     out = []
-    for k2, label in [(0.1, "σ < 0: k² = 0.1"), (0.3, "σ < 0: k² = 0.3"), (0.5, "σ = 0: rectangular, k² = ½ (Horn)"),
-                      (0.7, "σ > 0: k² = 0.7"), (FIGURE_EIGHT_K2, "σ > 0: figure eight, k² = 0.8261"), (0.97, "σ > 0: k² = 0.97")]:
+    for k2, label in [
+        (0.1, "σ < 0: k² = 0.1"),
+        (0.3, "σ < 0: k² = 0.3"),
+        (0.5, "σ = 0: rectangular, k² = ½ (Horn)"),
+        (0.7, "σ > 0: k² = 0.7"),
+        (FIGURE_EIGHT_K2, "σ > 0: figure eight, k² = 0.8261"),
+        (0.97, "σ > 0: k² = 0.97"),
+    ]:
         km2 = 2 * R * k2
         c = Elastica(km2 - R, math.sqrt(km2), 0.0, 1.0)
         out.append((f"inflectional, {label}", Elastica(c.sigma, c.kappa0, 0.0, 2 * c.period)))
@@ -67,8 +73,18 @@ def build(out_dir: str) -> str:
 
     rows = []
     for label, c in cases:
-        rows.append([label, c.regime, f"{c.sigma:.6g}", f"{c.kappa_m:.6g}", f"{c.parameter:.6g}",
-                     "∞" if not math.isfinite(c.period) else f"{c.period:.10g}", f"{c.length:.6g}", f"{c.bending_energy:.10g}"])
+        rows.append(
+            [
+                label,
+                c.regime,
+                f"{c.sigma:.6g}",
+                f"{c.kappa_m:.6g}",
+                f"{c.parameter:.6g}",
+                "∞" if not math.isfinite(c.period) else f"{c.period:.10g}",
+                f"{c.length:.6g}",
+                f"{c.bending_energy:.10g}",
+            ]
+        )
     tab = table(["curve", "regime", "σ", "κ_m", "m", "period T", "length", "∫κ²"], rows, left=2)
     return (
         "<h2>Elastic curves: the classes of Brunnett–Wendt Theorem 2</h2>"
@@ -77,7 +93,8 @@ def build(out_dir: str) -> str:
         "non-inflectional (κ_m² ≤ 2σ) <code>κ = κ_m dn(κ_m(s−s_m)/2 | 1/k²)</code> (BW eq. 6). "
         "Horn's curve (σ = 0) is the rectangular elastica, k² = ½. All curves below have κ_m² − σ = 2 and "
         "start at a curvature maximum.</p>"
-        '<img src="regimes.svg" alt="elastica classes">' + tab +
-        "<p class='note'>Checked in tests/test_elastica_ode.py (closed form vs. extended-precision ODE, "
+        '<img src="regimes.svg" alt="elastica classes">'
+        + tab
+        + "<p class='note'>Checked in tests/test_elastica_ode.py (closed form vs. extended-precision ODE, "
         "10,000 segments in every class) and crates/core/tests/elastica.rs (BW eqs. 8–12, periods).</p>"
     )

@@ -28,15 +28,16 @@ from __future__ import annotations
 import json
 import math
 import os
+from collections.abc import Mapping
+from typing import Any
 
 import anyio
+import pydantic
 from starlette.applications import Starlette
 from starlette.requests import Request
 from starlette.responses import FileResponse, JSONResponse
 from starlette.routing import Mount, Route
 from starlette.staticfiles import StaticFiles
-
-import pydantic
 
 from truespline import LIMITS, MODELS, __version__, schema
 from truespline.compare import comparison_families, family
@@ -55,7 +56,7 @@ def _reject_constant(name):
     raise BadRequest(f"non-finite number {name} in the request: every number must be finite")
 
 
-def _describe(err: dict) -> str:
+def _describe(err: Mapping[str, Any]) -> str:
     """One pydantic error as a sentence naming the field."""
     where = ".".join(str(p) for p in err["loc"])
     got = json.dumps(err.get("input"), default=str)[:80]
@@ -63,7 +64,7 @@ def _describe(err: dict) -> str:
     if not where:
         return "the request must be a JSON object (the 'problem' of truespline solve --json)"
     if kind in ("model_type", "dict_type", "model_attributes_type"):
-        return f"{where} must be an object {{\"x\", \"y\", \"theta\"}} (theta in radians), got {got}"
+        return f'{where} must be an object {{"x", "y", "theta"}} (theta in radians), got {got}'
     if kind == "finite_number":
         return f"{where} must be a finite number, got a non-finite {got}"
     if kind in ("float_type", "float_parsing", "int_from_float"):
@@ -102,7 +103,9 @@ def solve_problem(req: schema.SolveRequest) -> dict:
     for i, s in enumerate(res):
         c = s.curve
         smp = c.sample(req.samples)
-        drawing = {"samples": schema.Samples(**{k: getattr(smp, k).tolist() for k in ("s", "x", "y", "theta", "kappa")})}
+        drawing: dict[str, Any] = {
+            "samples": schema.Samples(**{k: getattr(smp, k).tolist() for k in ("s", "x", "y", "theta", "kappa")})
+        }
         if req.bezier_tol is not None:
             drawing["path"] = c.to_svg_path(tol=req.bezier_tol * chord)
         sols.append(schema.solution_model(res, i, **drawing))
@@ -132,7 +135,9 @@ async def api_solve(request: Request):
 
 
 async def health(request: Request):
-    return JSONResponse(schema.dump(schema.Health(status="ok", version=__version__, models=list(MODELS), limits=LIMITS)))
+    return JSONResponse(
+        schema.dump(schema.Health(status="ok", version=__version__, models=list(MODELS), limits=LIMITS))
+    )
 
 
 def openapi_document() -> dict:
@@ -146,21 +151,50 @@ def openapi_document() -> dict:
         return {"$ref": f"#/components/schemas/{model.__name__}"}
 
     error = {"type": "object", "properties": {"error": {"type": "string"}}, "required": ["error"]}
-    bad = {"description": "bad request: the message says what was wrong", "content": {"application/json": {"schema": error}}}
+    bad = {
+        "description": "bad request: the message says what was wrong",
+        "content": {"application/json": {"schema": error}},
+    }
     return {
         "openapi": "3.1.0",
-        "info": {"title": "truespline", "version": __version__,
-                 "description": "Exact minimal-energy plane curves (elastica) between two poses."},
+        "info": {
+            "title": "truespline",
+            "version": __version__,
+            "description": "Exact minimal-energy plane curves (elastica) between two poses.",
+        },
         "paths": {
-            "/api/solve": {"post": {
-                "summary": "every solution of one two-pose problem, with drawing data",
-                "requestBody": {"required": True, "content": {"application/json": {"schema": ref(schema.SolveRequest)}}},
-                "responses": {"200": {"description": "the answer (status ok, no_solution or no_stable_minimizer)",
-                                      "content": {"application/json": {"schema": ref(schema.SolveResponse, "serialization")}}},
-                              "400": bad, "413": bad, "503": bad}}},
-            "/api/health": {"get": {"summary": "alive, version, model names and limits", "responses": {
-                "200": {"description": "ok", "content": {"application/json": {"schema": ref(schema.Health, "serialization")}}}}}},
-            "/api/openapi.json": {"get": {"summary": "this document", "responses": {"200": {"description": "OpenAPI 3.1"}}}},
+            "/api/solve": {
+                "post": {
+                    "summary": "every solution of one two-pose problem, with drawing data",
+                    "requestBody": {
+                        "required": True,
+                        "content": {"application/json": {"schema": ref(schema.SolveRequest)}},
+                    },
+                    "responses": {
+                        "200": {
+                            "description": "the answer (status ok, no_solution or no_stable_minimizer)",
+                            "content": {"application/json": {"schema": ref(schema.SolveResponse, "serialization")}},
+                        },
+                        "400": bad,
+                        "413": bad,
+                        "503": bad,
+                    },
+                }
+            },
+            "/api/health": {
+                "get": {
+                    "summary": "alive, version, model names and limits",
+                    "responses": {
+                        "200": {
+                            "description": "ok",
+                            "content": {"application/json": {"schema": ref(schema.Health, "serialization")}},
+                        }
+                    },
+                }
+            },
+            "/api/openapi.json": {
+                "get": {"summary": "this document", "responses": {"200": {"description": "OpenAPI 3.1"}}}
+            },
         },
         "components": {"schemas": defs},
     }
@@ -175,10 +209,12 @@ async def index(request: Request):
 
 
 def create_app() -> Starlette:
-    return Starlette(routes=[
-        Route("/", index),
-        Route("/api/solve", api_solve, methods=["POST"]),
-        Route("/api/health", health),
-        Route("/api/openapi.json", openapi),
-        Mount("/static", StaticFiles(directory=STATIC), name="static"),
-    ])
+    return Starlette(
+        routes=[
+            Route("/", index),
+            Route("/api/solve", api_solve, methods=["POST"]),
+            Route("/api/health", health),
+            Route("/api/openapi.json", openapi),
+            Mount("/static", StaticFiles(directory=STATIC), name="static"),
+        ]
+    )

@@ -9,7 +9,9 @@ const HANDLE = 0.6; // tangent handle distance from its end point (world units)
 const $ = (id) => document.getElementById(id);
 
 const state = { x0: -1, y0: 0, t0: 60, x1: 1, y1: 0, t1: -60, model: "tension", sigma: 2, length: 3, periods: 1, compare: false };
-const MODELS = ["tension", "free", "length", "scale_invariant"];
+// Model names and limits come from the server (GET /api/health), which takes them from the core.
+let MODELS = [];
+let LIMITS = { max_periods: 1 };
 const FAMILY_COLORS = ["#888888", "#AA7744", "#7744AA"];
 let result = null;
 let selected = 0;
@@ -241,7 +243,11 @@ function makeDraggable(id, move) {
 
 const deg = (r) => (r * 180) / Math.PI;
 
-function init() {
+async function init() {
+  const health = await (await fetch("/api/health")).json();
+  MODELS = health.models;
+  LIMITS = health.limits;
+  $("periods").max = String(LIMITS.max_periods);
   readHash();
   drawGrid();
   makeDraggable("end0", (x, y) => Object.assign(state, { x0: x, y0: y }));
@@ -252,7 +258,7 @@ function init() {
     $(k).addEventListener("input", () => {
       const v = Number($(k).value);
       if ($(k).value !== "" && Number.isFinite(v)) {
-        state[k] = k === "periods" ? Math.max(1, Math.min(64, Math.round(v))) : v;
+        state[k] = k === "periods" ? Math.max(1, Math.min(LIMITS.max_periods, Math.round(v))) : v;
         changed();
       }
     });
