@@ -65,13 +65,9 @@ docs: build
 	RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --release --exclude truespline-python
 	@echo "API reference: build/docs/index.html"
 
+# Every table of docs/benchmarks.md, regenerated (bench/report.py runs them all).
 bench: build
-	cargo bench -p truespline-core --bench eval
-	$(PY) bench/bench_eval.py
-	$(PY) bench/bench_tension.py
-	$(PY) bench/bench_scale_invariant.py
-	$(PY) bench/bench_trajectory.py
-	$(PY) bench/bench_server.py
+	$(PY) bench/report.py
 
 clean:
 	rm -rf $(VENV) build target

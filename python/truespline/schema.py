@@ -154,7 +154,7 @@ class Health(_Model):
 def solution_model(result, i: int, **drawing) -> SolutionModel:
     """Solution ``i`` of a :class:`truespline.SolveResult` as JSON data."""
     s = result[i]
-    stable = {"stable": s.stable} if result.problem.model in ("free", "length") else {}
+    stable = {"stable": s.stable} if result.problem.has_stability else {}
     return SolutionModel(
         sigma=s.sigma,
         kappa0=s.kappa0,

@@ -87,6 +87,11 @@ impl PyProblem {
     fn periods(&self) -> u32 {
         self.inner.periods
     }
+    /// Whether its solutions carry a stability verdict (free and fixed length).
+    #[getter]
+    fn has_stability(&self) -> bool {
+        self.inner.model.has_stability()
+    }
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
         let p = slf.get();
         let args = (p.start(), p.end(), p.model(), p.sigma(), p.length(), p.periods()).into_pyobject(slf.py())?;

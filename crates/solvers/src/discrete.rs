@@ -70,7 +70,11 @@ impl Cost {
     /// The API names of the cost families: the scale-invariant `Σ Δi²`
     /// (with its weighted and barrier variants) and the length-constrained
     /// `Σ Δi²/l`.
-    pub const NAMES: [&'static str; 2] = ["scale_invariant", "length"];
+    pub const NAMES: [&'static str; 2] = [Self::SCALE_INVARIANT, Self::LENGTH];
+    /// API name of the scale-invariant family (with its weighted and barrier variants).
+    pub const SCALE_INVARIANT: &'static str = "scale_invariant";
+    /// API name of [`Cost::Length`].
+    pub const LENGTH: &'static str = "length";
 
     /// The cost called `name` (one of [`Cost::NAMES`]); `weights` (4.2) or
     /// `barrier = (K, m)` (4.7) select a variant of the scale-invariant cost.
@@ -83,11 +87,11 @@ impl Cost {
             (_, Some(_), Some(_)) => {
                 return Err(Error::Argument { name: "weights", why: "give weights or barrier, not both" })
             }
-            ("scale_invariant", Some(w), None) => Cost::Weighted(w),
-            ("scale_invariant", None, Some((k, m))) => Cost::Barrier { k, m },
-            ("scale_invariant", None, None) => Cost::ScaleInvariant,
-            ("length", None, None) => Cost::Length,
-            ("length", _, _) => {
+            (Self::SCALE_INVARIANT, Some(w), None) => Cost::Weighted(w),
+            (Self::SCALE_INVARIANT, None, Some((k, m))) => Cost::Barrier { k, m },
+            (Self::SCALE_INVARIANT, None, None) => Cost::ScaleInvariant,
+            (Self::LENGTH, None, None) => Cost::Length,
+            (Self::LENGTH, _, _) => {
                 return Err(Error::Argument {
                     name: "cost",
                     why: "weights and barrier apply to the scale-invariant cost, not cost='length'",

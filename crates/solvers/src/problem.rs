@@ -14,7 +14,7 @@ use crate::free::{solve_free, StationaryResult};
 use crate::interpolant::Interpolant;
 use crate::scale_invariant::solve_scale_invariant;
 use crate::tension::{solve_tension, Case, Normalized, RESOLVABLE_TENSION};
-use truespline_core::{ChordFrame, Elastica, Error, Pose};
+use truespline_core::{ChordFrame, Error, Pose};
 
 /// At most this many periods of κ may be asked for (every solver's limit).
 pub const MAX_PERIODS: u32 = 64;
@@ -57,7 +57,15 @@ pub enum Model {
 impl Model {
     /// The API names of the models, in this order: tension, free length,
     /// fixed length, scale-invariant.
-    pub const NAMES: [&'static str; 4] = ["tension", "free", "length", "scale_invariant"];
+    pub const NAMES: [&'static str; 4] = [Self::TENSION, Self::FREE, Self::LENGTH, Self::SCALE_INVARIANT];
+    /// API name of [`Model::Tension`].
+    pub const TENSION: &'static str = "tension";
+    /// API name of [`Model::Free`].
+    pub const FREE: &'static str = "free";
+    /// API name of [`Model::FixedLength`].
+    pub const LENGTH: &'static str = "length";
+    /// API name of [`Model::ScaleInvariant`].
+    pub const SCALE_INVARIANT: &'static str = "scale_invariant";
 
     /// The model called `name` (one of [`Model::NAMES`]) with its
     /// parameter: `sigma` for `"tension"`, `length` for `"length"`; a
@@ -69,20 +77,20 @@ impl Model {
     /// missing parameter.
     pub fn new(name: &str, sigma: Option<f64>, length: Option<f64>) -> Result<Model, Error> {
         Ok(match name {
-            "tension" => Model::Tension {
+            Self::TENSION => Model::Tension {
                 sigma: sigma.ok_or(Error::Argument {
                     name: "sigma",
                     why: "sigma must be a number: model 'tension' needs sigma >= 0",
                 })?,
             },
-            "length" => Model::FixedLength {
+            Self::LENGTH => Model::FixedLength {
                 length: length.ok_or(Error::Argument {
                     name: "length",
                     why: "length must be a number: model 'length' needs length, the total length of the curve",
                 })?,
             },
-            "free" => Model::Free,
-            "scale_invariant" => Model::ScaleInvariant,
+            Self::FREE => Model::Free,
+            Self::SCALE_INVARIANT => Model::ScaleInvariant,
             _ => return Err(Error::UnknownName { name: "model", given: name.into(), known: &Model::NAMES }),
         })
     }
@@ -90,10 +98,10 @@ impl Model {
     /// Its name, one of [`Model::NAMES`].
     pub fn name(&self) -> &'static str {
         match self {
-            Model::Tension { .. } => Model::NAMES[0],
-            Model::Free => Model::NAMES[1],
-            Model::FixedLength { .. } => Model::NAMES[2],
-            Model::ScaleInvariant => Model::NAMES[3],
+            Model::Tension { .. } => Self::TENSION,
+            Model::Free => Self::FREE,
+            Model::FixedLength { .. } => Self::LENGTH,
+            Model::ScaleInvariant => Self::SCALE_INVARIANT,
         }
     }
 
@@ -101,16 +109,6 @@ impl Model {
     /// problems, free and fixed length).
     pub fn has_stability(&self) -> bool {
         matches!(self, Model::Free | Model::FixedLength { .. })
-    }
-
-    /// The energy its solutions are sorted by: `∫(κ² + σ)` (tension),
-    /// `∫κ²` (free, fixed length), `L·∫κ²` (scale-invariant).
-    pub fn energy(&self, curve: &Elastica) -> f64 {
-        match self {
-            Model::Tension { .. } => curve.total_energy(),
-            Model::Free | Model::FixedLength { .. } => curve.bending_energy(),
-            Model::ScaleInvariant => curve.length() * curve.bending_energy(),
-        }
     }
 }
 
@@ -205,7 +203,8 @@ pub struct Solution {
 }
 
 /// The answer to a [`Problem`]: every solution, sorted by the model's
-/// energy ([`Model::energy`]), the minimiser, the status and the reason.
+/// energy (total energy for tension, `∫κ²` for free and fixed length,
+/// `L·∫κ²` for scale-invariant), the minimiser, the status and the reason.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Solved {
     /// The problem as given.

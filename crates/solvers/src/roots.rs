@@ -11,6 +11,7 @@
 //! both ends up to rounding (pass the first twice when there is none).
 
 use std::f64::consts::FRAC_PI_2;
+use truespline_core::golden_min;
 
 /// Brent's method tolerance in the parameter, relative.
 const ROOT_TOL: f64 = 1e-15;
@@ -52,7 +53,7 @@ const NOISE: f64 = 1e-14;
 /// singular at the ends (borderline cusps). The parameter is sampled at
 /// `cells + 1` points uniform in `v` of the tanh-sinh map [`tanh_sinh`], which
 /// crowds them doubly exponentially towards the ends where f varies like
-/// loat(f, coord, t − a) (BW section 4: the paper's "few evaluations per interval",
+/// `ln(t − a)` (the borderline cusps; BW section 4: the paper's "few evaluations per interval",
 /// but without relying on its empirical observations (a), (b)). A cell
 /// `[v_i, v_{i+1}]` without a sign change is certified free of zeros when
 /// `|f_i| + |f_{i+1}| > S·M·h`, M the largest slope of it and its
@@ -352,7 +353,8 @@ fn brent(
 
 /// Golden-section minimisation of |f| on [a, b], given f's samples there
 /// (`None`: undefined); returns zeros found: a sign change (refined by
-/// Brent) or a minimum with |f| below the acceptance level.
+/// Brent) or a minimum with |f| below the acceptance level. The search ends
+/// at the rounding level of f or of the parameter.
 fn probe_minimum(
     f: &mut dyn FnMut(f64) -> Option<[f64; 2]>,
     coord: usize,
@@ -360,41 +362,36 @@ fn probe_minimum(
     (b, fb): (f64, Option<f64>),
     scale: f64,
 ) -> Vec<f64> {
-    const INV_PHI: f64 = 0.618_033_988_749_894_8;
+    /// Why the probe stopped before its last step.
+    enum Stop {
+        Undefined,
+        AtNoise(f64),
+        SignChange(f64, f64),
+    }
     let Some(fa) = fa else { return vec![] };
-    let (mut lo, mut hi) = (a, b);
-    let (mut x1, mut x2) = (hi - INV_PHI * (hi - lo), lo + INV_PHI * (hi - lo));
-    let (Some(mut f1), Some(mut f2)) = (at(f, coord, x1), at(f, coord, x2)) else { return vec![] };
-    for _ in 0..GOLDEN_STEPS {
-        // Done at the rounding level of f or of the parameter.
-        if f1.abs().min(f2.abs()) <= NOISE || hi - lo <= 1e-13 * scale {
-            break;
-        }
-        for (x, fx) in [(x1, f1), (x2, f2)] {
-            if fx * fa < 0.0 {
-                // A close pair of zeros: one on each side of x.
-                let fb_end = fb.unwrap_or(fa);
-                let mut out: Vec<f64> = brent(f, coord, a, x, fa, fx, scale).into_iter().collect();
-                out.extend(brent(f, coord, x, b, fx, fb_end, scale));
-                return out;
-            }
-        }
-        if f1.abs() < f2.abs() {
-            hi = x2;
-            (x2, f2) = (x1, f1);
-            x1 = hi - INV_PHI * (hi - lo);
-            let Some(v) = at(f, coord, x1) else { return vec![] };
-            f1 = v;
-        } else {
-            lo = x1;
-            (x1, f1) = (x2, f2);
-            x2 = lo + INV_PHI * (hi - lo);
-            let Some(v) = at(f, coord, x2) else { return vec![] };
-            f2 = v;
+    // Steps until the bracket, 0.618^k (b − a), is at the parameter's rounding level.
+    let steps = (0..GOLDEN_STEPS).take_while(|&k| (b - a) * 0.618_f64.powi(k as i32) > 1e-13 * scale).count();
+    let found = golden_min(
+        |t| match at(f, coord, t) {
+            None => Err(Stop::Undefined),
+            Some(v) if v.abs() <= NOISE => Err(Stop::AtNoise(t)),
+            Some(v) if v * fa < 0.0 => Err(Stop::SignChange(t, v)),
+            Some(v) => Ok(v.abs()),
+        },
+        a,
+        b,
+        steps,
+    );
+    match found {
+        Ok((x, _)) | Err(Stop::AtNoise(x)) => vec![x],
+        Err(Stop::Undefined) => vec![],
+        Err(Stop::SignChange(x, fx)) => {
+            // A close pair of zeros: one on each side of x.
+            let mut out: Vec<f64> = brent(f, coord, a, x, fa, fx, scale).into_iter().collect();
+            out.extend(brent(f, coord, x, b, fx, fb.unwrap_or(fa), scale));
+            out
         }
     }
-    let x = if f1.abs() < f2.abs() { x1 } else { x2 };
-    vec![x]
 }
 
 /// Component `coord` of `f(t)`.

@@ -669,14 +669,14 @@ fn case3_kappa0(norm: &Normalized) -> Vec<f64> {
     k0s
 }
 
-/// BW's objective function (35) for case 1/2 (or (36) in case 3), for
-/// plotting: `f(t) = x¹(L) − P¹` in the normalised frame at parameter `t`
-/// (κ0, or κ0' in case 3), or `None` where it is undefined. `j` adds whole
-/// periods to L.
+/// BW's objective function (35) of case 1 or 2, for plotting: `f(t) =
+/// x¹(L) − P¹` in the normalised frame at κ0 = `t`, or `None` where it is
+/// undefined. `j` adds whole periods to L. Case 3's objectives (36) are
+/// not plotted and give `None`.
 pub fn objective_value(norm: &Normalized, obj: Objective, j: u32, t: f64) -> Option<f64> {
     let mut search = Search {
         norm: *norm,
-        case3_k0: case3_kappa0(norm),
+        case3_k0: Vec::new(),
         evaluations: 0,
         start: Pose::new(0.0, 0.0, FRAC_PI_2),
         end: Pose::new(norm.p[0], norm.p[1], norm.v[1].atan2(norm.v[0])),

@@ -86,7 +86,7 @@ fn horn_data_keep_the_half_period_curve_for_every_period_count() {
         let want: Vec<f64> = (0..periods).map(|k| k as f64 + 0.5).collect();
         assert_eq!(cycles, want, "periods {periods}");
     }
-    // The case-3 objective can be evaluated without the solver's roots of (24).
+    // Case 3's objectives are not plotted: objective_value gives None there.
     let n = truespline_solvers::Normalized::new(a, b, 0.0).unwrap();
     assert!(truespline_solvers::objective_value(&n, Objective::Case3(0), 0, 1.0).is_none());
 }

@@ -1,0 +1,141 @@
+"""Regenerate docs/benchmarks.md: run every benchmark and write its output
+under a description of what it measures, the command that makes it and the
+machine it ran on.
+
+Run: make bench   (or .venv/bin/python bench/report.py)
+"""
+
+from __future__ import annotations
+
+import os
+import platform
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+OUT = os.path.join(ROOT, "docs", "benchmarks.md")
+PY = ".venv/bin/python"
+
+#: (title, command, what it measures and against what; the goal)
+SECTIONS = [
+    (
+        "Closed-form evaluation",
+        "cargo bench -p truespline-core --bench eval",
+        "One thread, 10⁶ arc-length samples of a segment of length 10. `state(s)` is the closed form at an "
+        "arbitrary `s` (Landen descent for sn/cn/dn, ∫sn² from the Landen sums, the addition theorem with the "
+        "start values); `sample(n)` steps the Jacobi values by the addition theorem and re-anchors every 32 "
+        "points (agreement with `state(s)` to 1e-13 is tested). Goal: ≥ 10⁷ points/s per core.",
+    ),
+    (
+        "Closed-form evaluation through Python",
+        f"{PY} bench/bench_eval.py",
+        "10⁶ points on all cores, next to SciPy's `ellipj` on as many arguments (the Jacobi functions alone, "
+        "before any curve is built from them; an elastica on SciPy also needs `ellipeinc` per point).",
+    ),
+    (
+        "Tension solver (Brunnett–Wendt, every solution of at most one period)",
+        f"{PY} bench/bench_tension.py",
+        "10,000 random problems (unit chord, every end direction and position, σ uniform in [0, 100]). The "
+        "one-core figure is one Python call per problem. The SciPy baseline is Newton (`scipy.optimize.root`, "
+        "hybr) on (κ0, κ0', L) with DOP853 inside, from 12 random starts, on 5 of the same problems; it finds "
+        "some solutions, with no completeness. Goal: 20,000 problems/s per core (not met: one closed-form "
+        "evaluation costs about 0.55 µs, nearly all of it the three incomplete elliptic integrals any closed "
+        "form of the end point needs, and the complete search takes about 320 of them per problem).",
+    ),
+    (
+        "Free-length curves (Horn)",
+        f"{PY} bench/bench_free.py",
+        "10,000 random problems (unit chord, end angles uniform in [−π/2, π/2]): every stationary σ = 0 "
+        "elastica of at most one period with its stability verdict. The SciPy baseline is `solve_bvp` on the "
+        "free-length BVP (κ'' = −κ³/2, the length a free parameter) from the straight start: one solution, no "
+        "stability. Goal: 10,000 problems/s per core (not met: the complete σ = 0 search alone takes about "
+        "180 µs per problem).",
+    ),
+    (
+        "Fixed-length curves (Kallay)",
+        f"{PY} bench/bench_length.py",
+        "Random problems (unit chord, end angles in [−1.2, 1.2], length 1.1–3 chords): every stationary curve "
+        "with its stability verdict, each branch through 20–26 seed tension solves traced both ways by "
+        "pseudo-arclength continuation. The SciPy baseline is `solve_bvp` with σ a free parameter from the "
+        "linear-angle start: one solution. Goal: 10,000 problems/s per core (not met: the seed solves alone "
+        "take about 5 ms per problem, and completeness needs every branch traced).",
+    ),
+    (
+        "Scale-invariant curves (Bruckstein–Netravali 2.8–2.12)",
+        f"{PY} bench/bench_scale_invariant.py",
+        "10,000 random problems (unit chord, both end angles uniform in (−π, π]): every stationary curve of at "
+        "most one period. Baselines on the same problems: SciPy `solve_bvp` on the paper's TPBVP (2.10) with "
+        "the constraint (2.9) at L = 1 from the linear Ψ, and SLSQP on (2.8) discretised with 100 links.",
+    ),
+    (
+        "Discrete trajectories (Bruckstein–Netravali, sections 3–4)",
+        f"{PY} bench/bench_trajectory.py",
+        "Random end directions in [−1.2, 1.2] rad, scale-invariant cost. 'all' returns every stationary "
+        "trajectory (KKT Newton from 7 starts plus the paper's shooting sweep up to 201 links); 'fast' is "
+        "`trajectory(..., fast=True)`, one local minimum from the linear start, the kind of answer SciPy's "
+        "SLSQP gives; 'batch' is `trajectory_many` on all cores. Goal: N = 100 under 50 µs per solve.",
+    ),
+    (
+        "Editor round trip (`truespline serve`)",
+        f"{PY} bench/bench_server.py",
+        "`POST /api/solve` on a live uvicorn server, 400 requests along a simulated drag of the end point, 200 "
+        "samples per solution, each request after the previous answer as the page does. Goal: < 30 ms. The "
+        "Bézier fit of an export (`bezier_tol`) costs about 1 ms per piece, so the page asks for it only when "
+        "exporting.",
+    ),
+]
+
+
+def machine() -> str:
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as f:
+            cpu = next(line.split(":", 1)[1].strip() for line in f if line.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    try:
+        with open("/proc/meminfo", encoding="utf-8") as f:
+            mem = int(next(line.split()[1] for line in f if line.startswith("MemTotal"))) / 2**20
+    except (OSError, StopIteration):
+        mem = float("nan")
+    rustc = subprocess.run(["rustc", "--version"], capture_output=True, text=True).stdout.strip()
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, cwd=ROOT).stdout
+    return (
+        f"{cpu}, {os.cpu_count()} cores, {mem:.0f} GiB; {platform.system()} {platform.release()}; "
+        f"Python {platform.python_version()}, {rustc}; commit {commit.strip() or 'unknown'}; "
+        f"{time.strftime('%Y-%m-%d')}"
+    )
+
+
+def main() -> int:
+    parts = [
+        "# Benchmarks",
+        "",
+        "Every table below is the output of the command above it, written by `make bench` "
+        "(`bench/report.py`), which regenerates this file. Baselines run in the same process on the same "
+        "problems. This machine's cores are shared: figures vary by about ±15 % between runs.",
+        "",
+        f"Machine: {machine()}.",
+    ]
+    for title, cmd, text in SECTIONS:
+        print(f"running: {cmd}", file=sys.stderr)
+        run = subprocess.run(cmd, shell=True, cwd=ROOT, capture_output=True, text=True)
+        if run.returncode != 0:
+            print(run.stdout + run.stderr, file=sys.stderr)
+            print(
+                f"bench/report.py: '{cmd}' failed (exit {run.returncode}); docs/benchmarks.md not written",
+                file=sys.stderr,
+            )
+            return 1
+        lines = [ln for ln in run.stdout.splitlines() if ln.strip()]
+        parts += ["", f"## {title}", "", f"`{cmd}`", "", text, "", "```", *lines, "```"]
+    with open(OUT, "w", encoding="utf-8") as f:
+        f.write("\n".join(parts) + "\n")
+    print(f"wrote {OUT}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,165 @@
+"""The one problem/result contract: Problem in, SolveResult out; validation
+once in Rust with the package's exception classes; pickling and equality;
+the JSON schema shared by the CLI and the server."""
+
+import json
+import math
+import pickle
+
+import numpy as np
+import pytest
+from starlette.testclient import TestClient
+
+import truespline as ts
+from truespline import schema
+from truespline.cli import main
+from truespline.server.app import create_app
+
+A, B = (0.0, 0.0, 0.4), (1.0, 0.2, -0.3)
+SOLVERS = {
+    "tension": lambda a, b, **k: ts.solve_tension(a, b, 2.0, **k),
+    "free": lambda a, b, **k: ts.solve_free(a, b, **k),
+    "length": lambda a, b, **k: ts.solve_length(a, b, 1.6, **k),
+    "scale_invariant": lambda a, b, **k: ts.solve_scale_invariant(a, b, **k),
+}
+PARAMS = {"tension": {"sigma": 2.0}, "length": {"length": 1.6}, "free": {}, "scale_invariant": {}}
+
+
+def test_models_and_limits_come_from_the_core():
+    assert ts.MODELS == ["tension", "free", "length", "scale_invariant"] == list(SOLVERS)
+    top = ts.LIMITS["max_periods"]
+    assert ts.Problem(A, B, "free", periods=top).periods == top
+    with pytest.raises(ts.OutOfRangeError, match=f"1 <= periods <= {top}"):
+        ts.Problem(A, B, "free", periods=top + 1)
+    with pytest.raises(ts.OutOfRangeError, match="links"):
+        ts.trajectory(ts.LIMITS["max_links"] + 1, 0.1, -0.1)
+
+
+@pytest.mark.parametrize("model", ts.MODELS)
+def test_solve_is_the_per_model_function(model):
+    res = ts.solve(ts.Problem(A, B, model, **PARAMS[model]))
+    ref = SOLVERS[model](A, B)
+    assert res == ref and len(res) >= 1 and res.status == ref.status and res.message == ref.message
+    assert res.problem.model == model and res.problem.start == A and res.problem.end == B
+    assert [s.kappa0 for s in res] == [s.kappa0 for s in ref.solutions]
+    assert res.minimizer is res[res.minimizer_index]
+
+
+@pytest.mark.parametrize("model", ts.MODELS)
+def test_every_bad_value_raises_the_packages_subclass(model):
+    solver = SOLVERS[model]
+    with pytest.raises(ts.NonFiniteError, match="start.theta"):
+        solver((0, 0, math.nan), B)
+    with pytest.raises(ts.NonFiniteError, match="end.x"):
+        solver(A, (math.inf, 0, 0))
+    with pytest.raises(ts.OutOfRangeError, match="different from the start"):
+        solver(A, (0.0, 0.0, 1.0))
+    with pytest.raises(ts.OutOfRangeError, match="periods"):
+        solver(A, B, periods=0)
+    with pytest.raises(ts.OutOfRangeError, match="periods"):
+        solver(A, B, periods=10**400)
+    with pytest.raises(TypeError, match="periods"):
+        solver(A, B, periods=True)
+    with pytest.raises(TypeError, match="three numbers"):
+        solver((0, 0), B)
+    for exc in (ts.NonFiniteError, ts.OutOfRangeError, ts.ArgumentError):
+        assert issubclass(exc, ts.TruesplineError) and issubclass(exc, ValueError)
+
+
+def test_model_parameters():
+    with pytest.raises(ts.NonFiniteError, match="sigma"):
+        ts.solve_tension(A, B, math.nan)
+    with pytest.raises(ts.NonFiniteError, match="length"):
+        ts.solve_length(A, B, math.nan)
+    with pytest.raises(ts.OutOfRangeError, match="sigma >= 0"):
+        ts.solve_tension(A, B, -1.0)
+    with pytest.raises(ts.ArgumentError, match="needs sigma"):
+        ts.Problem(A, B, "tension")
+    with pytest.raises(ts.ArgumentError, match="unknown model"):
+        ts.Problem(A, B, "spline")
+    with pytest.raises(TypeError, match="sigma"):
+        ts.Problem(A, B, "tension", sigma=True)
+    # A parameter the model does not take is ignored (a request may carry both).
+    assert ts.Problem(A, B, "free", sigma=1.0, length=2.0) == ts.Problem(A, B, "free")
+
+
+@pytest.mark.parametrize("model", ts.MODELS)
+def test_pickling_equality_and_hash_agree(model):
+    res = SOLVERS[model](A, B)
+    for obj in (res.problem, res, *res):
+        again = pickle.loads(pickle.dumps(obj))
+        assert again == obj and hash(again) == hash(obj) and repr(again) == repr(obj)
+    again = pickle.loads(pickle.dumps(res))
+    assert again.status == res.status and again.message == res.message and again.minimizer_index == res.minimizer_index
+    assert [s.objective for s in again] == [s.objective for s in res] and again.case == res.case
+    assert again.to_json() == res.to_json()
+
+
+def test_signed_zero_hashes_as_equal_values_do():
+    a, b = ts.Elastica(1.0, 0.0, 1.0, 2.0), ts.Elastica(1.0, -0.0, 1.0, 2.0)
+    assert a == b and hash(a) == hash(b)
+    p, q = ts.Problem((0.0, 0.0, 0.0), B, "free"), ts.Problem((-0.0, 0.0, -0.0), B, "free")
+    assert p == q and hash(p) == hash(q)
+
+
+def test_sequence_protocol():
+    res = ts.solve_tension(A, B, 2.0)
+    n = len(res)
+    assert list(res) == res.solutions == res[:] and res[-1] == res[n - 1] and res[::-1] == res.solutions[::-1]
+    with pytest.raises(IndexError, match="out of range"):
+        res[n]
+
+
+def test_trajectory_status_and_message_come_from_the_core():
+    ok = ts.trajectory(10, 0.3, -0.2)
+    assert ok.status == "ok" and f"solution {ok.best} is the minimiser" in ok.message
+    with pytest.raises(ts.ArgumentError, match="not both"):
+        ts.trajectory(10, 0.3, -0.2, weights=[1.0] * 9, barrier=(1.0, 4))
+    with pytest.raises(ts.ArgumentError, match="unknown cost"):
+        ts.trajectory(10, 0.3, -0.2, cost="nope")
+    with pytest.raises(ts.OutOfRangeError, match="m"):
+        ts.trajectory(10, 0.3, -0.2, barrier=(1.0, ts.LIMITS["max_barrier_exponent"] + 1))
+
+
+@pytest.mark.parametrize("model", ts.MODELS)
+def test_json_is_the_schema_and_round_trips(model):
+    out = SOLVERS[model](A, B).to_json()
+    again = schema.dump(schema.SolveResponse.model_validate(out))
+    assert again == out
+    assert ("stable" in out["solutions"][0]) == (model in ("free", "length"))
+    # The problem of the answer is a valid request, and solving it again gives the same answer.
+    req = schema.SolveRequest.model_validate(out["problem"])
+    assert ts.solve(req.to_problem()).to_json() == out
+
+
+def test_server_publishes_limits_and_the_openapi_document():
+    with TestClient(create_app()) as c:
+        health = c.get("/api/health").json()
+        assert health["models"] == ts.MODELS and health["limits"] == ts.LIMITS
+        doc = c.get("/api/openapi.json").json()
+    assert doc["openapi"].startswith("3.1")
+    body = doc["paths"]["/api/solve"]["post"]["requestBody"]["content"]["application/json"]["schema"]
+    req = doc["components"]["schemas"][body["$ref"].rsplit("/", 1)[1]]
+    assert req["properties"]["model"]["enum"] == ts.MODELS
+    assert req["properties"]["periods"]["maximum"] == ts.LIMITS["max_periods"]
+    assert {"start", "end"} <= set(req["required"])
+
+
+def test_compare_has_one_family_shape():
+    cli = ts.compare_json(A, B)["families"][2:]
+    with TestClient(create_app()) as c:
+        problem = {"start": {"x": A[0], "y": A[1], "theta": A[2]}, "end": {"x": B[0], "y": B[1], "theta": B[2]}}
+        server = c.post("/api/solve", json={**problem, "model": "free", "compare": True}).json()["comparison"]
+    for a, b in zip(cli, server):
+        assert {k: b[k] for k in a} == a and set(b) - set(a) <= {"x", "y"}
+
+
+def test_cli_takes_negative_poses_as_typed(capsys):
+    assert main(["solve", "--start", "-1,0,90", "--end", "1,0,-90", "--free", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["problem"]["start"] == {"x": -1.0, "y": 0.0, "theta": math.pi / 2}
+    assert out["problem"]["end"]["theta"] == -math.pi / 2 and len(out["solutions"]) >= 1
+    assert main(["solve", "--start", "-1,-2,-30", "--end", "-0.5,-2,10", "--tension", "1.5", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["problem"]["start"]["y"] == -2.0 and out["problem"]["sigma"] == 1.5
+    np.testing.assert_allclose(out["problem"]["start"]["theta"], math.radians(-30), rtol=0, atol=1e-15)
