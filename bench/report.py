@@ -78,6 +78,15 @@ SECTIONS = [
         "SLSQP gives; 'batch' is `trajectory_many` on all cores. Goal: N = 100 under 50 µs per solve.",
     ),
     (
+        "Batches: in process and on a Dask LocalCluster",
+        f"{PY} bench/bench_batch.py",
+        "`truespline batch` on Parquet input of 10⁵ and 10⁶ tension problems (σ uniform in [0, 100]), 50,000 "
+        "rows per partition: in process on all cores, and on a LocalCluster of 1 and 2 worker processes with "
+        "one core each (RAYON_NUM_THREADS=1), each measurement in a fresh process. Peak RSS of the client and "
+        "of the largest worker; the overhead per partition is the round trip of an empty task. Goal: the "
+        "2-worker cluster within 15 % of the in-process rate, peak memory independent of the input size.",
+    ),
+    (
         "Editor round trip (`truespline serve`)",
         f"{PY} bench/bench_server.py",
         "`POST /api/solve` on a live uvicorn server, 400 requests along a simulated drag of the end point, 200 "

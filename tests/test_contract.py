@@ -163,3 +163,10 @@ def test_cli_takes_negative_poses_as_typed(capsys):
     out = json.loads(capsys.readouterr().out)
     assert out["problem"]["start"]["y"] == -2.0 and out["problem"]["sigma"] == 1.5
     np.testing.assert_allclose(out["problem"]["start"]["theta"], math.radians(-30), rtol=0, atol=1e-15)
+
+
+def test_huge_sample_counts_are_refused_before_allocating():
+    c = ts.Elastica(1.0, 0.5, 0.2, 2.0)
+    for n in (2**63, 2**64 - 1, ts.LIMITS["max_samples"] + 1):
+        with pytest.raises(ts.OutOfRangeError, match="at most 5e7"):
+            c.sample(n)

@@ -7,7 +7,7 @@ use numpy::PyArrayDyn;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use rayon::prelude::*;
-use truespline_core::{CurveState, Elastica, Error, JacobiParam, Pose};
+use truespline_core::{CurveState, Elastica, Error, JacobiParam, Pose, MAX_SAMPLES};
 
 /// A hash of floats that agrees with `==`: `-0.0` hashes as `0.0` (NaN
 /// never compares equal, so its hash is free). FNV-1a over the bits.
@@ -247,7 +247,8 @@ impl PyElastica {
         let c = self.inner;
         let states = py
             .allow_threads(|| -> Result<Vec<CurveState>, Error> {
-                if n < PARALLEL_MIN {
+                // Out-of-range n is the core's error, before any chunk is allocated.
+                if !(PARALLEL_MIN..=MAX_SAMPLES).contains(&n) {
                     return c.sample(n);
                 }
                 let chunks: Vec<_> = (0..n).step_by(PARALLEL_MIN).map(|a| a..(a + PARALLEL_MIN).min(n)).collect();

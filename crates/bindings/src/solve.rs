@@ -392,9 +392,11 @@ fn column(a: Option<PyReadonlyArrayDyn<'_, f64>>, name: &str, n: usize) -> PyRes
 /// ``sigma`` (tension) or ``length`` (fixed length): (n,) arrays. Returns
 /// flat arrays, one row per solution: ``problem`` (its index), ``sigma,
 /// kappa0, dkappa0, length, bending_energy, total_energy, periods,
-/// end_error, inflectional``, ``stable`` (1 true, 0 false, −1 undecided or
-/// not asked); per problem ``count`` (solutions, −1 on error) and
-/// ``error`` (message, empty if none). A bad problem does not stop the batch.
+/// end_error, scale_invariant_energy, inflectional, minimizer``,
+/// ``objective``, ``regime`` (lists of str), ``stable`` (1 true, 0 false,
+/// −1 undecided or not asked); per problem ``count`` (solutions, −1 on
+/// error), ``error`` (message, empty if none), ``status`` (``"error"`` for
+/// bad input) and ``message``. A bad problem does not stop the batch.
 #[pyfunction]
 #[pyo3(signature = (model, starts, ends, sigma = None, length = None, periods = None))]
 pub(crate) fn solve_many_raw<'py>(
@@ -438,21 +440,36 @@ pub(crate) fn solve_many_raw<'py>(
 
 /// The flat arrays of [`solve_many_raw`].
 fn batch_dict<'py>(py: Python<'py>, results: &[Result<Solved, String>]) -> PyResult<Bound<'py, PyDict>> {
-    const COLUMNS: [&str; 8] =
-        ["sigma", "kappa0", "dkappa0", "length", "bending_energy", "total_energy", "periods", "end_error"];
+    const COLUMNS: [&str; 9] = [
+        "sigma",
+        "kappa0",
+        "dkappa0",
+        "length",
+        "bending_energy",
+        "total_energy",
+        "periods",
+        "end_error",
+        "scale_invariant_energy",
+    ];
     let mut cols: Vec<Vec<f64>> = vec![Vec::new(); COLUMNS.len()];
-    let (mut index, mut infl, mut stable, mut counts, mut errors) =
-        (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let (mut index, mut infl, mut stable, mut minimizer) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let (mut objective, mut regime) = (Vec::new(), Vec::new());
+    let (mut counts, mut errors, mut status, mut message) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for (i, r) in results.iter().enumerate() {
         match r {
             Ok(solved) => {
                 counts.push(solved.solutions.len() as i64);
                 errors.push(String::new());
-                for s in &solved.solutions {
+                status.push(solved.status.name());
+                message.push(solved.message());
+                for (k, s) in solved.solutions.iter().enumerate() {
                     let c = s.interpolant.curve;
                     index.push(i as i64);
                     infl.push(c.is_inflectional());
                     stable.push(s.stable.map_or(-1i8, i8::from));
+                    minimizer.push(solved.minimizer == Some(k));
+                    objective.push(s.interpolant.origin.name());
+                    regime.push(c.regime().name());
                     let values = [
                         c.sigma(),
                         c.kappa0(),
@@ -462,6 +479,7 @@ fn batch_dict<'py>(py: Python<'py>, results: &[Result<Solved, String>]) -> PyRes
                         c.total_energy(),
                         c.periods(),
                         s.interpolant.end_error,
+                        c.length() * c.bending_energy(),
                     ];
                     for (col, v) in cols.iter_mut().zip(values) {
                         col.push(v);
@@ -471,6 +489,8 @@ fn batch_dict<'py>(py: Python<'py>, results: &[Result<Solved, String>]) -> PyRes
             Err(e) => {
                 counts.push(-1);
                 errors.push(e.clone());
+                status.push("error");
+                message.push(e.clone());
             }
         }
     }
@@ -483,8 +503,13 @@ fn batch_dict<'py>(py: Python<'py>, results: &[Result<Solved, String>]) -> PyRes
     out.set_item("problem", shaped(py, index, &[rows]))?;
     out.set_item("inflectional", shaped(py, infl, &[rows]))?;
     out.set_item("stable", shaped(py, stable, &[rows]))?;
+    out.set_item("minimizer", shaped(py, minimizer, &[rows]))?;
+    out.set_item("objective", objective)?;
+    out.set_item("regime", regime)?;
     let problems = counts.len();
     out.set_item("count", shaped(py, counts, &[problems]))?;
     out.set_item("error", errors)?;
+    out.set_item("status", status)?;
+    out.set_item("message", message)?;
     Ok(out)
 }

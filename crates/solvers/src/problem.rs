@@ -237,16 +237,12 @@ pub fn solve(problem: &Problem) -> Result<Solved, Error> {
         (s, r.minimizer)
     };
     let (solutions, minimizer, case) = match model {
+        // The first is the minimiser (`Solved::new` drops it where there is none).
         Model::Tension { sigma } => {
             let r = solve_tension(start, end, sigma, periods)?;
-            let first = (!r.solutions.is_empty()).then_some(0);
-            (plain(r.solutions), first, Some(r.case))
+            (plain(r.solutions), Some(0), Some(r.case))
         }
-        Model::ScaleInvariant => {
-            let r = solve_scale_invariant(start, end, periods)?;
-            let first = (!r.solutions.is_empty()).then_some(0);
-            (plain(r.solutions), first, None)
-        }
+        Model::ScaleInvariant => (plain(solve_scale_invariant(start, end, periods)?.solutions), Some(0), None),
         Model::Free => {
             let (s, m) = stationary(solve_free(start, end, periods)?);
             (s, m, None)

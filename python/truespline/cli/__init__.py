@@ -15,9 +15,9 @@ import re
 import sys
 
 from truespline import __version__
-from truespline.cli import compare, curve, reproduce, serve, solve, trajectory
+from truespline.cli import batch, compare, curve, reproduce, serve, solve, trajectory
 
-COMMANDS = (curve, solve, compare, trajectory, reproduce, serve)
+COMMANDS = (curve, solve, compare, trajectory, batch, reproduce, serve)
 
 
 def parse_pose(text: str) -> tuple[float, float, float]:
@@ -92,6 +92,12 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as e:
         print(f"truespline {args.command}: error: {e}", file=sys.stderr)
         return 2
+    except ImportError as e:
+        print(f"truespline {args.command}: error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"truespline {args.command}: interrupted", file=sys.stderr)
+        return 130
     except OSError as e:
         print(f"truespline {args.command}: error: {e.strerror or e}: {e.filename or ''}".rstrip(": "), file=sys.stderr)
         return 2

@@ -209,7 +209,6 @@ def fixed_length_branch(lengths):
     rows = []
     for length in lengths:
         best = solve_length(*DATA, float(length)).minimizer
-        assert best is not None, "these lengths have a stable minimiser"
         rows.append((length, best.bending_energy, best.sigma) if best else (length, math.nan, math.nan))
     return np.array(rows)
 
@@ -230,6 +229,7 @@ def _fixed_length(out_dir, horn_length):
     ax[1].set_title("σ ≥ 0 on both sides, 0 only at Horn's length")
     for length in (2.5, 3.5, horn_length, 6.0, 9.0):
         best = solve_length(*DATA, float(length)).minimizer
+        assert best is not None, "these lengths have a stable minimiser"
         smp = best.curve.sample(600)
         ax[2].plot(smp.x, smp.y, lw=2 if length == horn_length else 1, label=f"L = {length:.3f}, σ = {best.sigma:.3g}")
     ax[2].set_aspect("equal")
