@@ -48,17 +48,17 @@ def timed(src, dst, client=None):
     return n / (time.perf_counter() - t)
 
 
-def child(mode, n):
-    """One measurement in a fresh process, so that peak RSS is its own."""
+def child(mode, src):
+    """One measurement in a fresh process (the input made by the parent), so
+    that peak RSS is the batch's own."""
     from distributed import Client, LocalCluster
 
+    size = os.path.getsize(src)
     with tempfile.TemporaryDirectory() as d:
-        src, dst = os.path.join(d, "in.parquet"), os.path.join(d, "out.parquet")
-        size = make_input(src, n)
-        base = peak_mib()
+        dst = os.path.join(d, "out.parquet")
         if mode == "local":
             rate = timed(src, dst)
-            print(f"{mode} {n} {rate:.1f} {size / 2**20:.1f} {peak_mib():.0f} {base:.0f} -")
+            print(f"{mode} - {rate:.1f} {size / 2**20:.1f} {peak_mib():.0f} - -")
             return
         workers = int(mode)
         with (
@@ -78,7 +78,7 @@ def child(mode, n):
             client.gather([client.submit(len, empty, pure=False) for _ in range(200)])
             overhead = (time.perf_counter() - t) / 200 * 1e3
             wpeak = max(client.run(lambda: resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024).values())
-        print(f"{mode} {n} {rate:.1f} {size / 2**20:.1f} {peak_mib():.0f} {wpeak:.0f} {overhead:.2f}")
+        print(f"{mode} - {rate:.1f} {size / 2**20:.1f} {peak_mib():.0f} {wpeak:.0f} {overhead:.2f}")
 
 
 def main():
@@ -109,6 +109,6 @@ def main():
 
 if __name__ == "__main__":
     if len(sys.argv) == 3:
-        child(sys.argv[1], int(sys.argv[2]))
+        child(sys.argv[1], sys.argv[2])
     else:
         main()

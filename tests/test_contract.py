@@ -170,3 +170,46 @@ def test_huge_sample_counts_are_refused_before_allocating():
     for n in (2**63, 2**64 - 1, ts.LIMITS["max_samples"] + 1):
         with pytest.raises(ts.OutOfRangeError, match="at most 5e7"):
             c.sample(n)
+
+
+def test_bending_energy_is_never_negative():
+    # At the saddle κ ≡ 0 of σ > 0 the closed form cancels to rounding.
+    c = ts.Elastica(1.0, 1e-155, 0.0, 1.0)
+    assert c.bending_energy >= 0.0 and c.total_energy >= 1.0
+    assert (c.energy(np.linspace(0.0, 1.0, 101)) >= 0.0).all()
+
+
+def test_huge_integers_are_out_of_range_not_overflow():
+    c = ts.Elastica(1.0, 0.5, 0.2, 2.0)
+    calls = [
+        lambda: ts.Elastica(10**400, 0.5, 0.2, 2.0),
+        lambda: ts.Elastica(1.0, 0.5, 0.2, 2.0, x0=-(10**400)),
+        lambda: c.translated(10**400, 0),
+        lambda: c.rotated(10**400),
+        lambda: c.rotated(0.1, (0, 10**400)),
+        lambda: c.scaled(10**400),
+        lambda: c.split(10**400),
+        lambda: c.subsegment(0, 10**400),
+        lambda: ts.solve_tension((0, 0, 0), (1, 0, 0), 10**400),
+        lambda: ts.solve_free((10**400, 0, 0), (1, 0, 0)),
+        lambda: ts.trajectory(10, 10**400, 0.0),
+    ]
+    for call in calls:
+        with pytest.raises(ts.OutOfRangeError, match="out of range"):
+            call()
+
+
+def test_arc_counts_are_integers_in_range():
+    with pytest.raises(TypeError, match="arcs"):
+        ts.horn_comparisons([True])
+    with pytest.raises(ts.OutOfRangeError, match="arcs"):
+        ts.horn_comparisons([10**400])
+    with pytest.raises(ts.OutOfRangeError, match="arcs"):
+        ts.horn_comparisons([0])
+    assert [c["name"] for c in ts.horn_comparisons([3])][-1] == "3 arcs"
+
+
+def test_curves_that_overflow_are_refused():
+    for args in [(1.54e234, 4.43, 4.85, 1e9), (1e300, 0.51, -4.67, 1e300)]:
+        with pytest.raises(ts.OutOfRangeError, match="finite in double precision"):
+            ts.Elastica(*args)

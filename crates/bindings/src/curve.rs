@@ -2,7 +2,7 @@
 //! the Jacobi elliptic functions and complete integrals it is built on.
 
 use crate::arrays::{map_values, points, shaped, PARALLEL_MIN};
-use crate::errors::py_err;
+use crate::errors::{py_err, Real};
 use numpy::PyArrayDyn;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
@@ -96,9 +96,9 @@ impl PySamples {
 #[pymethods]
 impl PyElastica {
     #[new]
-    #[pyo3(signature = (sigma, kappa0, dkappa0, length, x0 = 0.0, y0 = 0.0, theta0 = 0.0))]
-    fn new(sigma: f64, kappa0: f64, dkappa0: f64, length: f64, x0: f64, y0: f64, theta0: f64) -> PyResult<Self> {
-        wrap(Elastica::new(Pose::new(x0, y0, theta0), sigma, kappa0, dkappa0, length))
+    #[pyo3(signature = (sigma, kappa0, dkappa0, length, x0 = Real(0.0), y0 = Real(0.0), theta0 = Real(0.0)))]
+    fn new(sigma: Real, kappa0: Real, dkappa0: Real, length: Real, x0: Real, y0: Real, theta0: Real) -> PyResult<Self> {
+        wrap(Elastica::new_checked(Pose::new(x0.0, y0.0, theta0.0), sigma.0, kappa0.0, dkappa0.0, length.0))
     }
 
     /// Tension σ.
@@ -273,17 +273,17 @@ impl PyElastica {
     }
 
     /// Moved by ``(dx, dy)``.
-    fn translated(&self, dx: f64, dy: f64) -> PyResult<Self> {
-        wrap(self.inner.translated(dx, dy))
+    fn translated(&self, dx: Real, dy: Real) -> PyResult<Self> {
+        wrap(self.inner.translated(dx.0, dy.0))
     }
     /// Rotated by ``angle`` radians about ``center``.
-    #[pyo3(signature = (angle, center = (0.0, 0.0)))]
-    fn rotated(&self, angle: f64, center: (f64, f64)) -> PyResult<Self> {
-        wrap(self.inner.rotated(angle, center.0, center.1))
+    #[pyo3(signature = (angle, center = (Real(0.0), Real(0.0))))]
+    fn rotated(&self, angle: Real, center: (Real, Real)) -> PyResult<Self> {
+        wrap(self.inner.rotated(angle.0, center.0 .0, center.1 .0))
     }
     /// Scaled by ``factor > 0`` about the origin (σ → σ/factor²).
-    fn scaled(&self, factor: f64) -> PyResult<Self> {
-        wrap(self.inner.scaled(factor))
+    fn scaled(&self, factor: Real) -> PyResult<Self> {
+        wrap(self.inner.scaled(factor.0))
     }
     /// Mirror image in the x axis.
     fn mirrored(&self) -> PyResult<Self> {
@@ -294,12 +294,12 @@ impl PyElastica {
         wrap(self.inner.reversed())
     }
     /// The part on ``[a, b]``.
-    fn subsegment(&self, a: f64, b: f64) -> PyResult<Self> {
-        wrap(self.inner.subsegment(a, b))
+    fn subsegment(&self, a: Real, b: Real) -> PyResult<Self> {
+        wrap(self.inner.subsegment(a.0, b.0))
     }
     /// Split at arc length ``s`` into two segments.
-    fn split(&self, s: f64) -> PyResult<(Self, Self)> {
-        let (a, b) = self.inner.split(s).map_err(py_err)?;
+    fn split(&self, s: Real) -> PyResult<(Self, Self)> {
+        let (a, b) = self.inner.split(s.0).map_err(py_err)?;
         Ok((PyElastica { inner: a }, PyElastica { inner: b }))
     }
 

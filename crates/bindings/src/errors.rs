@@ -3,7 +3,7 @@
 //! the wrong kind raise `TypeError`. Values are checked in Rust, not here.
 
 use pyo3::create_exception;
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::exceptions::{PyOverflowError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyInt};
 use truespline_core::{Error, Pose};
@@ -40,13 +40,45 @@ pub(crate) fn argument_error(msg: String) -> PyErr {
     ArgumentError::new_err(msg)
 }
 
-/// A real number (not a bool, not a string), else `TypeError` naming it.
+/// An integer beyond the float range (about ±1.8e308) as the package's
+/// error, not PyO3's `OverflowError`.
+fn too_large(obj: &Bound<'_, PyAny>, name: &str) -> PyErr {
+    let digits = obj.str().map(|s| s.to_string().len()).unwrap_or(0);
+    OutOfRangeError::new_err(format!(
+        "{name}: an integer of {digits} digits is out of range: expected a number within about ±1.8e308"
+    ))
+}
+
+/// A real number (not a bool, not a string), else `TypeError` naming it;
+/// an integer too large for a float is an [`OutOfRangeError`].
 pub(crate) fn real(obj: &Bound<'_, PyAny>, name: &str, what: &str) -> PyResult<f64> {
     let wrong = || PyTypeError::new_err(format!("{name} must be {what}, got {obj}"));
     if obj.is_instance_of::<PyBool>() {
         return Err(wrong());
     }
-    obj.extract::<f64>().map_err(|_| wrong())
+    obj.extract::<f64>().map_err(|e| {
+        if e.is_instance_of::<PyOverflowError>(obj.py()) {
+            too_large(obj, name)
+        } else {
+            wrong()
+        }
+    })
+}
+
+/// A float argument of a method: as PyO3 converts it (ints, numpy
+/// scalars, `__float__`), but an integer too large for a float raises
+/// [`OutOfRangeError`] instead of `OverflowError`.
+#[derive(Clone, Copy)]
+pub(crate) struct Real(pub f64);
+
+impl<'py> FromPyObject<'py> for Real {
+    fn extract_bound(obj: &Bound<'py, PyAny>) -> PyResult<Self> {
+        match obj.extract::<f64>() {
+            Ok(v) => Ok(Real(v)),
+            Err(e) if e.is_instance_of::<PyOverflowError>(obj.py()) => Err(too_large(obj, "argument")),
+            Err(e) => Err(e),
+        }
+    }
 }
 
 /// A pose `(x, y, theta)` from any sequence of three real numbers (radians);

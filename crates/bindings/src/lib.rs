@@ -2,12 +2,13 @@
 //!
 //! Conversion only, split by concern: `errors` (exception classes and
 //! argument conversion), `arrays` (numpy in and out), `curve` (the
-//! `Elastica` segment), `solve` (the two-pose contract and its batch),
+//! `Elastica` segment), `solve` (the two-pose contract), `batch` (its batch),
 //! `trajectory` (discrete trajectories), `report` (entry points for the
 //! report and the comparison table). Validation, dispatch on names, limits
 //! and status messages live in the Rust crates.
 
 mod arrays;
+mod batch;
 mod curve;
 mod errors;
 mod report;
@@ -39,7 +40,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<solve::PySolution>()?;
     m.add_class::<solve::PySolved>()?;
     m.add_function(wrap_pyfunction!(solve::solve, m)?)?;
-    m.add_function(wrap_pyfunction!(solve::solve_many_raw, m)?)?;
+    m.add_function(wrap_pyfunction!(batch::solve_many_raw, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory::trajectory_raw, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory::trajectory_many_raw, m)?)?;
     m.add_function(wrap_pyfunction!(report::kappa_m_bound, m)?)?;

@@ -4,7 +4,7 @@
 //! Netravali's shooting functions.
 
 use crate::arrays::points;
-use crate::errors::py_err;
+use crate::errors::{count, py_err};
 use pyo3::prelude::*;
 use truespline_core::Pose;
 
@@ -14,12 +14,16 @@ use truespline_core::Pose;
 /// each n in ``arcs``. A list of dicts ``name, energy, length, height,
 /// parameter, points`` ((k, 2) array).
 #[pyfunction]
-#[pyo3(signature = (arcs = vec![3, 4, 5, 6, 8, 16, 32, 64]))]
+#[pyo3(signature = (arcs = None))]
 pub(crate) fn horn_comparisons<'py>(
     py: Python<'py>,
-    arcs: Vec<usize>,
+    arcs: Option<Vec<Bound<'py, PyAny>>>,
 ) -> PyResult<Vec<Bound<'py, pyo3::types::PyDict>>> {
     use truespline_solvers as s;
+    let arcs: Vec<usize> = match arcs {
+        None => vec![3, 4, 5, 6, 8, 16, 32, 64],
+        Some(a) => a.iter().map(|n| Ok(count(n, "arcs", 1, s::MAX_ARCS as u64)? as usize)).collect::<PyResult<_>>()?,
+    };
     let mut curves =
         vec![s::semicircle(), s::two_arc().map_err(py_err)?, s::best_ellipse().map_err(py_err)?, s::cornu()];
     for n in arcs {

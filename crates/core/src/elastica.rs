@@ -338,7 +338,9 @@ impl Shape {
             psi: g * psi,
             kappa: g * kappa,
             dkappa: g * dkappa,
-            energy,
+            // ∫κ² ≥ 0: near the saddle κ ≡ 0 both forms above cancel to
+            // rounding (~1e-16·κ_m²s), which can fall below zero.
+            energy: energy.max(0.0),
         }
     }
 
@@ -423,6 +425,29 @@ pub struct BBox {
 }
 
 impl Elastica {
+    /// [`Elastica::new`] for data from outside (the Python constructor):
+    /// also refuses a curve whose end pose or energy is not finite in
+    /// double precision, which [`Elastica::new`] (on the solvers' hot
+    /// path) does not evaluate.
+    ///
+    /// # Errors
+    /// As [`Elastica::new`]; [`Error::OutOfRange`] (`length`) where the end
+    /// or the energy overflows.
+    pub fn new_checked(start: Pose, sigma: f64, kappa0: f64, dkappa0: f64, length: f64) -> Result<Self, Error> {
+        let c = Self::new(start, sigma, kappa0, dkappa0, length)?;
+        let e = c.end();
+        if [e.x, e.y, e.theta, e.kappa, e.dkappa, e.energy, c.total_energy()].iter().all(|v| v.is_finite()) {
+            Ok(c)
+        } else {
+            Err(Error::OutOfRange {
+                name: "length",
+                value: length,
+                expected: "a curve whose end pose and energy are finite in double precision \
+                           (smaller curvature data or a shorter length)",
+            })
+        }
+    }
+
     /// The segment with start pose `start`, tension `sigma`, `κ(0) = kappa0`,
     /// `κ'(0) = dkappa0` and length `length`.
     ///

@@ -199,16 +199,19 @@ fn multi_arc_run(n: usize, c2: f64) -> Option<(Vec<f64>, Vec<f64>)> {
     Some((r, alpha))
 }
 
+/// Most arcs of a Horn comparison curve ([`multi_arc`]).
+pub const MAX_ARCS: usize = 4096;
+
 /// Horn's optimum n-arc curve by his c-search: bisection on c for
 /// `α_n(c) = π/2`, then `W', E', L', H'` scaled to width 1
 /// (`E = E'W'`, `L = L'/W'`, `H = H'/W'`). n = 1 is the semicircle and n = 2
 /// the best two-arc curve.
 ///
 /// # Errors
-/// [`Error::OutOfRange`] for `n` outside `1..=4096`.
+/// [`Error::OutOfBounds`] for `n` outside `1..=`[`MAX_ARCS`].
 pub fn multi_arc(n: usize) -> Result<Comparison, Error> {
-    if !(1..=4096).contains(&n) {
-        return Err(Error::OutOfRange { name: "n", value: n as f64, expected: "1 <= n <= 4096 arcs" });
+    if !(1..=MAX_ARCS).contains(&n) {
+        return Err(Error::OutOfBounds { name: "arcs", value: n as f64, lo: 1.0, hi: MAX_ARCS as f64 });
     }
     // α_n − π/2 as a function of c²; a failed run means c² was too large
     // (the optimum sits at the edge of the runs that succeed: just above it

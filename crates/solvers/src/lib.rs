@@ -30,7 +30,7 @@ mod tension;
 pub use bounds::{kappa_m_bound, KappaBound};
 pub use comparison::{
     best_ellipse, clothoid_g1, cornu, cubic_min_energy, fresnel, min_energy_biarc, multi_arc, semicircle, two_arc,
-    Comparison, FamilyCurve,
+    Comparison, FamilyCurve, MAX_ARCS,
 };
 pub use discrete::{
     first_minimizer, shoot, solve_trajectories, trajectories, trajectory_cost, Cost, Trajectory, TrajectorySet,

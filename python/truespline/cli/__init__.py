@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import re
 import sys
 
@@ -44,13 +45,46 @@ def finite_float(text: str) -> float:
     return v
 
 
+def output_file(text: str) -> str:
+    """An output path: not a directory, in a directory that exists."""
+    if not text or os.path.isdir(text):
+        raise argparse.ArgumentTypeError(f"expected a file name to write, got the directory {text!r}")
+    folder = os.path.dirname(os.path.abspath(text))
+    if not os.path.isdir(folder):
+        raise argparse.ArgumentTypeError(f"cannot write {text!r}: the directory {folder!r} does not exist")
+    return text
+
+
+def bounded_int(lo: int, hi: int):
+    """An argparse type: an integer from ``lo`` to ``hi``."""
+
+    def parse(text: str) -> int:
+        try:
+            v = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+        if not lo <= v <= hi:
+            raise argparse.ArgumentTypeError(f"expected an integer from {lo} to {hi}, got {text}")
+        return v
+
+    return parse
+
+
 def write_json(obj: dict) -> None:
     json.dump(obj, sys.stdout, indent=2, allow_nan=False)
     sys.stdout.write("\n")
 
 
+class _Parser(argparse.ArgumentParser):
+    """Malformed arguments: one line on stderr (what was wrong; ``--help``
+    shows the usage), exit status 2."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(
+    p = _Parser(
         prog="truespline",
         description="Exact minimal-energy plane curves (elastica). Angles on the command line are "
         "degrees, in JSON radians.",
@@ -89,7 +123,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         return int(args.run(args) or 0)
-    except ValueError as e:
+    except (ValueError, OverflowError) as e:
         print(f"truespline {args.command}: error: {e}", file=sys.stderr)
         return 2
     except ImportError as e:

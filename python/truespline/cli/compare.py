@@ -4,7 +4,7 @@ from __future__ import annotations
 
 
 def register(sub) -> None:
-    from truespline.cli import parse_pose
+    from truespline.cli import output_file, parse_pose
 
     p = sub.add_parser(
         "compare",
@@ -16,7 +16,7 @@ def register(sub) -> None:
     p.add_argument("--start", type=parse_pose, required=True, metavar="X,Y,DEG")
     p.add_argument("--end", type=parse_pose, required=True, metavar="X,Y,DEG")
     p.add_argument("--json", action="store_true", help="print JSON (radians)")
-    p.add_argument("--svg", metavar="FILE", help="write an SVG with every family")
+    p.add_argument("--svg", type=output_file, metavar="FILE", help="write an SVG with every family")
     p.set_defaults(run=run)
 
 

@@ -9,7 +9,8 @@ from truespline.render import curve_json, plot_png, svg_document
 
 
 def register(sub) -> None:
-    from truespline.cli import finite_float, parse_pose
+    from truespline import LIMITS
+    from truespline.cli import bounded_int, finite_float, output_file, parse_pose
 
     p = sub.add_parser(
         "curve",
@@ -25,12 +26,17 @@ def register(sub) -> None:
         "--start", type=parse_pose, default=(0.0, 0.0, 0.0), metavar="X,Y,DEG", help="start pose (default 0,0,0)"
     )
     p.add_argument("--json", action="store_true", help="print JSON (radians) instead of text")
-    p.add_argument("--svg", metavar="FILE", help="write an SVG drawing (exact Bezier path)")
-    p.add_argument("--png", metavar="FILE", help="write a PNG of the curve and its curvature")
+    p.add_argument("--svg", type=output_file, metavar="FILE", help="write an SVG drawing (exact Bezier path)")
+    p.add_argument("--png", type=output_file, metavar="FILE", help="write a PNG of the curve and its curvature")
     p.add_argument(
         "--tol", type=finite_float, default=1e-6, help="Bezier distance tolerance for SVG output (default 1e-6)"
     )
-    p.add_argument("--samples", type=int, default=0, help="also list this many points (JSON 'points')")
+    p.add_argument(
+        "--samples",
+        type=bounded_int(0, int(LIMITS["max_samples"])),
+        default=0,
+        help="also list this many points (JSON 'points'; 0 for none, else at least 2)",
+    )
     p.set_defaults(run=run)
 
 

@@ -15,12 +15,18 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    import socket
+
     import uvicorn
 
     from truespline.server.app import create_app
 
     if not 0 <= args.port <= 65535:
         raise ValueError(f"--port must be from 0 to 65535, got {args.port}")
+    try:
+        socket.getaddrinfo(args.host, args.port, type=socket.SOCK_STREAM)
+    except (socket.gaierror, UnicodeError) as e:
+        raise ValueError(f"--host {args.host!r} is not an address this machine can listen on ({e})") from None
     print(f"truespline editor at http://{args.host}:{args.port}/  (Ctrl-C to stop)", flush=True)
     uvicorn.run(create_app(), host=args.host, port=args.port, log_level="warning")
     return 0

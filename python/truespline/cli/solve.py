@@ -5,7 +5,7 @@ from __future__ import annotations
 
 def register(sub) -> None:
     from truespline import LIMITS
-    from truespline.cli import finite_float, parse_pose
+    from truespline.cli import finite_float, output_file, parse_pose
 
     p = sub.add_parser(
         "solve",
@@ -41,8 +41,8 @@ def register(sub) -> None:
         help=f"longest solution in periods of kappa (1..{LIMITS['max_periods']}, default 1)",
     )
     p.add_argument("--json", action="store_true", help="print JSON (radians)")
-    p.add_argument("--svg", metavar="FILE", help="write an SVG of all solutions")
-    p.add_argument("--png", metavar="FILE", help="write a PNG of all solutions and their curvature")
+    p.add_argument("--svg", type=output_file, metavar="FILE", help="write an SVG of all solutions")
+    p.add_argument("--png", type=output_file, metavar="FILE", help="write a PNG of all solutions and their curvature")
     p.add_argument("--tol", type=finite_float, default=1e-6, help="Bezier tolerance for SVG output")
     p.set_defaults(run=run)
 

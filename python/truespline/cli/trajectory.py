@@ -10,9 +10,14 @@ import math
 def _weights(text: str):
     import os
 
+    if os.path.isdir(text):
+        raise argparse.ArgumentTypeError(f"expected a file or comma-separated weights, got the directory {text!r}")
     if os.path.exists(text):
-        with open(text, encoding="utf-8") as f:
-            text = f.read().replace("\n", ",")
+        try:
+            with open(text, encoding="utf-8") as f:
+                text = f.read().replace("\n", ",")
+        except (OSError, UnicodeDecodeError) as e:
+            raise argparse.ArgumentTypeError(f"cannot read the weights file {text!r}: {e}") from None
     try:
         return [float(v) for v in text.replace(" ", ",").split(",") if v.strip()]
     except ValueError:
@@ -28,7 +33,7 @@ def _barrier(text: str):
 
 
 def register(sub) -> None:
-    from truespline.cli import finite_float
+    from truespline.cli import finite_float, output_file
 
     p = sub.add_parser(
         "trajectory",
@@ -45,7 +50,7 @@ def register(sub) -> None:
     p.add_argument("--barrier", type=_barrier, metavar="K,M", help="cost sum |turn/K|^M (M >= 2)")
     p.add_argument("--length-constrained", action="store_true", help="cost sum(turn^2)/l with dX = 1 (eq. 3.1-3.2)")
     p.add_argument("--json", action="store_true", help="print JSON (radians)")
-    p.add_argument("--svg", metavar="FILE", help="write an SVG of the trajectories")
+    p.add_argument("--svg", type=output_file, metavar="FILE", help="write an SVG of the trajectories")
     p.set_defaults(run=run)
 
 
