@@ -96,7 +96,10 @@ impl PySamples {
 #[pymethods]
 impl PyElastica {
     #[new]
-    #[pyo3(signature = (sigma, kappa0, dkappa0, length, x0 = Real(0.0), y0 = Real(0.0), theta0 = Real(0.0)))]
+    #[pyo3(
+        signature = (sigma, kappa0, dkappa0, length, x0 = Real(0.0), y0 = Real(0.0), theta0 = Real(0.0)),
+        text_signature = "(sigma, kappa0, dkappa0, length, x0=0.0, y0=0.0, theta0=0.0)"
+    )]
     fn new(sigma: Real, kappa0: Real, dkappa0: Real, length: Real, x0: Real, y0: Real, theta0: Real) -> PyResult<Self> {
         wrap(Elastica::new_checked(Pose::new(x0.0, y0.0, theta0.0), sigma.0, kappa0.0, dkappa0.0, length.0))
     }
@@ -277,7 +280,7 @@ impl PyElastica {
         wrap(self.inner.translated(dx.0, dy.0))
     }
     /// Rotated by ``angle`` radians about ``center``.
-    #[pyo3(signature = (angle, center = (Real(0.0), Real(0.0))))]
+    #[pyo3(signature = (angle, center = (Real(0.0), Real(0.0))), text_signature = "($self, angle, center=(0.0, 0.0))")]
     fn rotated(&self, angle: Real, center: (Real, Real)) -> PyResult<Self> {
         wrap(self.inner.rotated(angle.0, center.0 .0, center.1 .0))
     }
