@@ -89,17 +89,19 @@ def main():
         f"{'ms/partition':>13}"
     )
     rates = {}
+    name = {"local": "in process, all cores", "1": "LocalCluster, 1 worker", "2": "LocalCluster, 2 workers"}
     for n in (100_000, 1_000_000):
-        for mode in ("local", "1", "2"):
-            line = subprocess.run(
-                [sys.executable, __file__, mode, str(n)], capture_output=True, text=True, check=True
-            ).stdout.split()
-            name = {"local": "in process, all cores", "1": "LocalCluster, 1 worker", "2": "LocalCluster, 2 workers"}
-            rates[(mode, n)] = float(line[2])
-            print(
-                f"{name[mode]:<22} {n:>9} {float(line[2]):>9.0f} {line[3]:>10} {line[4]:>11} {line[5]:>11} "
-                f"{line[6]:>13}"
-            )
+        with tempfile.TemporaryDirectory() as d:
+            src = os.path.join(d, "in.parquet")
+            make_input(src, n)
+            for mode in ("local", "1", "2"):
+                run = [sys.executable, __file__, mode, src]
+                line = subprocess.run(run, capture_output=True, text=True, check=True).stdout.split()
+                rates[(mode, n)] = float(line[2])
+                print(
+                    f"{name[mode]:<22} {n:>9} {float(line[2]):>9.0f} {line[3]:>10} {line[4]:>11} {line[5]:>11} "
+                    f"{line[6]:>13}"
+                )
     n = 1_000_000
     print(
         f"2-worker cluster / in process at 10^6: {rates[('2', n)] / rates[('local', n)]:.3f}; "

@@ -94,10 +94,6 @@ def solve_frame(
         if col is None and value is not None:
             col = np.full(n, float(value))
         per_row[name] = col
-    if model != "tension":
-        per_row["sigma"] = None
-    if model != "length":
-        per_row["length"] = None
     out = _core.solve_many_raw(model, starts, ends, sigma=per_row["sigma"], length=per_row["length"], periods=periods)
     return _table(pd, out, first_problem)
 

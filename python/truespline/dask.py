@@ -58,8 +58,8 @@ def _minimizers(block: np.ndarray, model, sigma, length, periods) -> np.ndarray:
             f"the array must have shape (n, 6) (x0, y0, theta0, x1, y1, theta1); got {block.shape}"
         )
     n = len(block)
-    per_row = {"sigma": sigma if model == "tension" else None, "length": length if model == "length" else None}
-    arrays = {k: None if v is None else np.full(n, float(v)) for k, v in per_row.items()}
+    # The core ignores a parameter the model does not take.
+    arrays = {k: None if v is None else np.full(n, float(v)) for k, v in (("sigma", sigma), ("length", length))}
     out = _core.solve_many_raw(
         model,
         np.ascontiguousarray(block[:, :3]),
