@@ -175,10 +175,11 @@ class TableWriter:
         _, self._pa = _imports()
         self.path = path
         self.partial = f"{path}.partial-{os.getpid()}"
-        self._writer = pq.ParquetWriter(self.partial, arrow_schema())
+        self._schema = arrow_schema()
+        self._writer = pq.ParquetWriter(self.partial, self._schema)
 
     def write(self, frame) -> None:
-        self._writer.write_table(self._pa.Table.from_pandas(frame, schema=arrow_schema(), preserve_index=False))
+        self._writer.write_table(self._pa.Table.from_pandas(frame, schema=self._schema, preserve_index=False))
 
     def close(self) -> None:
         self._writer.close()

@@ -417,6 +417,18 @@ pub fn min_energy_biarc(start: [f64; 3], end: [f64; 3]) -> Result<FamilyCurve, E
     Ok(FamilyCurve { name: "biarc", energy, length: p[1] + p[3], params: p.to_vec(), points })
 }
 
+/// Weight of node `i` of composite Simpson on `n` panels (`n` even): 1, 4,
+/// 2, …, 4, 1 (times h/3).
+fn simpson_weight(i: usize, n: usize) -> f64 {
+    if i == 0 || i == n {
+        1.0
+    } else if i % 2 == 1 {
+        4.0
+    } else {
+        2.0
+    }
+}
+
 /// `∫₀¹ (cos, sin)(φ0 + B t + A t²) dt` by composite Simpson (4000 panels;
 /// the phase varies by at most a few tens of radians here).
 fn clothoid_integrals(phi0: f64, b: f64, a: f64) -> (f64, f64) {
@@ -425,13 +437,7 @@ fn clothoid_integrals(phi0: f64, b: f64, a: f64) -> (f64, f64) {
     let (mut c, mut s) = (0.0, 0.0);
     for i in 0..=n {
         let t = i as f64 * h;
-        let w = if i == 0 || i == n {
-            1.0
-        } else if i % 2 == 1 {
-            4.0
-        } else {
-            2.0
-        };
+        let w = simpson_weight(i, n);
         let (sn, cs) = (phi0 + b * t + a * t * t).sin_cos();
         c += w * cs;
         s += w * sn;
@@ -514,13 +520,7 @@ fn cubic_energy(start: [f64; 3], end: [f64; 3], al: f64, be: f64) -> (f64, f64) 
     let (mut e, mut len) = (0.0, 0.0);
     for i in 0..=n {
         let t = i as f64 / n as f64;
-        let w = if i == 0 || i == n {
-            1.0
-        } else if i % 2 == 1 {
-            4.0
-        } else {
-            2.0
-        };
+        let w = simpson_weight(i, n);
         let mt = 1.0 - t;
         let d1: Vec<f64> = (0..2)
             .map(|k| {
