@@ -5,6 +5,8 @@ the JSON schema shared by the CLI and the server."""
 import json
 import math
 import pickle
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -213,3 +215,40 @@ def test_curves_that_overflow_are_refused():
     for args in [(1.54e234, 4.43, 4.85, 1e9), (1e300, 0.51, -4.67, 1e300)]:
         with pytest.raises(ts.OutOfRangeError, match="finite in double precision"):
             ts.Elastica(*args)
+
+
+def test_bezier_fits_of_long_curves_are_bounded():
+    # The issue's hangs: many periods (fitted once per period and repeated)
+    # or more pieces than the budget (refused). Run in a child process so a
+    # regression fails on its timeout instead of hanging the suite.
+    script = """
+import truespline as ts
+E = ts.Elastica
+for c in (E(-1.5975, -0.28247, -0.52324, 1e4, 1e6, -1e9, 2.4978), E(0.0, 0.0, 1e9, 4.0)):
+    n = len(c.to_bezier())
+    assert n > 10000, n
+for c in (E(1e-300, 1e-12, 1e3, 1e6), E(1e12, 0.0, 1.0, 4.0)):
+    try:
+        c.to_svg_path()
+    except ts.OutOfRangeError as e:
+        assert "at most 100000 Bezier pieces" in str(e)
+    else:
+        raise AssertionError(c)
+"""
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+
+
+def test_bounding_box_of_a_long_curve_is_one_period_of_work():
+    c = ts.Elastica(1.0, 0.3, 0.1, 1e6)
+    x0, y0, x1, y1 = c.bounding_box()
+    # Independent: the extremes of a dense sampling of the first periods
+    # and of the last ones, moved by whole periods, agree with the box.
+    s = np.linspace(0.0, c.length, 2_000_001)
+    pts = c.point(s)
+    assert x0 <= pts[..., 0].min() + 1e-9 and x1 >= pts[..., 0].max() - 1e-9
+    assert y0 <= pts[..., 1].min() + 1e-9 and y1 >= pts[..., 1].max() - 1e-9
+    h = s[1] - s[0]
+    gap = h * h * (1.0 + abs(c.kappa_m)) + 1e-9
+    assert pts[..., 0].min() - x0 < gap and x1 - pts[..., 0].max() < gap
+    assert pts[..., 1].min() - y0 < gap and y1 - pts[..., 1].max() < gap

@@ -148,6 +148,12 @@ pub trait ArcLengthCurve {
     fn length(&self) -> f64;
     /// The state at arc length `s`.
     fn state_at(&self, s: f64) -> Result<CurveState, Error>;
+    /// An arc length `T > 0` over which the curve repeats by a translation:
+    /// `x(s + T) = x(s) + x(T) − x(0)`, `θ(s + T) ≡ θ(s) (mod 2π)`, if it
+    /// has one. Fitters and bounds do one period's work and repeat it.
+    fn translation_period(&self) -> Option<f64> {
+        None
+    }
 }
 
 /// A curve point and data in the start frame (start at the origin, tangent
@@ -797,12 +803,39 @@ impl Elastica {
 
     /// Exact axis-aligned bounding box: the end points and every point where
     /// the tangent is axis-parallel. θ is monotone between inflection points,
-    /// so each `θ = jπ/2` there is bracketed and found by bisection.
+    /// so each `θ = jπ/2` there is bracketed and found by bisection. Over
+    /// `k ≥ 2` whole periods T the curve is one period's box `B` repeated by
+    /// the translation `d = x(T) − x(0)`, and `⋃_{j<k} (B + j d)` is `B`
+    /// stretched by `(k − 1) d` (each axis separately); the rest, `[kT, L]`,
+    /// is `[0, L − kT]` moved by `k d`.
     ///
     /// # Errors
-    /// [`Error::OutOfRange`] when the curve turns more than
+    /// [`Error::OutOfRange`] when one period turns more than
     /// [`MAX_LISTED`] quarter turns.
     pub fn bounding_box(&self) -> Result<BBox, Error> {
+        let t = self.period();
+        let copies = if t.is_finite() { (self.length / t).floor() } else { 0.0 };
+        if copies < 2.0 {
+            return self.bounding_box_direct();
+        }
+        let one = self.with_length(t)?.bounding_box_direct()?;
+        let shift = |j: f64| -> Result<(f64, f64), Error> {
+            let (x, y) = self.point(j * t)?;
+            Ok((x - self.start.x, y - self.start.y))
+        };
+        let (dx, dy) = shift(copies - 1.0)?;
+        let rest = self.with_length((self.length - copies * t).max(0.0))?.bounding_box_direct()?;
+        let (rx, ry) = shift(copies)?;
+        Ok(BBox {
+            x_min: one.x_min.min(one.x_min + dx).min(rest.x_min + rx),
+            y_min: one.y_min.min(one.y_min + dy).min(rest.y_min + ry),
+            x_max: one.x_max.max(one.x_max + dx).max(rest.x_max + rx),
+            y_max: one.y_max.max(one.y_max + dy).max(rest.y_max + ry),
+        })
+    }
+
+    /// [`bounding_box`](Self::bounding_box) by listing every axis-parallel tangent.
+    fn bounding_box_direct(&self) -> Result<BBox, Error> {
         let mut bb =
             BBox { x_min: f64::INFINITY, y_min: f64::INFINITY, x_max: f64::NEG_INFINITY, y_max: f64::NEG_INFINITY };
         let mut add = |st: &CurveState| {
@@ -915,5 +948,12 @@ impl ArcLengthCurve for Elastica {
     }
     fn state_at(&self, s: f64) -> Result<CurveState, Error> {
         self.state(s)
+    }
+    /// The period of κ: θ = ∫κ is a pendulum's angle, which over one period
+    /// of κ swings back (inflectional) or turns once (non-inflectional,
+    /// circle), so the curve repeats by a translation.
+    fn translation_period(&self) -> Option<f64> {
+        let t = self.period();
+        (t.is_finite() && t > 0.0).then_some(t)
     }
 }

@@ -231,6 +231,50 @@ fn critical_points_and_bounding_box() {
     }
 }
 
+/// Over a period of κ the curve repeats by a translation (θ changes by a
+/// whole number of turns), the identity the periodic box and fit rely on;
+/// the box of a curve of many periods still contains and touches a dense
+/// sampling.
+#[test]
+fn translation_period_and_long_boxes() {
+    use truespline_core::ArcLengthCurve;
+    let mut checked = 0;
+    for c in random_curves(200) {
+        let Some(t) = c.translation_period() else { continue };
+        if t > 50.0 {
+            continue;
+        }
+        let long = c.with_length(20.37 * t).unwrap();
+        let d = |s: f64| {
+            let (a, b) = (long.state(s).unwrap(), long.state(s + t).unwrap());
+            (b.x - a.x, b.y - a.y, (b.theta - a.theta) / std::f64::consts::TAU, b.kappa - a.kappa)
+        };
+        let d0 = d(0.0);
+        let tol = 1e-12 * scale(&long);
+        for s in [0.13 * t, 0.71 * t, 5.4 * t, 18.9 * t] {
+            let ds = d(s);
+            assert!((ds.0 - d0.0).abs() < tol && (ds.1 - d0.1).abs() < tol, "translation");
+            assert!((ds.2 - ds.2.round()).abs() < 1e-12 && ds.3.abs() < tol * (1.0 + c.kappa_m().abs()));
+        }
+        let bb = long.bounding_box().unwrap();
+        let n = 200_000;
+        let pts = long.sample(n + 1).unwrap();
+        let (mut xl, mut xh, mut yl, mut yh) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+        for p in &pts {
+            xl = xl.min(p.x);
+            xh = xh.max(p.x);
+            yl = yl.min(p.y);
+            yh = yh.max(p.y);
+        }
+        let h = long.length() / n as f64;
+        let gap = h * h * (1.0 + c.kappa_m().abs()) + tol;
+        assert!(xl >= bb.x_min - tol && xh <= bb.x_max + tol && yl >= bb.y_min - tol && yh <= bb.y_max + tol);
+        assert!(xl - bb.x_min < gap && bb.x_max - xh < gap && yl - bb.y_min < gap && bb.y_max - yh < gap);
+        checked += 1;
+    }
+    assert!(checked > 100, "{checked} periodic curves");
+}
+
 #[test]
 fn bad_input_is_a_typed_error() {
     let p = Pose::default();

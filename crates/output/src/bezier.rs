@@ -227,12 +227,33 @@ fn piece_error<C: ArcLengthCurve>(curve: &C, a: f64, b: f64, bez: &CubicBez) -> 
 }
 
 /// Fit `curve` by cubic Bézier pieces whose distance from the curve is at
-/// most `tol` (absolute, in the curve's units).
+/// most `tol` (absolute, in the curve's units), with at most
+/// [`MAX_SEGMENTS`] pieces.
+///
+/// A curve with a [`translation_period`](ArcLengthCurve::translation_period)
+/// `T` and `k ≥ 2` whole periods is fitted on `[0, T]` once and the pieces
+/// repeated, moved by `x(jT) − x(0)`; the rest `[kT, L]` is `[0, L − kT]`
+/// moved by `x(kT) − x(0)`. Translation keeps every distance, so the
+/// tolerance holds, and the work is that of one or two periods.
 ///
 /// # Errors
-/// [`Error::OutOfRange`] if `tol` is not positive, or if more than
-/// [`MAX_SEGMENTS`] pieces would be needed (a tolerance below rounding).
+/// [`Error::OutOfRange`] if `tol` is not positive, below the rounding level
+/// of the curve, or needs more than [`MAX_SEGMENTS`] pieces (refused as soon
+/// as the count is known to exceed it).
 pub fn fit_bezier<C: ArcLengthCurve>(curve: &C, tol: f64) -> Result<BezierPath, Error> {
+    fit_within(curve, tol, MAX_SEGMENTS)
+}
+
+fn too_many(tol: f64) -> Error {
+    Error::OutOfRange {
+        name: "tol",
+        value: tol,
+        expected: "a tolerance (or a shorter curve) that needs at most 100000 Bezier pieces",
+    }
+}
+
+/// [`fit_bezier`] with at most `budget` pieces.
+fn fit_within<C: ArcLengthCurve>(curve: &C, tol: f64, budget: usize) -> Result<BezierPath, Error> {
     if !tol.is_finite() {
         return Err(Error::NonFinite { name: "tol" });
     }
@@ -242,18 +263,60 @@ pub fn fit_bezier<C: ArcLengthCurve>(curve: &C, tol: f64) -> Result<BezierPath, 
     let l = curve.length();
     let first = curve.state_at(0.0)?;
     let mut path = BezierPath { start: pt(&first), segments: Vec::new(), max_error: 0.0 };
-    if l == 0.0 {
+    let period = curve.translation_period().filter(|&t| l / t >= 2.0);
+    let Some(t) = period else {
+        path.max_error = fit_pieces(curve, &first, l, tol, budget, &mut path.segments)?;
         return Ok(path);
+    };
+    let copies = (l / t).floor();
+    if copies > budget as f64 {
+        return Err(too_many(tol));
     }
-    let mut a = first;
-    let mut guess = l;
-    while a.s < l {
-        if path.segments.len() >= MAX_SEGMENTS {
-            return Err(Error::OutOfRange {
-                name: "tol",
-                value: tol,
-                expected: "a tolerance reachable with at most 100000 Bezier pieces",
-            });
+    let copies = copies as usize;
+    let mut one = Vec::new();
+    let err = fit_pieces(curve, &first, t, tol, budget / copies, &mut one)?;
+    let mut rest = Vec::new();
+    let rest_len = (l - copies as f64 * t).max(0.0);
+    let rest_err = fit_pieces(curve, &first, rest_len, tol, budget - copies * one.len(), &mut rest)?;
+    path.max_error = err.max(rest_err);
+    path.segments.reserve(copies * one.len() + rest.len());
+    for j in 0..=copies {
+        let at = curve.state_at(j as f64 * t)?;
+        let d = [at.x - first.x, at.y - first.y];
+        let join = path.segments.last().map_or(path.start, |b| b.p[3]);
+        let pieces = if j < copies { &one } else { &rest };
+        for (i, bez) in pieces.iter().enumerate() {
+            let mut moved = CubicBez { p: bez.p.map(|q| [q[0] + d[0], q[1] + d[1]]) };
+            if i == 0 {
+                // The copies join exactly where the last one ended.
+                moved.p[0] = join;
+            }
+            path.segments.push(moved);
+        }
+    }
+    if let Some(last) = path.segments.last_mut() {
+        last.p[3] = pt(&curve.state_at(l)?);
+    }
+    Ok(path)
+}
+
+/// The greedy pieces of `curve` on `[a.s, end]`, appended to `out`; returns
+/// the largest measured distance. At most `budget` pieces.
+fn fit_pieces<C: ArcLengthCurve>(
+    curve: &C,
+    a: &CurveState,
+    end: f64,
+    tol: f64,
+    budget: usize,
+    out: &mut Vec<CubicBez>,
+) -> Result<f64, Error> {
+    let mut a = *a;
+    let mut max_error: f64 = 0.0;
+    let mut guess = end - a.s;
+    let start = out.len();
+    while a.s < end {
+        if out.len() - start >= budget {
+            return Err(too_many(tol));
         }
         let try_end = |e: f64| -> Result<(CubicBez, f64, CurveState), Error> {
             let b = curve.state_at(e)?;
@@ -263,14 +326,14 @@ pub fn fit_bezier<C: ArcLengthCurve>(curve: &C, tol: f64) -> Result<BezierPath, 
         };
         // Longest piece from a: from the last piece's length, double while it
         // fits, then bisect between the longest fit and the shortest miss.
-        let mut e = (a.s + guess).min(l);
+        let mut e = (a.s + guess).min(end);
         let mut best = None;
         let mut miss = None;
         for _ in 0..LONGEST_PIECE_STEPS {
             let cand = try_end(e)?;
             if cand.1 <= tol {
                 best = Some(cand);
-                if e >= l {
+                if e >= end {
                     break;
                 }
             } else {
@@ -278,7 +341,7 @@ pub fn fit_bezier<C: ArcLengthCurve>(curve: &C, tol: f64) -> Result<BezierPath, 
             }
             let lo = best.as_ref().map_or(a.s, |c| c.2.s);
             e = match miss {
-                None => (a.s + 2.0 * (e - a.s)).min(l),
+                None => (a.s + 2.0 * (e - a.s)).min(end),
                 Some(hi) if hi - lo > 0.02 * (lo - a.s) || best.is_none() => 0.5 * (lo + hi),
                 Some(_) => break,
             };
@@ -292,27 +355,28 @@ pub fn fit_bezier<C: ArcLengthCurve>(curve: &C, tol: f64) -> Result<BezierPath, 
         };
         let (bez, err, b) = best;
         guess = (b.s - a.s) * 1.5;
-        path.max_error = path.max_error.max(err);
-        path.segments.push(bez);
+        max_error = max_error.max(err);
+        out.push(bez);
         a = b;
     }
-    Ok(path)
+    Ok(max_error)
 }
 
 /// Each curve of a chain fitted by [`fit_bezier`] within `tol`, the
 /// pieces joined into one path (each curve's ends are piece ends).
 ///
 /// # Errors
-/// As [`fit_bezier`]; [`Error::OutOfRange`] for an empty chain.
+/// As [`fit_bezier`] (the piece budget is for the whole chain);
+/// [`Error::OutOfRange`] for an empty chain.
 pub fn fit_bezier_chain<C: ArcLengthCurve>(curves: &[C], tol: f64) -> Result<BezierPath, Error> {
-    let mut parts = curves.iter().map(|c| fit_bezier(c, tol));
-    let mut path = parts.next().ok_or(Error::OutOfRange {
+    let (first, rest) = curves.split_first().ok_or(Error::OutOfRange {
         name: "curves",
         value: 0.0,
         expected: "at least one curve to fit",
-    })??;
-    for part in parts {
-        let part = part?;
+    })?;
+    let mut path = fit_bezier(first, tol)?;
+    for c in rest {
+        let part = fit_within(c, tol, MAX_SEGMENTS - path.segments.len())?;
         path.segments.extend(part.segments);
         path.max_error = path.max_error.max(part.max_error);
     }

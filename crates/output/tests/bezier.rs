@@ -1,6 +1,6 @@
 //! Bézier fit: end conditions, continuity, error bound on a dense check.
 use truespline_core::{ArcLengthCurve, Elastica, Pose};
-use truespline_output::{fit_bezier, polyline, svg_path_data};
+use truespline_output::{fit_bezier, polyline, svg_path_data, MAX_SEGMENTS};
 
 fn dist_to_curve_brute(c: &Elastica, q: [f64; 2], n: usize) -> f64 {
     // Dense sampling, then ternary search on |x(s) − q| around every local
@@ -66,4 +66,38 @@ fn svg_and_polyline() {
     let pts = polyline(&c, 5).unwrap();
     assert_eq!(pts.len(), 5);
     assert!(fit_bezier(&c, 0.0).is_err() && fit_bezier(&c, f64::NAN).is_err() && polyline(&c, 1).is_err());
+}
+
+/// A curve of many periods is fitted once per period and repeated: the
+/// count is (copies × one period) + the rest, every piece stays within the
+/// tolerance of the curve (checked on copies far from the start), and a
+/// count beyond the budget is refused at once.
+#[test]
+fn periodic_curves_repeat_one_period() {
+    let c = Elastica::new(Pose::new(0.5, 1.0, 0.2), 2.0, 1.5, 0.7, 1.0).unwrap();
+    let t = c.translation_period().unwrap();
+    let long = c.with_length(40.3 * t).unwrap();
+    let tol = 1e-5;
+    let one = fit_bezier(&c.with_length(t).unwrap(), tol).unwrap().segments.len();
+    let rest = fit_bezier(&c.with_length(0.3 * t).unwrap(), tol).unwrap().segments.len();
+    let p = fit_bezier(&long, tol).unwrap();
+    assert_eq!(p.segments.len(), 40 * one + rest);
+    let b = long.end();
+    assert_eq!(p.segments.last().unwrap().p[3], [b.x, b.y]);
+    for w in p.segments.windows(2) {
+        assert_eq!(w[0].p[3], w[1].p[0]);
+    }
+    for seg in p.segments.iter().skip(37 * one) {
+        for j in 0..=10 {
+            let q = seg.eval(j as f64 / 10.0);
+            // The nearest point lies within a period of the piece.
+            let e = dist_to_curve_brute(&long, q, 40_000);
+            assert!(e <= tol * (1.0 + 1e-6), "{e:e}");
+        }
+    }
+    // 10^6 periods at this tolerance need more than MAX_SEGMENTS pieces.
+    let huge = c.with_length(1e6 * t).unwrap();
+    let clock = std::time::Instant::now();
+    assert!(fit_bezier(&huge, tol).is_err() && one * 1_000_000 > MAX_SEGMENTS);
+    assert!(clock.elapsed().as_secs_f64() < 1.0, "refused without fitting");
 }
