@@ -224,9 +224,16 @@ def test_bezier_fits_of_long_curves_are_bounded():
     script = """
 import truespline as ts
 E = ts.Elastica
-for c in (E(-1.5975, -0.28247, -0.52324, 1e4, 1e6, -1e9, 2.4978), E(0.0, 0.0, 1e9, 4.0)):
-    n = len(c.to_bezier())
+for c, tol in ((E(-1.5975, -0.28247, -0.52324, 1e4, 1e6, -1e9, 2.4978), 1e-3), (E(0.0, 0.0, 1e9, 4.0), 1e-6)):
+    n = len(c.to_bezier(tol))
     assert n > 10000, n
+# At 1e9 from the origin 1e-6 is rounding (the floor is 1e-14 of the extent).
+try:
+    E(-1.5975, -0.28247, -0.52324, 1e4, 1e6, -1e9, 2.4978).to_bezier(1e-6)
+except ts.OutOfRangeError as e:
+    assert "rounding level" in str(e)
+else:
+    raise AssertionError("1e-6 at 1e9")
 for c in (E(1e-300, 1e-12, 1e3, 1e6), E(1e12, 0.0, 1.0, 4.0)):
     try:
         c.to_svg_path()

@@ -4,9 +4,11 @@
 //! Each piece interpolates the curve's end points and end tangent
 //! *directions* (G¹); the two handle lengths are the least-squares fit of
 //! the normal distances of interior curve samples (Gauss–Newton). The
-//! pieces are chosen greedily — each as long as the tolerance allows, found
-//! by bisection on its end — which gives the fewest pieces whenever a
-//! sub-piece of a fitting piece also fits. The distance of every piece is
+//! pieces are chosen greedily, each within [`LONG_ENOUGH`] of the longest the
+//! tolerance allows: the next end is predicted from the error model
+//! `error ∝ h⁵` (one power below the h⁶ of a circular arc, so the prediction
+//! errs short), kept inside the bracket of the longest fit and the shortest
+//! miss, else bisected. The distance of every piece is
 //! measured both ways (curve samples to the Bézier and Bézier samples to the
 //! curve) at [`CHECK_SAMPLES`] points each.
 
@@ -24,8 +26,16 @@ const FIT_ROUNDS: usize = 8;
 const NEWTON_STEPS: usize = 6;
 /// Golden-section steps refining the largest sampled distance (0.618^20 ≈ 1e-4 of the bracket).
 const GOLDEN_STEPS: usize = 20;
-/// Bisection steps when searching the longest piece that fits.
+/// Tries when searching the longest piece that fits.
 const LONGEST_PIECE_STEPS: usize = 40;
+/// A fitting piece is accepted once it is this fraction of the longest one.
+const LONG_ENOUGH: f64 = 0.9;
+/// Power of the piece length in the error model.
+const ERROR_ORDER: f64 = 5.0;
+/// Pieces fitted before the count is projected over the whole curve.
+const PROJECT_AFTER: usize = 1000;
+/// Tolerances below this, relative to the curve's extent, are rounding.
+const TOL_FLOOR: f64 = 1e-14;
 
 /// A cubic Bézier segment `B(t) = Σ C(3,i) (1−t)^{3−i} t^i p_i`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -262,6 +272,13 @@ fn fit_within<C: ArcLengthCurve>(curve: &C, tol: f64, budget: usize) -> Result<B
     }
     let l = curve.length();
     let first = curve.state_at(0.0)?;
+    if tol < TOL_FLOOR * (first.x.abs().max(first.y.abs()) + l) {
+        return Err(Error::OutOfRange {
+            name: "tol",
+            value: tol,
+            expected: "a tolerance above the rounding level of the curve (1e-14 of its extent, max(|x0|, |y0|) + L)",
+        });
+    }
     let mut path = BezierPath { start: pt(&first), segments: Vec::new(), max_error: 0.0 };
     let period = curve.translation_period().filter(|&t| l / t >= 2.0);
     let Some(t) = period else {
@@ -310,12 +327,18 @@ fn fit_pieces<C: ArcLengthCurve>(
     budget: usize,
     out: &mut Vec<CubicBez>,
 ) -> Result<f64, Error> {
-    let mut a = *a;
+    let (mut a, s0) = (*a, a.s);
     let mut max_error: f64 = 0.0;
+    // Length the error model predicts for a piece that measured `err` over `h`.
+    let predict = |h: f64, err: f64| h * (0.95 * (tol / err).powf(1.0 / ERROR_ORDER)).min(2.0);
     let mut guess = end - a.s;
     let start = out.len();
     while a.s < end {
-        if out.len() - start >= budget {
+        // Refused once over budget, or once the pieces so far, spread over
+        // the whole range, would exceed it several times over.
+        let pieces = out.len() - start;
+        let projected = pieces as f64 * (end - s0) / (a.s - s0);
+        if pieces >= budget || (pieces >= PROJECT_AFTER && projected > 4.0 * budget as f64) {
             return Err(too_many(tol));
         }
         let try_end = |e: f64| -> Result<(CubicBez, f64, CurveState), Error> {
@@ -324,37 +347,37 @@ fn fit_pieces<C: ArcLengthCurve>(
             let err = piece_error(curve, a.s, e, &bez)?;
             Ok((bez, err, b))
         };
-        // Longest piece from a: from the last piece's length, double while it
-        // fits, then bisect between the longest fit and the shortest miss.
         let mut e = (a.s + guess).min(end);
-        let mut best = None;
-        let mut miss = None;
+        let mut best: Option<(CubicBez, f64, CurveState)> = None;
+        let mut miss = f64::INFINITY;
         for _ in 0..LONGEST_PIECE_STEPS {
             let cand = try_end(e)?;
-            if cand.1 <= tol {
+            let (h, err) = (e - a.s, cand.1);
+            if err <= tol {
                 best = Some(cand);
-                if e >= end {
-                    break;
-                }
             } else {
-                miss = Some(e);
+                miss = miss.min(e);
             }
             let lo = best.as_ref().map_or(a.s, |c| c.2.s);
-            e = match miss {
-                None => (a.s + 2.0 * (e - a.s)).min(end),
-                Some(hi) if hi - lo > 0.02 * (lo - a.s) || best.is_none() => 0.5 * (lo + hi),
-                Some(_) => break,
-            };
+            let longest =
+                if miss.is_finite() { miss } else { a.s + predict(lo - a.s, best.as_ref().map_or(tol, |c| c.1)) };
+            if best.is_some() && (lo >= end || lo - a.s >= LONG_ENOUGH * (longest - a.s)) {
+                break;
+            }
+            let next = a.s + predict(h, err.max(f64::MIN_POSITIVE));
+            e = if next > lo && next < miss { next } else { 0.5 * (lo + miss.min(end)) }.min(end);
+            if !(e > lo) {
+                break;
+            }
         }
-        let Some(best) = best else {
+        let Some((bez, err, b)) = best else {
             return Err(Error::OutOfRange {
                 name: "tol",
                 value: tol,
                 expected: "a tolerance above the rounding level of the curve",
             });
         };
-        let (bez, err, b) = best;
-        guess = (b.s - a.s) * 1.5;
+        guess = predict(b.s - a.s, err.max(f64::MIN_POSITIVE));
         max_error = max_error.max(err);
         out.push(bez);
         a = b;
