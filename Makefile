@@ -20,7 +20,7 @@ all: build
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install --quiet --upgrade pip
-	$(PIP) install --quiet "maturin>=1.5,<2" numpy matplotlib "pydantic>=2.5,<3" pytest scipy mpmath starlette uvicorn httpx httpx2 playwright ruff mypy sphinx "dask[dataframe]" distributed pandas pyarrow tqdm fonttools ezdxf svgpathtools
+	$(PIP) install --quiet "maturin>=1.5,<2" numpy matplotlib "pydantic>=2.5,<3" pebble pytest hypothesis scipy mpmath starlette uvicorn httpx httpx2 playwright ruff mypy sphinx "dask[dataframe]" distributed pandas pyarrow tqdm fonttools ezdxf svgpathtools
 	touch $@
 
 $(BUILT): $(STAMP) $(SOURCES)

@@ -1,15 +1,19 @@
 """Editor round trip: POST /api/solve on a live `truespline serve` (uvicorn,
-one worker), for the tension model at σ = 2 with 200 samples per solution,
-over a simulated drag of the end point (each request waits for the previous
-answer, as the editor does). Prints the median and 95th percentile.
+solves in worker processes), for the tension model at σ = 2 with 200
+samples per solution, over a simulated drag of the end point (each request
+waits for the previous answer, as the editor does). Prints the median and
+95th percentile; then the load of tests/test_server_load.py (8 clients ×
+200 solves at once, loopback) with its p50 and p99 latency.
 
 Run: .venv/bin/python bench/bench_server.py
 """
 
 import json
 import math
+import os
 import socket
 import statistics
+import sys
 import threading
 import time
 import urllib.request
@@ -17,6 +21,9 @@ import urllib.request
 import uvicorn
 
 from truespline.server.app import create_app
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests"))
+from test_server_load import load  # noqa: E402
 
 
 def main():
@@ -48,6 +55,9 @@ def main():
         print(
             f"{model:16s} round trip: median {statistics.median(times):6.2f} ms, 95th percentile {times[int(0.95 * len(times))]:6.2f} ms"
         )
+    latencies, codes, _ = load(f"http://127.0.0.1:{port}")
+    q = statistics.quantiles(latencies, n=100)
+    print(f"load 8 clients x 200 solves: p50 {q[49] * 1e3:6.2f} ms, p99 {q[98] * 1e3:6.2f} ms, statuses {codes}")
     srv.should_exit = True
 
 

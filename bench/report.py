@@ -91,8 +91,9 @@ SECTIONS = [
         f"{PY} bench/bench_server.py",
         "`POST /api/solve` on a live uvicorn server, 400 requests along a simulated drag of the end point, 200 "
         "samples per solution, each request after the previous answer as the page does. Goal: < 30 ms. The "
-        "Bézier fit of an export (`bezier_tol`) costs about 1 ms per piece, so the page asks for it only when "
-        "exporting.",
+        "Bézier fit of an export (`bezier_tol`) costs about 0.5 ms per piece, so the page asks for it only when "
+        "exporting. Then a load of 8 clients × 200 solves at once (the test's load, tests/test_server_load.py) "
+        "on the default workers (one process per core): p50 and p99 latency.",
     ),
     (
         "The spline through N knots",

@@ -21,6 +21,8 @@ from truespline._core import LIMITS, MODELS, Problem
 
 #: Most drawing samples per solution in one answer (bounds its size).
 MAX_DRAW_SAMPLES = 2000
+#: Most drawing samples in one answer, over all its curves (about 100 bytes each).
+MAX_ANSWER_POINTS = 200_000
 
 #: Numbers: finite floats; JSON integers are accepted, bools and strings not.
 Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]

@@ -9,7 +9,7 @@ editor draws: ``"samples"`` (``s, x, y, theta, kappa`` at ``samples``
 points uniform in arc length: the drawn polyline, the curvature comb and
 the κ(s) plot) and, when the request has ``"bezier_tol"`` (relative to the
 chord), ``"path"``: SVG path data of cubic Béziers within that distance of
-the curve (for export; fitting costs about 1 ms per piece, too slow for
+the curve (for export; fitting costs about 0.5 ms per piece, too slow for
 every drag step). With ``"compare": true`` the answer adds
 ``"comparison"``: the biarc, clothoid and cubic for the same data (the
 :class:`truespline.schema.Family` of ``truespline compare --json`` plus
@@ -23,28 +23,32 @@ and answers its JSON (:class:`truespline.schema.SplineResponse`) with
 /spline`` is the spline editor.
 
 Bad requests (bodies over 64 KiB, malformed JSON, non-finite numbers,
-wrong types, unknown models or values the core refuses) get 4xx with a
-message; each solve runs in a worker thread under a time limit.
+wrong types, unknown models, values the core refuses, answers of more than
+``schema.MAX_ANSWER_POINTS`` sample points) get 4xx with a message. Each solve
+runs in a worker process (:mod:`truespline.server.workers`) that is ended
+at the time limit (503); beyond the number of solves the workers can take,
+the answer is 503 with ``Retry-After``.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
 from collections.abc import Mapping
 from typing import Any
 
-import anyio
 import pydantic
 from starlette.applications import Starlette
 from starlette.requests import Request
-from starlette.responses import FileResponse, JSONResponse
+from starlette.responses import FileResponse, JSONResponse, Response
 from starlette.routing import Mount, Route
 from starlette.staticfiles import StaticFiles
 
 from truespline import LIMITS, MODELS, __version__, schema
 from truespline.compare import comparison_families, family
+from truespline.server.workers import Busy, TimeLimit, Workers
 from truespline.solve import solve
 
 MAX_BODY = 64 * 1024
@@ -98,9 +102,19 @@ def parse_request(body: bytes, model: type[pydantic.BaseModel] = schema.SolveReq
         raise BadRequest(_describe(e.errors()[0])) from None
 
 
+def check_answer_size(points: int) -> None:
+    """Refuse an answer of more than :data:`truespline.schema.MAX_ANSWER_POINTS` sample points."""
+    if points > schema.MAX_ANSWER_POINTS:
+        raise BadRequest(
+            f"the answer would hold {points} sample points (curves × samples), over the limit of "
+            f"{schema.MAX_ANSWER_POINTS}: ask for fewer samples or fewer periods"
+        )
+
+
 def solve_problem(req: schema.SolveRequest) -> dict:
     """The CLI's solve JSON for the request, plus drawing data per solution."""
     res = solve(req.to_problem())
+    check_answer_size(len(res) * req.samples)
     start, end = res.problem.start, res.problem.end
     chord = math.hypot(end[0] - start[0], end[1] - start[1])
     sols = []
@@ -118,6 +132,7 @@ def solve_problem(req: schema.SolveRequest) -> dict:
 def solve_spline_request(req: schema.SplineRequest) -> dict:
     """The CLI's spline JSON for the request, plus drawing data."""
     sp = req.to_spline()
+    check_answer_size(len(sp.segments) * req.samples)
     path = None
     if req.bezier_tol is not None and sp.segments:
         path = sp.to_svg_path(tol=req.bezier_tol * sp.length / len(sp.segments))
@@ -125,17 +140,10 @@ def solve_spline_request(req: schema.SplineRequest) -> dict:
     return schema.spline_json(sp, problem, samples=req.samples, path=path)
 
 
-async def api_spline(request: Request):
-    return await _answer(request, schema.SplineRequest, solve_spline_request)
-
-
-async def api_solve(request: Request):
-    return await _answer(request, schema.SolveRequest, solve_problem)
-
-
 async def _answer(request: Request, model, work):
-    """Read a bounded body, parse it as ``model``, run ``work`` in a thread
-    under the time limit; 400 for bad input, 413, 503 at the limit."""
+    """Read a bounded body, parse it as ``model`` here, run ``work`` in a
+    worker process under the time limit; 400 for bad input, 413, 503 when
+    busy (with Retry-After) or at the limit."""
     size = request.headers.get("content-length")
     if size is not None and (not size.isdigit() or int(size) > MAX_BODY):
         return JSONResponse({"error": f"request body over {MAX_BODY} bytes"}, status_code=413)
@@ -144,16 +152,32 @@ async def _answer(request: Request, model, work):
         body += chunk
         if len(body) > MAX_BODY:
             return JSONResponse({"error": f"request body over {MAX_BODY} bytes"}, status_code=413)
+    workers: Workers = request.app.state.workers
     try:
         req = parse_request(body, model)
-        with anyio.fail_after(TIME_LIMIT_S):
-            result = await anyio.to_thread.run_sync(work, req, abandon_on_cancel=True)
-    except TimeoutError:
-        return JSONResponse({"error": f"the solve took longer than the limit of {TIME_LIMIT_S} s"}, status_code=503)
-    except (ValueError, TypeError) as e:
-        # BadRequest and the core's TruesplineError/TypeError (e.g. coincident points).
+        status, content = await workers.run(work, req)
+    except BadRequest as e:
         return JSONResponse({"error": str(e)}, status_code=400)
-    return JSONResponse(result)
+    except Busy:
+        return JSONResponse(
+            {"error": f"the server is busy with {workers.capacity} solves; retry shortly"},
+            status_code=503,
+            headers={"Retry-After": "1"},
+        )
+    except TimeLimit:
+        return JSONResponse(
+            {"error": f"the solve took longer than the limit of {workers.time_limit} s and was stopped"},
+            status_code=503,
+        )
+    return Response(content, status_code=status, media_type="application/json")
+
+
+async def api_spline(request: Request):
+    return await _answer(request, schema.SplineRequest, solve_spline_request)
+
+
+async def api_solve(request: Request):
+    return await _answer(request, schema.SolveRequest, solve_problem)
 
 
 async def health(request: Request):
@@ -252,8 +276,18 @@ async def index(request: Request):
     return FileResponse(os.path.join(STATIC, "index.html"))
 
 
-def create_app() -> Starlette:
-    return Starlette(
+def create_app(time_limit: float = TIME_LIMIT_S, processes: int | None = None, queue: int | None = None) -> Starlette:
+    """The application; solves run in ``processes`` worker processes (all
+    cores by default), at most ``processes + queue`` at a time, each ended
+    after ``time_limit`` seconds."""
+    workers = Workers(time_limit, processes, queue)
+
+    @contextlib.asynccontextmanager
+    async def lifespan(app):
+        yield
+        workers.close()
+
+    app = Starlette(
         routes=[
             Route("/", index),
             Route("/api/solve", api_solve, methods=["POST"]),
@@ -262,5 +296,8 @@ def create_app() -> Starlette:
             Route("/api/health", health),
             Route("/api/openapi.json", openapi),
             Mount("/static", StaticFiles(directory=STATIC), name="static"),
-        ]
+        ],
+        lifespan=lifespan,
     )
+    app.state.workers = workers
+    return app
