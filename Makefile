@@ -13,7 +13,7 @@ STAMP  := $(VENV)/.deps-stamp
 BUILT  := $(VENV)/.built-stamp
 SOURCES := $(shell find crates python -name '*.rs' -o -name '*.py' -o -name 'Cargo.toml' 2>/dev/null) Cargo.toml pyproject.toml
 
-.PHONY: all build demo test test-rust test-python chromium bench lint docs clean libspiro
+.PHONY: all build demo test test-rust test-python chromium bench lint docs clean libspiro fuzz
 
 all: build
 
@@ -52,6 +52,13 @@ test-python: build chromium libspiro
 	$(PY) -m pytest -q
 
 test: test-rust test-python
+
+# The nightly-size robustness campaign: 10^5 examples per public Python
+# function (hypothesis) and per solver entry point (proptest). `make test`
+# runs the same properties at a short size.
+fuzz: build
+	TRUESPLINE_FUZZ=nightly $(PY) -m pytest -q tests/test_fuzz.py
+	PROPTEST_CASES=100000 cargo test --release -p truespline-solvers --test no_panic
 
 # Formatting, lints, the type check and the stubs against the compiled module.
 lint: build

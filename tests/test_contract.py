@@ -259,3 +259,31 @@ def test_bounding_box_of_a_long_curve_is_one_period_of_work():
     gap = h * h * (1.0 + abs(c.kappa_m)) + 1e-9
     assert pts[..., 0].min() - x0 < gap and x1 - pts[..., 0].max() < gap
     assert pts[..., 1].min() - y0 < gap and y1 - pts[..., 1].max() < gap
+
+
+def test_campaign_regressions_from_the_fuzzer():
+    # Found by tests/test_fuzz.py and crates/solvers/tests/no_panic.rs.
+    c = ts.Elastica(1.0, 0.5, 0.2, 2.0)
+    with pytest.raises(ts.OutOfRangeError):
+        c.to_bezier(10**400)
+    # Reversal keeps its identity or is refused: near the saddle orbit the
+    # rounded end data define another curve.
+    near_saddle = ts.Elastica(3.0, 0.0, 2.592489635803718e-09, 1000.0)
+    with pytest.raises(ts.OutOfRangeError, match="end data determine"):
+        near_saddle.reversed()
+    r = c.reversed()
+    assert math.isclose(r.bending_energy, c.bending_energy, rel_tol=1e-12)
+    # Scaling that under- or overflows the data is refused, not lossy.
+    with pytest.raises(ts.OutOfRangeError, match="overflow nor underflow"):
+        c.scaled(1e300)
+    assert math.isclose(c.scaled(1e3).bending_energy, c.bending_energy / 1e3, rel_tol=1e-12)
+    # A start angle of 1e72 rad: the box is that of the same curve at the
+    # start angle reduced as the curve's direction uses it.
+    far = ts.Elastica(-1e-237, 1.93, -2.12, 3.875, 0.0, 1e6, -2.7494283038364065e72)
+    near = ts.Elastica(
+        -1e-237, 1.93, -2.12, 3.875, 0.0, 1e6, math.atan2(math.sin(far.start[2]), math.cos(far.start[2]))
+    )
+    np.testing.assert_allclose(far.bounding_box(), near.bounding_box(), rtol=0, atol=1e-9)
+    # Offsets of curves of 4e11 periods are refused at once.
+    with pytest.raises(ts.OutOfRangeError, match="periods"):
+        ts.Elastica(0.0, 1e12, 0.0, 4.0).offset(1.0, 1.0)

@@ -308,28 +308,34 @@ impl PyElastica {
     }
 
     /// Cubic Bézier control points, shape (n, 4, 2), within distance ``tol``.
-    #[pyo3(signature = (tol = 1e-6))]
-    fn to_bezier<'py>(&self, py: Python<'py>, tol: f64) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    #[pyo3(signature = (tol = Real(1e-6)))]
+    fn to_bezier<'py>(&self, py: Python<'py>, tol: Real) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let c = self.inner;
-        let path = py.allow_threads(|| truespline_output::fit_bezier(&c, tol)).map_err(py_err)?;
+        let path = py.allow_threads(|| truespline_output::fit_bezier(&c, tol.0)).map_err(py_err)?;
         let v: Vec<f64> = path.segments.iter().flat_map(|b| b.p.into_iter().flatten()).collect();
         Ok(shaped(py, v, &[path.segments.len(), 4, 2]))
     }
     /// SVG path data (``M … C …``) of the Bézier fit within ``tol``, in the
     /// curve's coordinates (y up).
-    #[pyo3(signature = (tol = 1e-6))]
-    fn to_svg_path(&self, py: Python<'_>, tol: f64) -> PyResult<String> {
+    #[pyo3(signature = (tol = Real(1e-6)))]
+    fn to_svg_path(&self, py: Python<'_>, tol: Real) -> PyResult<String> {
         let c = self.inner;
-        let path = py.allow_threads(|| truespline_output::fit_bezier(&c, tol)).map_err(py_err)?;
+        let path = py.allow_threads(|| truespline_output::fit_bezier(&c, tol.0)).map_err(py_err)?;
         Ok(truespline_output::svg_path_data(&path))
     }
     /// The globally nearest point of the curve to ``point``: ``(s, distance,
     /// (x, y))``, within ``tol`` (default 1e-12 of the size of the problem)
     /// of the least distance (branch and bound on the 1-Lipschitz distance).
     #[pyo3(signature = (point, tol = None))]
-    fn nearest(&self, py: Python<'_>, point: (Real, Real), tol: Option<f64>) -> PyResult<(f64, f64, (f64, f64))> {
+    fn nearest(&self, py: Python<'_>, point: (Real, Real), tol: Option<Real>) -> PyResult<(f64, f64, (f64, f64))> {
         let c = self.inner;
-        crate::geometry::nearest_point(py, &c, crate::geometry::bounds(&[c]), (point.0 .0, point.1 .0), tol)
+        crate::geometry::nearest_point(
+            py,
+            &c,
+            crate::geometry::bounds(&[c]),
+            (point.0 .0, point.1 .0),
+            tol.map(|t| t.0),
+        )
     }
     /// Distance of each point of an ``(n, 2)`` array to the curve: ``(n,)``.
     #[pyo3(signature = (points, tol = None))]
@@ -337,10 +343,10 @@ impl PyElastica {
         &self,
         py: Python<'py>,
         points: &Bound<'py, PyAny>,
-        tol: Option<f64>,
+        tol: Option<Real>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let c = self.inner;
-        crate::geometry::distances(py, &c, crate::geometry::bounds(&[c]), points, tol)
+        crate::geometry::distances(py, &c, crate::geometry::bounds(&[c]), points, tol.map(|t| t.0))
     }
     /// Every point where the curve meets the line through ``point`` along
     /// ``direction``: ``[(s, t, (x, y))]`` sorted by ``s`` (``t`` the signed
@@ -351,11 +357,11 @@ impl PyElastica {
         py: Python<'_>,
         point: (Real, Real),
         direction: (Real, Real),
-        tol: Option<f64>,
+        tol: Option<Real>,
     ) -> PyResult<crate::geometry::Hits> {
         let c = self.inner;
         let (p, d) = ((point.0 .0, point.1 .0), (direction.0 .0, direction.1 .0));
-        crate::geometry::line_hits(py, &c, crate::geometry::bounds(&[c]), p, d, tol)
+        crate::geometry::line_hits(py, &c, crate::geometry::bounds(&[c]), p, d, tol.map(|t| t.0))
     }
     /// Every intersection with ``other`` (an ``Elastica`` or a ``Spline``):
     /// ``[(s, t, (x, y))]``, ``s`` on this curve, ``t`` on ``other``.
@@ -364,26 +370,26 @@ impl PyElastica {
         &self,
         py: Python<'_>,
         other: &Bound<'_, PyAny>,
-        tol: Option<f64>,
+        tol: Option<Real>,
     ) -> PyResult<crate::geometry::Hits> {
         let c = self.inner;
-        crate::geometry::intersections_with(py, &c, crate::geometry::bounds(&[c]), other, tol)
+        crate::geometry::intersections_with(py, &c, crate::geometry::bounds(&[c]), other, tol.map(|t| t.0))
     }
     /// The arc length of ``point``, a point on the curve (within ``tol``,
     /// default 1e-9 of its length; else :class:`OutOfRangeError`).
     #[pyo3(signature = (point, tol = None))]
-    fn s_at_point(&self, py: Python<'_>, point: (Real, Real), tol: Option<f64>) -> PyResult<f64> {
+    fn s_at_point(&self, py: Python<'_>, point: (Real, Real), tol: Option<Real>) -> PyResult<f64> {
         let c = self.inner;
-        crate::geometry::s_at(py, &c, crate::geometry::bounds(&[c]), (point.0 .0, point.1 .0), tol)
+        crate::geometry::s_at(py, &c, crate::geometry::bounds(&[c]), (point.0 .0, point.1 .0), tol.map(|t| t.0))
     }
     /// The curve split at ``points`` on it: the pieces between them, in order.
     #[pyo3(signature = (points, tol = None))]
-    fn split_at_points(&self, py: Python<'_>, points: Vec<(Real, Real)>, tol: Option<f64>) -> PyResult<Vec<Self>> {
+    fn split_at_points(&self, py: Python<'_>, points: Vec<(Real, Real)>, tol: Option<Real>) -> PyResult<Vec<Self>> {
         let c = self.inner;
         let b = crate::geometry::bounds(&[c]);
         let mut cuts = vec![0.0, c.length()];
         for p in points {
-            cuts.push(crate::geometry::s_at(py, &c, b, (p.0 .0, p.1 .0), tol)?);
+            cuts.push(crate::geometry::s_at(py, &c, b, (p.0 .0, p.1 .0), tol.map(|t| t.0))?);
         }
         cuts.sort_by(f64::total_cmp);
         cuts.dedup_by(|x, y| (*x - *y).abs() <= 1e-12 * c.length().max(1.0));
@@ -391,54 +397,54 @@ impl PyElastica {
     }
     /// The curvature comb at ``n`` samples: ``(base, tips)``, each ``(n, 2)``,
     /// tips at ``x − scale·κ·n`` (on the convex side).
-    #[pyo3(signature = (n = None, scale = 1.0), text_signature = "($self, n=200, scale=1.0)")]
+    #[pyo3(signature = (n = None, scale = Real(1.0)), text_signature = "($self, n=200, scale=1.0)")]
     fn curvature_comb<'py>(
         &self,
         py: Python<'py>,
         n: Option<&Bound<'py, PyAny>>,
-        scale: f64,
+        scale: Real,
     ) -> PyResult<(Bound<'py, PyArrayDyn<f64>>, Bound<'py, PyArrayDyn<f64>>)> {
         let n = n.map_or(Ok(200), |n| size(n, "n"))?;
         let states = self.inner.sample(n).map_err(py_err)?;
-        Ok(crate::geometry::comb(py, &states, scale))
+        Ok(crate::geometry::comb(py, &states, scale.0))
     }
     /// Write a DXF file (``truespline[cad]``): a control-point B-spline equal
     /// to the Bézier fit within ``tol``, or an LWPOLYLINE (``polyline``);
     /// see :func:`truespline.formats.dxf.write`.
-    #[pyo3(signature = (path, tol = 1e-6, polyline = false))]
-    fn to_dxf(slf: &Bound<'_, Self>, path: &Bound<'_, PyAny>, tol: f64, polyline: bool) -> PyResult<()> {
+    #[pyo3(signature = (path, tol = Real(1e-6), polyline = false))]
+    fn to_dxf(slf: &Bound<'_, Self>, path: &Bound<'_, PyAny>, tol: Real, polyline: bool) -> PyResult<()> {
         let write = slf.py().import("truespline.formats.dxf")?.getattr("write")?;
-        write.call1((slf, path, tol, polyline))?;
+        write.call1((slf, path, tol.0, polyline))?;
         Ok(())
     }
     /// The parallel curve at signed distance ``d`` (left of the direction
     /// of travel for ``d > 0``) within ``tol``: ``(pieces, cusps)``, the
     /// Bézier pieces between cusps (each an ``(m, 4, 2)`` array) and the
     /// cusps ``(s, (x, y))`` where the radius of curvature equals ``d``.
-    #[pyo3(signature = (d, tol = 1e-6))]
+    #[pyo3(signature = (d, tol = Real(1e-6)))]
     fn offset<'py>(
         &self,
         py: Python<'py>,
         d: Real,
-        tol: f64,
+        tol: Real,
     ) -> PyResult<(Vec<Bound<'py, PyArrayDyn<f64>>>, crate::geometry::Hits1)> {
         let c = self.inner;
-        crate::geometry::offset_of(py, &c, crate::geometry::bounds(&[c]), d.0, tol)
+        crate::geometry::offset_of(py, &c, crate::geometry::bounds(&[c]), d.0, tol.0)
     }
     /// The points where the curve crosses itself: ``[(s, t, (x, y))]`` with ``s < t``.
     #[pyo3(signature = (tol = None))]
-    fn self_intersections(&self, py: Python<'_>, tol: Option<f64>) -> PyResult<crate::geometry::Hits> {
+    fn self_intersections(&self, py: Python<'_>, tol: Option<Real>) -> PyResult<crate::geometry::Hits> {
         let c = self.inner;
         let b = crate::geometry::bounds(&[c]);
-        crate::geometry::curve_hits(py, &c, b, &c, b, Some(false), tol)
+        crate::geometry::curve_hits(py, &c, b, &c, b, Some(false), tol.map(|t| t.0))
     }
     /// Draw the Bézier fit within ``tol`` into a fontTools pen (``moveTo``,
     /// ``curveTo`` per piece, ``endPath``); the piece count depends only on
     /// the curve and ``tol``.
-    #[pyo3(signature = (pen, tol = 1e-6))]
-    fn draw(&self, py: Python<'_>, pen: &Bound<'_, PyAny>, tol: f64) -> PyResult<()> {
+    #[pyo3(signature = (pen, tol = Real(1e-6)))]
+    fn draw(&self, py: Python<'_>, pen: &Bound<'_, PyAny>, tol: Real) -> PyResult<()> {
         let c = self.inner;
-        let path = py.allow_threads(|| truespline_output::fit_bezier(&c, tol)).map_err(py_err)?;
+        let path = py.allow_threads(|| truespline_output::fit_bezier(&c, tol.0)).map_err(py_err)?;
         crate::pen::draw(pen, &path, false)
     }
     /// ``n ≥ 2`` points at equal arc-length spacing, shape (n, 2).
@@ -486,9 +492,10 @@ impl PyElastica {
 pub(crate) fn jacobi<'py>(
     py: Python<'py>,
     u: &Bound<'py, PyAny>,
-    m: f64,
-    mc: Option<f64>,
+    m: Real,
+    mc: Option<Real>,
 ) -> PyResult<Bound<'py, PyTuple>> {
+    let (m, mc) = (m.0, mc.map(|v| v.0));
     let p = JacobiParam::new(m, mc.unwrap_or(1.0 - m)).map_err(py_err)?;
     let all = map_values(py, u, "u", 5, move |v, o| {
         let j = p.eval(v)?;
@@ -510,6 +517,7 @@ pub(crate) fn jacobi<'py>(
 /// ``m < 1`` (both are infinite at ``m = 1``, ``mc = 0``: refused).
 #[pyfunction]
 #[pyo3(signature = (m, mc = None))]
-pub(crate) fn complete_integrals(m: f64, mc: Option<f64>) -> PyResult<(f64, f64)> {
+pub(crate) fn complete_integrals(m: Real, mc: Option<Real>) -> PyResult<(f64, f64)> {
+    let (m, mc) = (m.0, mc.map(|v| v.0));
     JacobiParam::new(m, mc.unwrap_or(1.0 - m)).and_then(|p| p.complete_integrals()).map_err(py_err)
 }

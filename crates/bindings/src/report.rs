@@ -137,8 +137,8 @@ pub(crate) fn tension_objective(
 /// and length at most one period of κ (Brunnett–Wendt Theorem 9 /
 /// Corollary 10, optimal ε; σ = 0 included). Returns ``(kappa_m, epsilon)``.
 #[pyfunction]
-pub(crate) fn kappa_m_bound(sigma: f64) -> PyResult<(f64, f64)> {
-    let b = truespline_solvers::kappa_m_bound(sigma).map_err(py_err)?;
+pub(crate) fn kappa_m_bound(sigma: crate::errors::Real) -> PyResult<(f64, f64)> {
+    let b = truespline_solvers::kappa_m_bound(sigma.0).map_err(py_err)?;
     Ok((b.kappa_m, b.epsilon))
 }
 

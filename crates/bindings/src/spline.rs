@@ -282,24 +282,24 @@ impl PySpline {
     }
     /// Cubic Bézier control points of every segment, shape (m, 4, 2),
     /// within ``tol`` of the curve; knots are Bézier end points.
-    #[pyo3(signature = (tol = 1e-6))]
-    fn to_bezier<'py>(&self, py: Python<'py>, tol: f64) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        let path = self.fit(py, tol)?;
+    #[pyo3(signature = (tol = Real(1e-6)))]
+    fn to_bezier<'py>(&self, py: Python<'py>, tol: Real) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+        let path = self.fit(py, tol.0)?;
         let v: Vec<f64> = path.segments.iter().flat_map(|b| b.p.into_iter().flatten()).collect();
         Ok(shaped(py, v, &[path.segments.len(), 4, 2]))
     }
     /// SVG path data of the Bézier fit within ``tol`` (closed: ends in ``Z``).
-    #[pyo3(signature = (tol = 1e-6))]
-    fn to_svg_path(&self, py: Python<'_>, tol: f64) -> PyResult<String> {
-        let path = self.fit(py, tol)?;
+    #[pyo3(signature = (tol = Real(1e-6)))]
+    fn to_svg_path(&self, py: Python<'_>, tol: Real) -> PyResult<String> {
+        let path = self.fit(py, tol.0)?;
         let d = truespline_output::svg_path_data(&path);
         Ok(if self.inner.problem.closed { d + " Z" } else { d })
     }
     /// The globally nearest point of the whole spline to ``point``: ``(s,
     /// distance, (x, y))`` with ``s`` along the whole spline.
     #[pyo3(signature = (point, tol = None))]
-    fn nearest(&self, py: Python<'_>, point: (Real, Real), tol: Option<f64>) -> PyResult<(f64, f64, (f64, f64))> {
-        crate::geometry::nearest_point(py, &self.inner, self.bounds()?, (point.0 .0, point.1 .0), tol)
+    fn nearest(&self, py: Python<'_>, point: (Real, Real), tol: Option<Real>) -> PyResult<(f64, f64, (f64, f64))> {
+        crate::geometry::nearest_point(py, &self.inner, self.bounds()?, (point.0 .0, point.1 .0), tol.map(|t| t.0))
     }
     /// Distance of each point of an ``(n, 2)`` array to the spline: ``(n,)``.
     #[pyo3(signature = (points, tol = None))]
@@ -307,9 +307,9 @@ impl PySpline {
         &self,
         py: Python<'py>,
         points: &Bound<'py, PyAny>,
-        tol: Option<f64>,
+        tol: Option<Real>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        crate::geometry::distances(py, &self.inner, self.bounds()?, points, tol)
+        crate::geometry::distances(py, &self.inner, self.bounds()?, points, tol.map(|t| t.0))
     }
     /// Every point where the spline meets the line through ``point`` along
     /// ``direction``: ``[(s, t, (x, y))]``, ``s`` along the whole spline.
@@ -319,10 +319,10 @@ impl PySpline {
         py: Python<'_>,
         point: (Real, Real),
         direction: (Real, Real),
-        tol: Option<f64>,
+        tol: Option<Real>,
     ) -> PyResult<crate::geometry::Hits> {
         let (p, d) = ((point.0 .0, point.1 .0), (direction.0 .0, direction.1 .0));
-        crate::geometry::line_hits(py, &self.inner, self.bounds()?, p, d, tol)
+        crate::geometry::line_hits(py, &self.inner, self.bounds()?, p, d, tol.map(|t| t.0))
     }
     /// Every intersection with ``other`` (an ``Elastica`` or a ``Spline``).
     #[pyo3(signature = (other, tol = None))]
@@ -330,63 +330,71 @@ impl PySpline {
         &self,
         py: Python<'_>,
         other: &Bound<'_, PyAny>,
-        tol: Option<f64>,
+        tol: Option<Real>,
     ) -> PyResult<crate::geometry::Hits> {
-        crate::geometry::intersections_with(py, &self.inner, self.bounds()?, other, tol)
+        crate::geometry::intersections_with(py, &self.inner, self.bounds()?, other, tol.map(|t| t.0))
     }
     /// The arc length (along the whole spline) of ``point``, a point on it
     /// (within ``tol``, default 1e-9 of its length).
     #[pyo3(signature = (point, tol = None))]
-    fn s_at_point(&self, py: Python<'_>, point: (Real, Real), tol: Option<f64>) -> PyResult<f64> {
-        crate::geometry::s_at(py, &self.inner, self.bounds()?, (point.0 .0, point.1 .0), tol)
+    fn s_at_point(&self, py: Python<'_>, point: (Real, Real), tol: Option<Real>) -> PyResult<f64> {
+        crate::geometry::s_at(py, &self.inner, self.bounds()?, (point.0 .0, point.1 .0), tol.map(|t| t.0))
     }
     /// The curvature comb at ``n`` samples over the whole spline: ``(base,
     /// tips)``, each ``(n, 2)``, tips at ``x − scale·κ·n``.
-    #[pyo3(signature = (n = None, scale = 1.0), text_signature = "($self, n=200, scale=1.0)")]
+    #[pyo3(signature = (n = None, scale = Real(1.0)), text_signature = "($self, n=200, scale=1.0)")]
     fn curvature_comb<'py>(
         &self,
         py: Python<'py>,
         n: Option<&Bound<'py, PyAny>>,
-        scale: f64,
+        scale: Real,
     ) -> PyResult<(Bound<'py, PyArrayDyn<f64>>, Bound<'py, PyArrayDyn<f64>>)> {
         let n = n.map_or(Ok(200), |n| size(n, "n"))?;
         let states = self.inner.sample(n).map_err(py_err)?;
-        Ok(crate::geometry::comb(py, &states, scale))
+        Ok(crate::geometry::comb(py, &states, scale.0))
     }
     /// Write a DXF file (``truespline[cad]``): a control-point B-spline equal
     /// to the Bézier fit within ``tol``, or an LWPOLYLINE (``polyline``);
     /// see :func:`truespline.formats.dxf.write`.
-    #[pyo3(signature = (path, tol = 1e-6, polyline = false))]
-    fn to_dxf(slf: &Bound<'_, Self>, path: &Bound<'_, PyAny>, tol: f64, polyline: bool) -> PyResult<()> {
+    #[pyo3(signature = (path, tol = Real(1e-6), polyline = false))]
+    fn to_dxf(slf: &Bound<'_, Self>, path: &Bound<'_, PyAny>, tol: Real, polyline: bool) -> PyResult<()> {
         let write = slf.py().import("truespline.formats.dxf")?.getattr("write")?;
-        write.call1((slf, path, tol, polyline))?;
+        write.call1((slf, path, tol.0, polyline))?;
         Ok(())
     }
     /// The parallel curve at signed distance ``d`` (left of the direction
     /// of travel for ``d > 0``) within ``tol``: ``(pieces, cusps)``, the
     /// Bézier pieces between cusps (each an ``(m, 4, 2)`` array) and the
     /// cusps ``(s, (x, y))`` where the radius of curvature equals ``d``.
-    #[pyo3(signature = (d, tol = 1e-6))]
+    #[pyo3(signature = (d, tol = Real(1e-6)))]
     fn offset<'py>(
         &self,
         py: Python<'py>,
         d: Real,
-        tol: f64,
+        tol: Real,
     ) -> PyResult<(Vec<Bound<'py, PyArrayDyn<f64>>>, crate::geometry::Hits1)> {
-        crate::geometry::offset_of(py, &self.inner, self.bounds()?, d.0, tol)
+        crate::geometry::offset_of(py, &self.inner, self.bounds()?, d.0, tol.0)
     }
     /// The points where the spline crosses itself: ``[(s, t, (x, y))]``, ``s < t``.
     #[pyo3(signature = (tol = None))]
-    fn self_intersections(&self, py: Python<'_>, tol: Option<f64>) -> PyResult<crate::geometry::Hits> {
+    fn self_intersections(&self, py: Python<'_>, tol: Option<Real>) -> PyResult<crate::geometry::Hits> {
         let b = self.bounds()?;
-        crate::geometry::curve_hits(py, &self.inner, b, &self.inner, b, Some(self.inner.problem.closed), tol)
+        crate::geometry::curve_hits(
+            py,
+            &self.inner,
+            b,
+            &self.inner,
+            b,
+            Some(self.inner.problem.closed),
+            tol.map(|t| t.0),
+        )
     }
     /// Draw the Bézier fit within ``tol`` into a fontTools pen: ``moveTo``
     /// the first knot, ``curveTo`` per piece (knots are piece ends), then
     /// ``closePath`` (closed) or ``endPath``.
-    #[pyo3(signature = (pen, tol = 1e-6))]
-    fn draw(&self, py: Python<'_>, pen: &Bound<'_, PyAny>, tol: f64) -> PyResult<()> {
-        let path = self.fit(py, tol)?;
+    #[pyo3(signature = (pen, tol = Real(1e-6)))]
+    fn draw(&self, py: Python<'_>, pen: &Bound<'_, PyAny>, tol: Real) -> PyResult<()> {
+        let path = self.fit(py, tol.0)?;
         crate::pen::draw(pen, &path, self.inner.problem.closed)
     }
     /// The spline with knot ``i`` moved to ``(x, y)``, solved warm from

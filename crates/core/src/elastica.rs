@@ -844,6 +844,12 @@ impl Elastica {
             bb.y_min = bb.y_min.min(st.y);
             bb.y_max = bb.y_max.max(st.y);
         };
+        // Tangent angles from the start direction as the positions use it,
+        // φ0 = atan2(sin θ0, cos θ0), plus the turn ψ(s): exact for any θ0
+        // (θ0 + ψ would lose ψ, and the count of quarter turns, for |θ0| ≫ 1).
+        let phi0 = self.start_dir.0.atan2(self.start_dir.1);
+        let angle =
+            |s: f64| -> Result<f64, Error> { Ok(if s == 0.0 { phi0 } else { phi0 + self.shape.local(s, true)?.psi }) };
         let mut knots = vec![0.0];
         knots.extend(self.inflection_points()?);
         knots.push(self.length);
@@ -852,7 +858,8 @@ impl Elastica {
             let (a, b) = (self.state(w[0])?, self.state(w[1])?);
             add(&a);
             add(&b);
-            let (lo, hi) = (a.theta.min(b.theta), a.theta.max(b.theta));
+            let (ta, tb) = (angle(w[0])?, angle(w[1])?);
+            let (lo, hi) = (ta.min(tb), ta.max(tb));
             let (ja, jb) = ((lo / FRAC_PI_2).ceil(), (hi / FRAC_PI_2).floor());
             if ja > jb {
                 continue;
@@ -865,7 +872,7 @@ impl Elastica {
                     expected: "a curve turning at most 2^20 quarter turns",
                 });
             }
-            let increasing = b.theta >= a.theta;
+            let increasing = tb >= ta;
             let mut j = ja;
             while j <= jb {
                 let target = j * FRAC_PI_2;
@@ -875,7 +882,7 @@ impl Elastica {
                     if mid <= lo_s || mid >= hi_s {
                         break;
                     }
-                    if (self.state(mid)?.theta < target) == increasing {
+                    if (angle(mid)? < target) == increasing {
                         lo_s = mid;
                     } else {
                         hi_s = mid;
@@ -904,13 +911,30 @@ impl Elastica {
 
     /// The curve scaled by `factor > 0` about the origin: lengths × λ,
     /// κ / λ, κ' / λ², σ / λ² (BW section 4).
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] where a scaled value over- or underflows, so
+    /// that the scale-free data `σL², κ0 L, κ0' L²` would change.
     pub fn scaled(&self, factor: f64) -> Result<Self, Error> {
         if !(finite("factor", factor)? > 0.0) {
             return Err(Error::OutOfRange { name: "factor", value: factor, expected: "factor > 0" });
         }
         let l = factor;
         let p = Pose::new(self.start.x * l, self.start.y * l, self.start.theta);
-        Elastica::new(p, self.sigma / (l * l), self.kappa0 / l, self.dkappa0 / (l * l), self.length * l)
+        let (sigma, k0, dk0, len) = (self.sigma / (l * l), self.kappa0 / l, self.dkappa0 / (l * l), self.length * l);
+        let kept = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs() || a.abs() < f64::MIN_POSITIVE;
+        let scale_free = |c: (f64, f64, f64, f64)| (c.0 * c.3 * c.3, c.1 * c.3, c.2 * c.3 * c.3);
+        let (old, new) =
+            (scale_free((self.sigma, self.kappa0, self.dkappa0, self.length)), scale_free((sigma, k0, dk0, len)));
+        let finite_pose = [p.x, p.y, len, sigma, k0, dk0].iter().all(|v| v.is_finite());
+        if !(finite_pose && kept(old.0, new.0) && kept(old.1, new.1) && kept(old.2, new.2)) {
+            return Err(Error::OutOfRange {
+                name: "factor",
+                value: factor,
+                expected: "a factor for which the scaled data neither overflow nor underflow",
+            });
+        }
+        Elastica::new(p, sigma, k0, dk0, len)
     }
 
     /// The mirror image in the x axis: `y → −y`, `θ → −θ`, `κ → −κ`.
@@ -922,9 +946,32 @@ impl Elastica {
     /// The same point set traversed from the end: start at `x(L)` with
     /// tangent `θ(L) + π`, `κ̃(t) = −κ(L − t)`, so `κ̃(0) = −κ(L)`,
     /// `κ̃'(0) = κ'(L)`.
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] where the end data, rounded to doubles, define
+    /// another curve (long curves near the saddle orbit κ ≡ 0, whose shape
+    /// depends exponentially on the data): the reversed curve must end at
+    /// this curve's start, tangent reversed, with the same energy, to 1e-8.
     pub fn reversed(&self) -> Result<Self, Error> {
         let e = self.end();
-        Elastica::new(Pose::new(e.x, e.y, e.theta + PI), self.sigma, -e.kappa, e.dkappa, self.length)
+        let r = Elastica::new(Pose::new(e.x, e.y, e.theta + PI), self.sigma, -e.kappa, e.dkappa, self.length)?;
+        let back = r.end();
+        let size = self.length + self.start.x.abs().max(self.start.y.abs());
+        let turn = 1.0 + (e.theta - self.start.theta).abs();
+        let energy = r.bending_energy() - self.bending_energy();
+        if (back.x - self.start.x).hypot(back.y - self.start.y) <= 1e-8 * size
+            && (back.theta - PI - self.start.theta).abs() <= 1e-8 * turn
+            && energy.abs() <= 1e-8 * (self.bending_energy() + f64::MIN_POSITIVE)
+        {
+            Ok(r)
+        } else {
+            Err(Error::OutOfRange {
+                name: "length",
+                value: self.length,
+                expected: "a curve that its end data determine in double precision (shorter, or farther from \
+                           the saddle orbit kappa = 0)",
+            })
+        }
     }
 
     /// The part on `[a, b]` (`0 ≤ a ≤ b ≤ L`) as its own segment.

@@ -20,6 +20,9 @@ use truespline_core::{ArcLengthCurve, CurveState, Error};
 const CUSP_STEPS: usize = 64;
 /// Most cells of the cusp search.
 const MAX_CUSP_CELLS: usize = 1 << 20;
+/// Most periods of κ an offset may span (each period has its own cusps and
+/// pieces; a longer curve is refused at once rather than after the search).
+pub const MAX_OFFSET_PERIODS: f64 = 1000.0;
 /// Newton/bisection steps inverting `σ(s)`.
 const INVERT_STEPS: usize = 80;
 
@@ -161,16 +164,24 @@ fn refine(g: &dyn Fn(f64) -> Result<f64, Error>, a: f64, b: f64, ga: f64) -> Res
 /// travel for `d > 0`) within `tol`; `dkappa_max ≥ |κ'|` on the curve.
 ///
 /// # Errors
-/// [`Error::NonFinite`] / [`Error::OutOfRange`] for bad `d`, `tol`; as
-/// [`fit_bezier`] for each piece.
+/// [`Error::NonFinite`] / [`Error::OutOfRange`] for bad `d`, `tol`, or a
+/// curve of more than [`MAX_OFFSET_PERIODS`] periods; as [`fit_bezier`] for
+/// each piece.
 pub fn offset<C: ArcLengthCurve>(curve: &C, d: f64, dkappa_max: f64, tol: f64) -> Result<Offset, Error> {
     for (name, v) in [("d", d), ("tol", tol), ("dkappa_max", dkappa_max)] {
         if !v.is_finite() {
             return Err(Error::NonFinite { name });
         }
     }
-    let cuts = cusps(curve, d, dkappa_max)?;
     let len = curve.length();
+    if curve.translation_period().is_some_and(|t| len / t > MAX_OFFSET_PERIODS) {
+        return Err(Error::OutOfRange {
+            name: "length",
+            value: len,
+            expected: "a curve of at most 1000 periods of its curvature to offset (split it)",
+        });
+    }
+    let cuts = cusps(curve, d, dkappa_max)?;
     let mut ends = vec![0.0];
     ends.extend(cuts.iter().copied().filter(|s| *s > 0.0 && *s < len));
     ends.push(len);
