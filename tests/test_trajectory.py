@@ -247,3 +247,107 @@ def test_batch_fast_path_matches_single_calls():
     assert bad["found"][0] and not bad["found"][1] and "finite" in bad["error"][1]
     with pytest.raises(ValueError, match="one length"):
         ts.trajectory_many(10, [0.1, 0.2], [0.3])
+
+
+# The paper's length-constrained problem (3.1)–(3.2): links of length L/n.
+A30, B50 = math.radians(30), math.radians(-50)
+
+
+def test_fixed_length_matches_slsqp_with_both_constraints():
+    rng = np.random.default_rng(3)
+    for links in (6, 10):
+        for _ in range(3):
+            a, b = rng.uniform(-1.0, 1.0, 2)
+            L = rng.uniform(1.1, 2.5)
+            res = ts.trajectory(links, a, b, cost="length", total_length=L)
+            assert res.status == "ok"
+            n, l = links, L / links
+            full = lambda x: np.concatenate([[a], x, [b]])
+            f = lambda psi: float(np.sum(np.diff(psi) ** 2)) / l
+            for s in res.solutions:
+                psi = s["psi"]
+                # Links of length l from (0, 0) to (1, 0) (to the KKT bound 1e-10
+                # with unit links), and the cost recomputed.
+                assert abs(l * np.sum(np.cos(psi)) - 1) < 1e-10 * l and abs(l * np.sum(np.sin(psi))) < 1e-10 * l
+                assert abs(f(psi) - s["cost"]) <= 1e-12 * s["cost"]
+                np.testing.assert_allclose(s["points"][-1], [1.0, 0.0], atol=1e-10 * l)
+            for k in range(8):
+                x0 = np.linspace(a, b, n)[1:-1] + (0 if k == 0 else rng.normal(0, 0.5, n - 2))
+                r = minimize(
+                    lambda x: f(full(x)),
+                    x0,
+                    method="SLSQP",
+                    options={"maxiter": 2000, "ftol": 1e-15},
+                    constraints=[
+                        {"type": "eq", "fun": lambda x: l * np.sum(np.sin(full(x)))},
+                        {"type": "eq", "fun": lambda x: l * np.sum(np.cos(full(x))) - 1},
+                    ],
+                )
+                if r.success:
+                    assert res.cost <= r.fun + 1e-9
+                    assert any(np.max(np.abs(s["psi"] - full(r.x))) < 1e-5 for s in res.solutions), r.fun
+
+
+def test_fixed_length_multipliers_are_the_cost_sensitivities():
+    # C* at ΔX = 1 + h (same L) is C*(L/(1+h))/(1+h) by similarity, so
+    # λx = −dC*/dΔX = L dC*/dL + C*; ΔY = h is a rotation of the data by h,
+    # so λy = −dC*/dΔY = −d/dφ C*(Ψ0 − φ, ΨN − φ). Central differences, h = 1e-5.
+    L, n, h = 1.5, 100, 1e-5
+    cost = lambda L=L, p=0.0: ts.trajectory(n, A30 - p, B50 - p, cost="length", total_length=L).cost
+    res = ts.trajectory(n, A30, B50, cost="length", total_length=L)
+    best = res.solutions[res.best]
+    lx = L * (cost(L + h) - cost(L - h)) / (2 * h) + res.cost
+    ly = -(cost(p=h) - cost(p=-h)) / (2 * h)
+    # Central differences: error O(h²·C''') ≈ 1e-9 relative, plus rounding ε·C/h.
+    assert abs(best["lambda_x"] - lx) <= 1e-7 * abs(lx)
+    assert abs(best["lambda_y"] - ly) <= 1e-7 * abs(lx)
+
+
+def test_fixed_length_converges_to_kallay_at_first_order():
+    # Every continuous stationary curve that turns by ΨN − Ψ0 (Kallay's, in
+    # closed form) has one discrete counterpart with the same stability; the
+    # cost error is a/n + b/n²: first order, removed by two Richardson levels.
+    L = 1.5
+    cont = [c for c in ts.solve_length((0, 0, A30), (1, 0, B50), L, periods=3) if abs(c.curve.end[2] - B50) < 1e-9]
+    costs = {}
+    for n in (200, 400, 800):
+        res = ts.trajectory(n, A30, B50, cost="length", total_length=L)
+        assert len(res.solutions) == len(cont)
+        assert [s["stable"] for s in res.solutions] == [c.stable for c in cont]
+        costs[n] = np.array([s["cost"] for s in res.solutions])
+    exact = np.array([c.curve.bending_energy for c in cont])
+    e = {n: np.abs(costs[n] - exact) / exact for n in costs}
+    order = np.log2(e[400] / e[800])
+    assert np.all(np.abs(order - 1.0) < 0.05), order
+    r1 = {n: 2 * costs[n] - costs[n // 2] for n in (400, 800)}
+    r2 = (4 * r1[800] - r1[400]) / 3
+    # What remains is O(n⁻³), larger for the wigglier curves: 1.7e-8 for
+    # the minimiser, 1.1e-6 for the ninth.
+    rel = np.abs(r2 - exact) / exact
+    assert rel[0] < 1e-7 and np.max(rel) < 2e-6, rel
+
+
+def test_fixed_length_refusals_and_names():
+    with pytest.raises(ts.OutOfRangeError, match="above the chord"):
+        ts.trajectory(20, 0.1, -0.1, cost="length", total_length=1.0)
+    with pytest.raises(ts.ArgumentError, match="total_length"):
+        ts.trajectory(20, 0.1, -0.1, total_length=2.0)
+    with pytest.raises(ts.OutOfRangeError):
+        ts.trajectory(20, 0.1, -0.1, barrier=(1.0, 10**400))
+    # "free_length" is the free-length discretisation "length" meant without a total length.
+    a, b = ts.trajectory(12, 0.4, -0.7, cost="free_length"), ts.trajectory(12, 0.4, -0.7, cost="length")
+    assert a.to_json() == b.to_json() and "lambda_x" not in a.solutions[0]
+
+
+def test_cli_total_length_json():
+    out = subprocess.run(
+        [sys.executable, "-m", "truespline", "trajectory", "--links", "40", "--start-angle", "30", "--end-angle", "-50"]
+        + ["--total-length", "1.5", "--json"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    doc = json.loads(out.stdout)
+    res = ts.trajectory(40, A30, B50, cost="length", total_length=1.5)
+    assert doc["lambda_x"] == res.solutions[res.best]["lambda_x"] and "lambda_y" in doc
+    assert all("lambda_x" in s and "lambda_y" in s for s in doc["solutions"])

@@ -233,6 +233,7 @@ def trajectory_raw(
     weights: Optional[list[float]] = None,
     barrier: Optional[Tuple[float, float]] = None,
     fast: bool = False,
+    total_length: Optional[float] = None,
 ) -> Tuple[str, str, Optional[int], list[dict[str, Any]]]: ...
 def trajectory_many_raw(
     links: int,

@@ -3,8 +3,12 @@ sections 3–4): ``links`` equal links, first and last directions given,
 from (0, 0) to the positive x-axis, scaled to ΔX = 1.
 
 Costs, Δi = Ψi − Ψi−1: ``"scale_invariant"`` Σ Δi² (3.3); ``"length"``
-Σ Δi²/l at ΔX = 1 (3.1 with both constraints 3.2: Horn's free length,
-discretised); ``weights`` Σ Wi Δi² (4.2); ``barrier=(K, m)`` ``Σ |Δi/K|^m``
+with ``total_length=L``: Σ Δi²/l with every link of length l = L/links
+from (0, 0) to (1, 0), both constraints (3.2) with multipliers
+``lambda_x``, ``lambda_y`` (the paper's length-constrained problem, Kallay's
+curve in the limit); ``"free_length"`` (also ``"length"`` without a total
+length): Σ Δi²/l at ΔX = 1 with l free (Horn's free length, discretised);
+``weights`` Σ Wi Δi² (4.2); ``barrier=(K, m)`` ``Σ |Δi/K|^m``
 (4.6–4.7, recursion corrected: see the Rust crate's ``discrete`` module).
 The numerics are in ``truespline-solvers``.
 """
@@ -55,10 +59,11 @@ class TrajectoryResult:
     def to_json(self) -> dict:
         """``{"status", "message", "psi", "points", "lambda", "cost",
         "residual", "solutions": [...]}`` (the minimiser's fields at the top,
-        null when there is none; every stationary trajectory in ``solutions``)."""
+        null when there is none; every stationary trajectory in ``solutions``);
+        with a total length also ``"lambda_x"`` and ``"lambda_y"``."""
 
         def plain(s):
-            return {
+            out = {
                 "psi": s["psi"].tolist(),
                 "points": s["points"].tolist(),
                 "lambda": s["lambda"],
@@ -66,6 +71,8 @@ class TrajectoryResult:
                 "residual": s["residual"],
                 "stable": s["stable"],
             }
+            out.update({k: s[k] for k in ("lambda_x", "lambda_y") if k in s})
+            return out
 
         top = (
             plain(self.solutions[self.best])
@@ -77,12 +84,25 @@ class TrajectoryResult:
 
 
 def trajectory(
-    links: int, psi0: float, psiN: float, cost: str = "scale_invariant", weights=None, barrier=None, fast: bool = False
+    links: int,
+    psi0: float,
+    psiN: float,
+    cost: str = "scale_invariant",
+    weights=None,
+    barrier=None,
+    fast: bool = False,
+    total_length: float | None = None,
 ) -> TrajectoryResult:
     """Every stationary discrete trajectory with ``links`` links (N + 1 in
     the paper's notation), first direction ``psi0`` and last ``psiN``
     (radians), under ``ΔY = Σ sin Ψi = 0`` and ``ΔX > 0``, sorted by cost;
     the minimiser is the cheapest strict local minimum.
+
+    ``cost="length", total_length=L``: links of length ``L/links`` from
+    (0, 0) to (1, 0) (``L`` above the chord, 1), cost ``Σ Δi²/l``; each
+    solution adds the multipliers ``lambda_x`` and ``lambda_y`` of ``ΔX = 1``
+    and ``ΔY = 0``. Starts include the link directions of every continuous
+    fixed-length curve of the data (Kallay's, up to 3 periods of κ).
 
     ``fast=True``: only the first strict local minimum that Newton's method
     reaches from the linear interpolation of the angles (then from detours
@@ -93,8 +113,8 @@ def trajectory(
     Raises :class:`truespline.TruesplineError` subclasses (``ValueError``)
     for links outside 2..``LIMITS["max_links"]``, non-finite angles,
     weights of the wrong number (links − 1, one per turn) or ≤ 0, K ≤ 0 or
-    m outside [2, ``LIMITS["max_barrier_exponent"]``]; ``TypeError`` for
-    non-numbers.
+    m outside [2, ``LIMITS["max_barrier_exponent"]``], a total length at
+    most the chord or with another cost; ``TypeError`` for non-numbers.
     """
     w = None
     if weights is not None:
@@ -106,12 +126,14 @@ def trajectory(
     if barrier is not None:
         try:
             k, m = (float(v) for v in barrier)
+        except OverflowError:
+            raise _core.OutOfRangeError(f"barrier = {barrier!r} is out of range: expected two finite numbers") from None
         except (TypeError, ValueError):
             raise TypeError(f"barrier must be two numbers (K, m), got {barrier!r}") from None
         bar = (k, m)
     if not isinstance(fast, bool):
         raise TypeError(f"fast must be True or False, got {fast!r}")
-    status, message, best, sols = _core.trajectory_raw(links, psi0, psiN, cost, w, bar, fast)
+    status, message, best, sols = _core.trajectory_raw(links, psi0, psiN, cost, w, bar, fast, total_length)
     return TrajectoryResult(status, message, sols, best)
 
 

@@ -2,7 +2,7 @@
 //! stationary polygon of one problem, or the fast path over a batch.
 
 use crate::arrays::{points, shaped};
-use crate::errors::{argument_error, count, py_err, real};
+use crate::errors::{argument_error, count, py_err, real, Real};
 use numpy::PyReadonlyArrayDyn;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -15,13 +15,16 @@ fn cost_of(
     cost: &str,
     weights: Option<Vec<f64>>,
     barrier: Option<(f64, f64)>,
+    total_length: Option<Real>,
 ) -> PyResult<(usize, Cost)> {
     let links = count(links, "links", 2, MAX_LINKS as u64)? as usize;
-    Ok((links, Cost::new(cost, weights, barrier).map_err(py_err)?))
+    Ok((links, Cost::new(cost, weights, barrier, total_length.map(|l| l.0)).map_err(py_err)?))
 }
 
 /// One trajectory as a dict: ``psi``, ``points`` ((links + 1, 2), scaled to
-/// ΔX = 1), ``lambda``, ``cost``, ``residual``, ``stable``, ``delta_x``.
+/// ΔX = 1), ``lambda``, ``cost``, ``residual``, ``stable``, ``delta_x``; for
+/// a total length also ``lambda_x``, ``lambda_y`` (the multipliers of ΔX
+/// and ΔY).
 fn trajectory_dict<'py>(py: Python<'py>, t: &Trajectory) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("psi", numpy::PyArray1::from_slice(py, &t.psi))?;
@@ -31,16 +34,21 @@ fn trajectory_dict<'py>(py: Python<'py>, t: &Trajectory) -> PyResult<Bound<'py, 
     d.set_item("residual", t.residual)?;
     d.set_item("stable", t.stable)?;
     d.set_item("delta_x", t.delta_x)?;
+    if let Some([lx, ly]) = t.multipliers {
+        d.set_item("lambda_x", lx)?;
+        d.set_item("lambda_y", ly)?;
+    }
     Ok(d)
 }
 
 /// Every stationary discrete trajectory (or, ``fast``, the first minimum
 /// Newton reaches): ``(status, message, minimiser index or None,
 /// solutions)``, the solutions dicts (see ``trajectory_dict``) sorted by
-/// cost. ``cost`` is ``"scale_invariant"`` or ``"length"``; ``weights``
-/// (4.2) or ``barrier = (K, m)`` (4.7) select the variants.
+/// cost. ``cost`` is ``"scale_invariant"``, ``"length"`` or
+/// ``"free_length"``; ``weights`` (4.2) or ``barrier = (K, m)`` (4.7) select
+/// the variants, ``total_length`` the fixed-length problem of ``"length"``.
 #[pyfunction]
-#[pyo3(signature = (links, psi0, psi_n, cost = "scale_invariant", weights = None, barrier = None, fast = false))]
+#[pyo3(signature = (links, psi0, psi_n, cost = "scale_invariant", weights = None, barrier = None, fast = false, total_length = None))]
 pub(crate) fn trajectory_raw<'py>(
     py: Python<'py>,
     links: &Bound<'py, PyAny>,
@@ -50,9 +58,10 @@ pub(crate) fn trajectory_raw<'py>(
     weights: Option<Vec<f64>>,
     barrier: Option<(f64, f64)>,
     fast: bool,
+    total_length: Option<Real>,
 ) -> PyResult<(&'static str, String, Option<usize>, Vec<Bound<'py, PyDict>>)> {
     let (psi0, psi_n) = (real(psi0, "psi0", "a number (radians)")?, real(psi_n, "psiN", "a number (radians)")?);
-    let (links, c) = cost_of(links, cost, weights, barrier)?;
+    let (links, c) = cost_of(links, cost, weights, barrier, total_length)?;
     let set =
         py.allow_threads(|| truespline_solvers::solve_trajectories(links, psi0, psi_n, &c, fast)).map_err(py_err)?;
     let dicts = set.solutions.iter().map(|t| trajectory_dict(py, t)).collect::<PyResult<_>>()?;
@@ -76,7 +85,7 @@ pub(crate) fn trajectory_many_raw<'py>(
     weights: Option<Vec<f64>>,
     barrier: Option<(f64, f64)>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let (links, c) = cost_of(links, cost, weights, barrier)?;
+    let (links, c) = cost_of(links, cost, weights, barrier, None)?;
     let (a, z) = (psi0.as_array(), psi_n.as_array());
     if a.ndim() != 1 || a.shape() != z.shape() {
         return Err(argument_error(format!(

@@ -10,6 +10,12 @@
 //!   discrete `∫κ² ds`) with both constraints (3.2) at `ΔX = 1`, so
 //!   `l = 1/Σ cos Ψi` and `C_D = (Σ Δi²)(Σ cos Ψi)`: Horn's free length,
 //!   discretised;
+//! - [`Cost::FixedLength`]: the same `C_D = Σ Δi²/l` with every link of
+//!   the given length `l = L/(N + 1)` (the total length `L` is data), from
+//!   `(0, 0)` to `(1, 0)`: both (3.2) as constraints with two multipliers,
+//!   the discrete version of the length-constrained problem (2.2)–(2.3)
+//!   (Kallay's curve in the limit); with unit links, `Σ Δi²` under
+//!   `Σ sin Ψi = 0` and `Σ cos Ψi = (N + 1)/L`;
 //! - [`Cost::Weighted`]: `Σ Wi Δi²` (4.2);
 //! - [`Cost::Barrier`]: `Σ ρ(Δi)`, `ρ(k) = |k/K|^m` (4.6, 4.7; the absolute
 //!   value makes odd m a penalty too).
@@ -32,7 +38,7 @@
 //! inertia of the KKT matrix.
 
 use nalgebra::{DMatrix, DVector};
-use truespline_core::{Elastica, Error};
+use truespline_core::{Elastica, Error, Pose};
 
 /// Most links accepted.
 pub const MAX_LINKS: usize = 100_001;
@@ -53,8 +59,14 @@ const SWEEP_MAX_LINKS: usize = 201;
 pub enum Cost {
     /// `Σ Δi²` (3.3).
     ScaleInvariant,
-    /// `(Σ Δi²)(Σ cos Ψi)` = `Σ Δi²/l` at `ΔX = 1` (3.1, 3.2).
+    /// `(Σ Δi²)(Σ cos Ψi)` = `Σ Δi²/l` at `ΔX = 1` (3.1, 3.2), `l` free:
+    /// Horn's free length, discretised.
     Length,
+    /// `Σ Δi²/l` with `l = L/(N + 1)` given, `ΔX = 1`, `ΔY = 0` (3.1, 3.2).
+    FixedLength {
+        /// The total length `L > 1` (the chord is 1).
+        length: f64,
+    },
     /// `Σ Wi Δi²` (4.2), one weight per turn `i = 1 … N`.
     Weighted(Vec<f64>),
     /// `Σ |Δi/K|^m` (4.6, 4.7).
@@ -68,21 +80,40 @@ pub enum Cost {
 
 impl Cost {
     /// The API names of the cost families: the scale-invariant `Σ Δi²`
-    /// (with its weighted and barrier variants) and the length-constrained
-    /// `Σ Δi²/l`.
-    pub const NAMES: [&'static str; 2] = [Self::SCALE_INVARIANT, Self::LENGTH];
+    /// (with its weighted and barrier variants), the length cost `Σ Δi²/l`
+    /// (fixed total length, or free), and its free-length name.
+    pub const NAMES: [&'static str; 3] = [Self::SCALE_INVARIANT, Self::LENGTH, Self::FREE_LENGTH];
     /// API name of the scale-invariant family (with its weighted and barrier variants).
     pub const SCALE_INVARIANT: &'static str = "scale_invariant";
-    /// API name of [`Cost::Length`].
+    /// API name of [`Cost::FixedLength`] with a total length, and of
+    /// [`Cost::Length`] without one (its earlier meaning, kept).
     pub const LENGTH: &'static str = "length";
+    /// API name of [`Cost::Length`].
+    pub const FREE_LENGTH: &'static str = "free_length";
 
     /// The cost called `name` (one of [`Cost::NAMES`]); `weights` (4.2) or
-    /// `barrier = (K, m)` (4.7) select a variant of the scale-invariant cost.
+    /// `barrier = (K, m)` (4.7) select a variant of the scale-invariant
+    /// cost, `total_length` the fixed-length problem of the length cost.
     ///
     /// # Errors
     /// [`Error::UnknownName`] for another name; [`Error::Argument`] for
-    /// both variants at once or a variant of the length cost.
-    pub fn new(name: &str, weights: Option<Vec<f64>>, barrier: Option<(f64, f64)>) -> Result<Cost, Error> {
+    /// both variants at once, a variant of the length cost, or a total
+    /// length for another cost.
+    pub fn new(
+        name: &str,
+        weights: Option<Vec<f64>>,
+        barrier: Option<(f64, f64)>,
+        total_length: Option<f64>,
+    ) -> Result<Cost, Error> {
+        if let Some(length) = total_length {
+            return match (name, &weights, &barrier) {
+                (Self::LENGTH, None, None) => Ok(Cost::FixedLength { length }),
+                _ => Err(Error::Argument {
+                    name: "total_length",
+                    why: "total_length applies to cost='length' without weights or barrier",
+                }),
+            };
+        }
         Ok(match (name, weights, barrier) {
             (_, Some(_), Some(_)) => {
                 return Err(Error::Argument { name: "weights", why: "give weights or barrier, not both" })
@@ -90,8 +121,8 @@ impl Cost {
             (Self::SCALE_INVARIANT, Some(w), None) => Cost::Weighted(w),
             (Self::SCALE_INVARIANT, None, Some((k, m))) => Cost::Barrier { k, m },
             (Self::SCALE_INVARIANT, None, None) => Cost::ScaleInvariant,
-            (Self::LENGTH, None, None) => Cost::Length,
-            (Self::LENGTH, _, _) => {
+            (Self::LENGTH | Self::FREE_LENGTH, None, None) => Cost::Length,
+            (Self::LENGTH | Self::FREE_LENGTH, _, _) => {
                 return Err(Error::Argument {
                     name: "cost",
                     why: "weights and barrier apply to the scale-invariant cost, not cost='length'",
@@ -107,8 +138,12 @@ impl Cost {
 pub struct Trajectory {
     /// Link directions `Ψ0 … ΨN`.
     pub psi: Vec<f64>,
-    /// The Lagrange multiplier of `ΔY = 0`.
+    /// The Lagrange multiplier of `ΔY = 0` (unit links).
     pub lambda: f64,
+    /// For [`Cost::FixedLength`]: the multipliers `(λx, λy)` of `ΔX = 1` and
+    /// `ΔY = 0` in `C_D + λx(ΔX − 1) + λy ΔY` (links of length `l`); `None`
+    /// for the other costs.
+    pub multipliers: Option<[f64; 2]>,
     /// The cost (for [`Cost::Length`] at `ΔX = 1`).
     pub cost: f64,
     /// KKT residual: max of `|∂(cost + λΔY)/∂Ψi|` and `|ΔY|` (unit links).
@@ -160,6 +195,18 @@ fn check(links: usize, psi0: f64, psi_n: f64, cost: &Cost) -> Result<(), Error> 
                 });
             }
         }
+        Cost::FixedLength { length } => {
+            if !length.is_finite() {
+                return Err(Error::NonFinite { name: "total_length" });
+            }
+            if !(*length > 1.0) {
+                return Err(Error::OutOfRange {
+                    name: "total_length",
+                    value: *length,
+                    expected: "a total length above the chord, 1 (from (0, 0) to (1, 0))",
+                });
+            }
+        }
         Cost::Barrier { k, m } => {
             if !(k.is_finite() && *k > 0.0) {
                 return Err(Error::OutOfRange { name: "K", value: *k, expected: "a finite K > 0" });
@@ -177,7 +224,7 @@ fn check(links: usize, psi0: f64, psi_n: f64, cost: &Cost) -> Result<(), Error> 
 /// Cost of one turn `Δ` at index `i` (1-based): value, first and second derivative.
 fn turn(cost: &Cost, i: usize, d: f64) -> (f64, f64, f64) {
     match cost {
-        Cost::ScaleInvariant | Cost::Length => (d * d, 2.0 * d, 2.0),
+        Cost::ScaleInvariant | Cost::Length | Cost::FixedLength { .. } => (d * d, 2.0 * d, 2.0),
         Cost::Weighted(w) => {
             let w = w[i - 1];
             (w * d * d, 2.0 * w * d, 2.0 * w)
@@ -194,15 +241,19 @@ pub fn trajectory_cost(psi: &[f64], cost: &Cost) -> f64 {
     let s: f64 = (1..psi.len()).map(|i| turn(cost, i, psi[i] - psi[i - 1]).0).sum();
     match cost {
         Cost::Length => s * psi.iter().map(|a| a.cos()).sum::<f64>(),
+        // Σ Δi²/l, l = L/(N + 1).
+        Cost::FixedLength { length } => s * psi.len() as f64 / length,
         _ => s,
     }
 }
 
-/// Newton system at `(Ψ, λ)`: residual `F` (n + 1 entries) and, if wanted,
-/// the step and the count of negative eigenvalues of the KKT matrix.
+/// Newton system at `(Ψ, λ, μ)`: residual `F` (n + 1 entries, n + 2 for
+/// [`Cost::FixedLength`]) and, if wanted, the step in `(Ψ, λ, μ)` and the
+/// count of negative eigenvalues of the KKT matrix less the extra
+/// constraints (one negative for a minimum, as with `ΔY = 0` alone).
 struct Kkt {
     residual: Vec<f64>,
-    step: Option<(Vec<f64>, f64)>,
+    step: Option<(Vec<f64>, [f64; 2])>,
     negative: Option<usize>,
 }
 
@@ -246,7 +297,8 @@ pub(crate) fn tridiag(diag: &[f64], off: &[f64], rhs: &[Vec<f64>]) -> Option<(Ve
 }
 
 /// The Newton system; with `solve = false` only its residual (line search).
-fn kkt(psi: &[f64], lambda: f64, cost: &Cost, shift: f64, solve: bool) -> Kkt {
+fn kkt(psi: &[f64], mult: [f64; 2], cost: &Cost, shift: f64, solve: bool) -> Kkt {
+    let [lambda, mu] = mult;
     let nn = psi.len() - 1; // N
     let n = nn - 1; // unknowns Ψ1 … ΨN−1
     let turns: Vec<(f64, f64, f64)> = (1..=nn).map(|i| turn(cost, i, psi[i] - psi[i - 1])).collect();
@@ -281,12 +333,26 @@ fn kkt(psi: &[f64], lambda: f64, cost: &Cost, shift: f64, solve: bool) -> Kkt {
         e = DMatrix::from_row_slice(3, 3, &[0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, -1.0, 0.0]);
         aux_negative = 1;
     }
+    // The second constraint Σ cos Ψi = (N + 1)/L, multiplier μ.
+    let mut ends_x = None;
+    if let Cost::FixedLength { length } = cost {
+        let gc: Vec<f64> = (1..nn).map(|j| -sc[j].0).collect();
+        for j in 0..n {
+            grad[j] += mu * gc[j];
+            diag[j] -= mu * sc[j + 1].1;
+        }
+        border.push(gc);
+        e = DMatrix::zeros(2, 2);
+        aux_negative = 1;
+        ends_x = Some(sc.iter().map(|v| v.1).sum::<f64>() - psi.len() as f64 / length);
+    }
     for j in 0..n {
         grad[j] += lambda * a[j];
         diag[j] += -lambda * sc[j + 1].0 + shift;
     }
     let mut residual = grad.clone();
     residual.push(g);
+    residual.extend(ends_x);
     if !solve {
         return Kkt { residual, step: None, negative: None };
     }
@@ -297,7 +363,14 @@ fn kkt(psi: &[f64], lambda: f64, cost: &Cost, shift: f64, solve: bool) -> Kkt {
     // Schur complement E − BᵀT⁻¹B and right side s − BᵀT⁻¹r, s = (−g, 0, 0).
     let dot = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(p, q)| p * q).sum::<f64>();
     let schur = DMatrix::from_fn(k, k, |r, c| e[(r, c)] - dot(&border[r], &sol[c]));
-    let srhs = DVector::from_fn(k, |r, _| if r == 0 { -g } else { 0.0 } - dot(&border[r], &sol[k]));
+    let srhs = DVector::from_fn(k, |r, _| {
+        let s = match (r, ends_x) {
+            (0, _) => -g,
+            (1, Some(cx)) => -cx,
+            _ => 0.0,
+        };
+        s - dot(&border[r], &sol[k])
+    });
     let (neg_s, w) = if k == 1 {
         // One constraint: a scalar Schur complement (no allocation, the common case).
         let s = schur[(0, 0)];
@@ -311,20 +384,22 @@ fn kkt(psi: &[f64], lambda: f64, cost: &Cost, shift: f64, solve: bool) -> Kkt {
         (neg, w)
     };
     let dy: Vec<f64> = (0..n).map(|j| sol[k][j] - (0..k).map(|c| sol[c][j] * w[c]).sum::<f64>()).collect();
-    Kkt { residual, step: Some((dy, w[0])), negative: Some(neg_t + neg_s - aux_negative) }
+    let dmu = if ends_x.is_some() { w[1] } else { 0.0 };
+    Kkt { residual, step: Some((dy, [w[0], dmu])), negative: Some((neg_t + neg_s).saturating_sub(aux_negative)) }
 }
 
 fn norm_inf(v: &[f64]) -> f64 {
     v.iter().fold(0.0, |a, x| a.max(x.abs()))
 }
 
-/// Newton's method on the KKT system from `psi` (ends fixed) and `lambda`,
-/// with backtracking on the residual; `None` if it does not converge.
-fn newton(mut psi: Vec<f64>, mut lambda: f64, cost: &Cost) -> Option<Trajectory> {
+/// Newton's method on the KKT system from `psi` (ends fixed) and the
+/// multipliers, with backtracking on the residual; `None` if it does not
+/// converge.
+fn newton(mut psi: Vec<f64>, mut mult: [f64; 2], cost: &Cost) -> Option<Trajectory> {
     let nn = psi.len() - 1;
     // The system at the current point (unshifted); an accepted trial's system
     // is reused for the next step.
-    let mut sys = kkt(&psi, lambda, cost, 0.0, true);
+    let mut sys = kkt(&psi, mult, cost, 0.0, true);
     // Residual at the last real progress (a 1 % drop) and steps since then.
     let (mut best, mut stalled) = (f64::INFINITY, 0);
     for _ in 0..NEWTON_STEPS {
@@ -344,13 +419,29 @@ fn newton(mut psi: Vec<f64>, mut lambda: f64, cost: &Cost) -> Option<Trajectory>
             if !(delta_x > 0.0) {
                 return None;
             }
-            return Some(Trajectory { cost: trajectory_cost(&psi, cost), psi, lambda, residual: r0, stable, delta_x });
+            let multipliers = match cost {
+                // Unit-link multipliers are l² times the physical ones.
+                Cost::FixedLength { length } => {
+                    let l = length / psi.len() as f64;
+                    Some([mult[1] / (l * l), mult[0] / (l * l)])
+                }
+                _ => None,
+            };
+            return Some(Trajectory {
+                cost: trajectory_cost(&psi, cost),
+                psi,
+                lambda: mult[0],
+                multipliers,
+                residual: r0,
+                stable,
+                delta_x,
+            });
         }
         // A singular Hessian: shift it (Levenberg) until the system solves.
         let mut step = sys.step.take();
         let mut shift = 1e-8;
         while step.is_none() && shift < 1e8 {
-            step = kkt(&psi, lambda, cost, shift, true).step;
+            step = kkt(&psi, mult, cost, shift, true).step;
             shift *= 100.0;
         }
         let (dy, dl) = step?;
@@ -360,10 +451,10 @@ fn newton(mut psi: Vec<f64>, mut lambda: f64, cost: &Cost) -> Option<Trajectory>
             for j in 1..nn {
                 trial[j] += t * dy[j - 1];
             }
-            let tl = lambda + t * dl;
+            let tl = [mult[0] + t * dl[0], mult[1] + t * dl[1]];
             let next = kkt(&trial, tl, cost, 0.0, true);
             if norm_inf(&next.residual) < r0 || t < 1e-4 {
-                (psi, lambda, sys) = (trial, tl, next);
+                (psi, mult, sys) = (trial, tl, next);
                 break;
             }
             t *= 0.5;
@@ -381,7 +472,7 @@ pub fn shoot(links: usize, psi0: f64, psi1: f64, lambda: f64, cost: &Cost) -> Re
     if !lambda.is_finite() {
         return Err(Error::NonFinite { name: "lambda" });
     }
-    if let Cost::Length = cost {
+    if matches!(cost, Cost::Length | Cost::FixedLength { .. }) {
         return Err(Error::OutOfRange {
             name: "cost",
             value: 0.0,
@@ -429,8 +520,11 @@ pub fn trajectories(links: usize, psi0: f64, psi_n: f64, cost: &Cost) -> Result<
         return Ok(single_turn(psi0, psi_n, cost).into_iter().collect());
     }
     let mut starts = newton_starts(nn, psi0, psi_n);
-    if links <= SWEEP_MAX_LINKS && *cost != Cost::Length {
-        starts.extend(sweep(links, psi0, psi_n, cost));
+    match cost {
+        Cost::Length => {}
+        Cost::FixedLength { length } => starts.extend(kallay_starts(links, psi0, psi_n, *length)),
+        _ if links <= SWEEP_MAX_LINKS => starts.extend(sweep(links, psi0, psi_n, cost)),
+        _ => {}
     }
     let mut found: Vec<Trajectory> = Vec::new();
     for s in starts {
@@ -464,16 +558,42 @@ pub fn first_minimizer(links: usize, psi0: f64, psi_n: f64, cost: &Cost) -> Resu
         .find(|t| t.stable))
 }
 
-/// Two links: no free angle; the data meet ΔY = 0 with ΔX > 0 or not.
+/// Periods of κ of the continuous fixed-length curves used as starts.
+const KALLAY_PERIODS: u32 = 3;
+
+/// Newton starts for [`Cost::FixedLength`]: the link directions of every
+/// stationary continuous curve of the same data (Kallay's, solved in closed
+/// form by [`crate::solve_length`]) that turns by `ΨN − Ψ0` exactly (the
+/// discrete ends are angles, not directions mod 2π), sampled at the links'
+/// midpoints.
+fn kallay_starts(links: usize, psi0: f64, psi_n: f64, length: f64) -> Vec<Vec<f64>> {
+    let (a, b) = (Pose::new(0.0, 0.0, psi0), Pose::new(1.0, 0.0, psi_n));
+    let Ok(found) = crate::solve_length(a, b, length, KALLAY_PERIODS) else { return Vec::new() };
+    found
+        .solutions
+        .iter()
+        .map(|c| &c.solution.curve)
+        .filter(|c| (c.end().theta - psi_n).abs() < 1e-6)
+        .filter_map(|c| link_angles(c, links))
+        .collect()
+}
+
+/// Two links: no free angle; the data meet ΔY = 0 with ΔX > 0 (and, for
+/// [`Cost::FixedLength`], ΔX = 1) or not.
 fn single_turn(psi0: f64, psi_n: f64, cost: &Cost) -> Option<Trajectory> {
     let psi = vec![psi0, psi_n];
     let g = psi0.sin() + psi_n.sin();
     let delta_x = psi0.cos() + psi_n.cos();
-    (g.abs() <= TRAJECTORY_TOL && delta_x > 0.0).then(|| Trajectory {
+    let off_x = match cost {
+        Cost::FixedLength { length } => (delta_x - 2.0 / length).abs(),
+        _ => 0.0,
+    };
+    (g.abs().max(off_x) <= TRAJECTORY_TOL && delta_x > 0.0).then(|| Trajectory {
         cost: trajectory_cost(&psi, cost),
         psi,
         lambda: 0.0,
-        residual: g.abs(),
+        multipliers: matches!(cost, Cost::FixedLength { .. }).then_some([0.0, 0.0]),
+        residual: g.abs().max(off_x),
         stable: true,
         delta_x,
     })
@@ -505,20 +625,34 @@ pub(crate) fn solve_from(mut s: Vec<f64>, psi0: f64, psi_n: f64, cost: &Cost) ->
     let nn = s.len() - 1;
     // Shooting hits ΨN only to its tolerance: the ends are the data.
     (s[0], s[nn]) = (psi0, psi_n);
-    let lambda = least_squares_lambda(&s, cost);
-    newton(s, lambda, cost)
+    let mult = least_squares_multipliers(&s, cost);
+    newton(s, mult, cost)
 }
 
 /// λ minimising the stationarity residual `|∇cost + λ∇ΔY|` at `psi`.
 pub(crate) fn least_squares_lambda(psi: &[f64], cost: &Cost) -> f64 {
+    least_squares_multipliers(psi, cost)[0]
+}
+
+/// `(λ, μ)` minimising the stationarity residual `|∇cost + λ∇ΔY + μ∇ΔX|`
+/// at `psi` (μ = 0 but for [`Cost::FixedLength`]): the 2×2 normal equations.
+fn least_squares_multipliers(psi: &[f64], cost: &Cost) -> [f64; 2] {
     let nn = psi.len() - 1;
-    let sys = kkt(psi, 0.0, cost, 0.0, false);
+    let sys = kkt(psi, [0.0, 0.0], cost, 0.0, false);
+    let r = &sys.residual[..nn - 1];
     let a: Vec<f64> = (1..nn).map(|j| psi[j].cos()).collect();
-    let aa: f64 = a.iter().map(|x| x * x).sum();
-    if aa > 0.0 {
-        -a.iter().zip(&sys.residual).map(|(p, q)| p * q).sum::<f64>() / aa
+    let b: Vec<f64> = (1..nn).map(|j| -psi[j].sin()).collect();
+    let dot = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(p, q)| p * q).sum::<f64>();
+    let (aa, ar) = (dot(&a, &a), dot(&a, r));
+    if !matches!(cost, Cost::FixedLength { .. }) {
+        return [if aa > 0.0 { -ar / aa } else { 0.0 }, 0.0];
+    }
+    let (ab, bb, br) = (dot(&a, &b), dot(&b, &b), dot(&b, r));
+    let det = aa * bb - ab * ab;
+    if det > 1e-12 * aa * bb {
+        [-(bb * ar - ab * br) / det, -(aa * br - ab * ar) / det]
     } else {
-        0.0
+        [if aa > 0.0 { -ar / aa } else { 0.0 }, 0.0]
     }
 }
 
@@ -526,7 +660,7 @@ pub(crate) fn least_squares_lambda(psi: &[f64], cost: &Cost) -> f64 {
 /// `psi` has an eigenvalue below `t` (one inertia count of the KKT matrix
 /// with Hessian `H − tI`); `None` on a singular factorisation.
 pub(crate) fn reduced_mode_below(psi: &[f64], lambda: f64, cost: &Cost, t: f64) -> Option<bool> {
-    kkt(psi, lambda, cost, -t, true).negative.map(|n| n > 1)
+    kkt(psi, [lambda, 0.0], cost, -t, true).negative.map(|n| n > 1)
 }
 
 /// Lowest eigenvalue of the Hessian of `cost + λΔY` restricted to the
@@ -537,7 +671,9 @@ pub(crate) fn reduced_mode_below(psi: &[f64], lambda: f64, cost: &Cost, t: f64) 
 pub(crate) fn lowest_reduced_eigenvalue(psi: &[f64], lambda: f64, cost: &Cost, scale: f64, rel: f64) -> Option<f64> {
     // Shifts where the factorisation meets a zero pivot are moved slightly.
     let extra = |t: f64| {
-        (0..4).find_map(|k| kkt(psi, lambda, cost, t * (1.0 + 1e-9 * k as f64) + 1e-300, true).negative).map(|n| n > 1)
+        (0..4)
+            .find_map(|k| kkt(psi, [lambda, 0.0], cost, t * (1.0 + 1e-9 * k as f64) + 1e-300, true).negative)
+            .map(|n| n > 1)
     };
     lowest_by_bisection(extra, scale, rel)
 }

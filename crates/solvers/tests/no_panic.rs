@@ -55,10 +55,11 @@ proptest! {
     }
 
     #[test]
-    fn trajectories_never_panic(links in 0..60usize, a in real(), b in real(), k in real(), m in real(), which in 0..3usize, fast: bool) {
+    fn trajectories_never_panic(links in 0..60usize, a in real(), b in real(), k in real(), m in real(), which in 0..4usize, fast: bool) {
         let cost = match which {
             0 => Cost::ScaleInvariant,
             1 => Cost::Length,
+            2 => Cost::FixedLength { length: k },
             _ => Cost::Barrier { k, m },
         };
         let _ = solve_trajectories(links, a, b, &cost, fast);

@@ -41,14 +41,26 @@ def register(sub) -> None:
         description="Polygons of --links equal links from (0,0) to the positive x-axis (scaled to dX = 1) "
         "with first and last directions given in degrees, minimising the sum of squared turns (scale "
         "invariant), optionally weighted or with a curvature barrier; --length-constrained minimises the "
-        "discrete bending energy sum(turn^2)/l with dX = 1 instead. JSON angles are radians.",
+        "discrete bending energy sum(turn^2)/l with dX = 1 instead (l free); --total-length L fixes the "
+        "length: links of length L/links from (0,0) to (1,0). JSON angles are radians.",
     )
     p.add_argument("--links", type=int, required=True, metavar="N")
     p.add_argument("--start-angle", type=finite_float, required=True, metavar="DEG")
     p.add_argument("--end-angle", type=finite_float, required=True, metavar="DEG")
     p.add_argument("--weights", type=_weights, metavar="FILE|w1,w2,...", help="one weight per turn (links - 1)")
     p.add_argument("--barrier", type=_barrier, metavar="K,M", help="cost sum |turn/K|^M (M >= 2)")
-    p.add_argument("--length-constrained", action="store_true", help="cost sum(turn^2)/l with dX = 1 (eq. 3.1-3.2)")
+    p.add_argument(
+        "--length-constrained",
+        action="store_true",
+        help="cost sum(turn^2)/l with dX = 1 and the link length l free (Horn's free length, discretised)",
+    )
+    p.add_argument(
+        "--total-length",
+        type=finite_float,
+        metavar="L",
+        help="links of length L/links from (0,0) to (1,0), cost sum(turn^2)/l (eq. 3.1-3.2; L above the chord 1); "
+        "the JSON adds lambda_x and lambda_y",
+    )
     p.add_argument("--json", action="store_true", help="print JSON (radians)")
     p.add_argument("--svg", type=output_file, metavar="FILE", help="write an SVG of the trajectories")
     p.set_defaults(run=run)
@@ -63,9 +75,10 @@ def run(args) -> int:
         args.links,
         math.radians(args.start_angle),
         math.radians(args.end_angle),
-        cost="length" if args.length_constrained else "scale_invariant",
+        cost="free_length" if args.length_constrained else "length" if args.total_length else "scale_invariant",
         weights=args.weights,
         barrier=args.barrier,
+        total_length=args.total_length,
     )
     if args.svg and res.solutions:
         with open(args.svg, "w", encoding="utf-8") as f:
