@@ -351,3 +351,41 @@ def test_cli_total_length_json():
     res = ts.trajectory(40, A30, B50, cost="length", total_length=1.5)
     assert doc["lambda_x"] == res.solutions[res.best]["lambda_x"] and "lambda_y" in doc
     assert all("lambda_x" in s and "lambda_y" in s for s in doc["solutions"])
+
+
+@pytest.mark.parametrize("m", [4.0, 6.0, 8.0])
+def test_barrier_minimisers_at_large_turns_match_direct_minimisation(m):
+    # End directions 90° or more from the chord and K small: turns of many
+    # K, costs up to 1e6. Every direct local minimum is found and none is
+    # cheaper than the minimiser.
+    rng = np.random.default_rng(int(m))
+    for _ in range(3):
+        a = rng.uniform(1.5, 2.6) * rng.choice([-1, 1])
+        b = rng.uniform(-2.6, 2.6)
+        k = rng.uniform(0.05, 0.1)
+        links = 12
+        res = ts.trajectory(links, a, b, barrier=(k, m))
+        f = cost_fn("scale_invariant", barrier=(k, m))
+        direct = slsqp_minima(links, a, b, lambda psi: f(psi) / f(np.linspace(a, b, links)), seed=int(m))
+        assert direct, "SLSQP found nothing to compare with"
+        assert res.status == "ok", res.message
+        assert abs(f(res.psi) - res.cost) <= 1e-12 * res.cost
+        best = min(c for c, _ in direct) * f(np.linspace(a, b, links))
+        assert res.cost <= best * (1 + 1e-9)
+        for _, x in direct:
+            assert any(s["stable"] and np.max(np.abs(s["psi"] - x)) < 1e-4 for s in res.solutions), x
+
+
+def test_barrier_m8_example_of_the_issue():
+    # 50 links, K = 0.05, ends 120° and 60°: the minimiser costs about 7.7e4.
+    res = ts.trajectory(50, math.radians(120), math.radians(60), barrier=(0.05, 8))
+    assert res.status == "ok" and 5e4 < res.cost < 1e5
+    psi = res.psi
+    assert abs(np.sum(np.sin(psi))) < 1e-9 and np.sum(np.cos(psi)) > 0
+
+
+def test_fast_barrier_trajectory_meets_its_constraint():
+    # It once ended at ΔY = −1.2e-8 (scaled) and was returned.
+    res = ts.trajectory(19, -2.8665, 3.0857, barrier=(1.0, 6), fast=True)
+    assert res.status == "ok"
+    np.testing.assert_allclose(res.points[-1], [1.0, 0.0], rtol=0, atol=1e-10)

@@ -49,7 +49,8 @@ pub const MAX_BARRIER_EXPONENT: f64 = 64.0;
 const NEWTON_STEPS: usize = 100;
 /// Newton steps without a 1 % drop of the residual before a start is dropped.
 const STALL_STEPS: usize = 8;
-/// A stationary point: KKT residual (gradient and constraint) below this.
+/// A stationary point: KKT residual (gradient relative to its terms, and
+/// constraints) below this.
 pub const TRAJECTORY_TOL: f64 = 1e-10;
 /// Shooting sweeps (the paper's method) are run up to this many links.
 const SWEEP_MAX_LINKS: usize = 201;
@@ -146,7 +147,8 @@ pub struct Trajectory {
     pub multipliers: Option<[f64; 2]>,
     /// The cost (for [`Cost::Length`] at `ΔX = 1`).
     pub cost: f64,
-    /// KKT residual: max of `|∂(cost + λΔY)/∂Ψi|` and `|ΔY|` (unit links).
+    /// KKT residual: max of `|∂(cost + λΔY)/∂Ψi|` relative to `1 + max
+    /// |φ'(Δi)|` (the size of its terms) and the constraints' (unit links).
     pub residual: f64,
     /// Whether it is a strict local minimum under `ΔY = 0` (reduced Hessian
     /// positive definite).
@@ -253,6 +255,13 @@ pub fn trajectory_cost(psi: &[f64], cost: &Cost) -> f64 {
 /// constraints (one negative for a minimum, as with `ΔY = 0` alone).
 struct Kkt {
     residual: Vec<f64>,
+    /// `1 + max |φ'(Δi)|`: the size of the gradient's terms, to which its
+    /// residual is compared (a barrier's terms reach 1e9 where its turns
+    /// are many times K, and rounding with them).
+    scale: f64,
+    /// `ΔX = Σ cos Ψi` (unit links): the result is scaled by `1/ΔX`, and
+    /// so is the error of `ΔY = 0`.
+    delta_x: f64,
     step: Option<(Vec<f64>, [f64; 2])>,
     negative: Option<usize>,
 }
@@ -353,13 +362,17 @@ fn kkt(psi: &[f64], mult: [f64; 2], cost: &Cost, shift: f64, solve: bool) -> Kkt
     let mut residual = grad.clone();
     residual.push(g);
     residual.extend(ends_x);
+    let scale = 1.0 + turns.iter().fold(0.0f64, |a, t| a.max(t.1.abs()));
+    let delta_x = sc.iter().map(|v| v.1).sum::<f64>();
     if !solve {
-        return Kkt { residual, step: None, negative: None };
+        return Kkt { residual, scale, delta_x, step: None, negative: None };
     }
     let k = border.len();
     let mut rhs: Vec<Vec<f64>> = border.clone();
     rhs.push(grad.iter().map(|x| -x).collect());
-    let Some((sol, neg_t)) = tridiag(&diag, &off, &rhs) else { return Kkt { residual, step: None, negative: None } };
+    let Some((sol, neg_t)) = tridiag(&diag, &off, &rhs) else {
+        return Kkt { residual, scale, delta_x, step: None, negative: None };
+    };
     // Schur complement E − BᵀT⁻¹B and right side s − BᵀT⁻¹r, s = (−g, 0, 0).
     let dot = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(p, q)| p * q).sum::<f64>();
     let schur = DMatrix::from_fn(k, k, |r, c| e[(r, c)] - dot(&border[r], &sol[c]));
@@ -375,21 +388,40 @@ fn kkt(psi: &[f64], mult: [f64; 2], cost: &Cost, shift: f64, solve: bool) -> Kkt
         // One constraint: a scalar Schur complement (no allocation, the common case).
         let s = schur[(0, 0)];
         if s == 0.0 {
-            return Kkt { residual, step: None, negative: None };
+            return Kkt { residual, scale, delta_x, step: None, negative: None };
         }
         (usize::from(s < 0.0), DVector::from_element(1, srhs[0] / s))
     } else {
         let neg = schur.clone().symmetric_eigenvalues().iter().filter(|v| **v < 0.0).count();
-        let Some(w) = schur.lu().solve(&srhs) else { return Kkt { residual, step: None, negative: None } };
+        let Some(w) = schur.lu().solve(&srhs) else {
+            return Kkt { residual, scale, delta_x, step: None, negative: None };
+        };
         (neg, w)
     };
     let dy: Vec<f64> = (0..n).map(|j| sol[k][j] - (0..k).map(|c| sol[c][j] * w[c]).sum::<f64>()).collect();
     let dmu = if ends_x.is_some() { w[1] } else { 0.0 };
-    Kkt { residual, step: Some((dy, [w[0], dmu])), negative: Some((neg_t + neg_s).saturating_sub(aux_negative)) }
+    Kkt {
+        residual,
+        scale,
+        delta_x,
+        step: Some((dy, [w[0], dmu])),
+        negative: Some((neg_t + neg_s).saturating_sub(aux_negative)),
+    }
 }
 
 fn norm_inf(v: &[f64]) -> f64 {
     v.iter().fold(0.0, |a, x| a.max(x.abs()))
+}
+
+impl Kkt {
+    /// The stationarity residual relative to [`Kkt::scale`] and the
+    /// constraints' residual (unit links, relative to `ΔX` where that is
+    /// below 1: the polygon is scaled by `1/ΔX`), the larger of the two.
+    fn error(&self, unknowns: usize) -> f64 {
+        let (grad, cons) = self.residual.split_at(unknowns);
+        let reach = if self.delta_x > 0.0 { self.delta_x.min(1.0) } else { 0.0 };
+        (norm_inf(grad) / self.scale).max(norm_inf(cons) / reach)
+    }
 }
 
 /// Newton's method on the KKT system from `psi` (ends fixed) and the
@@ -413,7 +445,7 @@ fn newton(mut psi: Vec<f64>, mut mult: [f64; 2], cost: &Cost) -> Option<Trajecto
                 return None;
             }
         }
-        if r0 <= TRAJECTORY_TOL {
+        if sys.error(nn - 1) <= TRAJECTORY_TOL {
             let stable = sys.negative == Some(1);
             let delta_x: f64 = psi.iter().map(|a| a.cos()).sum();
             if !(delta_x > 0.0) {
@@ -432,7 +464,7 @@ fn newton(mut psi: Vec<f64>, mut mult: [f64; 2], cost: &Cost) -> Option<Trajecto
                 psi,
                 lambda: mult[0],
                 multipliers,
-                residual: r0,
+                residual: sys.error(nn - 1),
                 stable,
                 delta_x,
             });
@@ -505,8 +537,8 @@ pub fn shoot(links: usize, psi0: f64, psi1: f64, lambda: f64, cost: &Cost) -> Re
 
 /// Every stationary trajectory found, sorted by cost; each a KKT point with
 /// `ΔX > 0`. Starts: the linear interpolation of the angles, sinusoidal
-/// detours of it, and (up to 201 links, not for [`Cost::Length`]) every
-/// solution of the paper's shooting sweep over `(Ψ1, λ)`.
+/// detours of it, for the fixed length Kallay's curves, and (up to 201 links, not for the
+/// length costs) every solution of the paper's shooting sweep over `(Ψ1, λ)`.
 ///
 /// # Errors
 /// [`Error::OutOfBounds`] for `links` outside `2..=`[`MAX_LINKS`] or `m`
