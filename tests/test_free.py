@@ -121,10 +121,12 @@ def test_stability_verdicts_agree_with_direct_perturbation():
 
 def test_horn_symmetric_curve_is_a_fold_not_a_strict_minimum():
     # Vertical tangents at (−1, 0), (1, 0): Horn's curve. The second variation
-    # has a zero mode (verdict None), and along it the energy changes at third
-    # order: one side lowers it, so Horn's curve is not a local minimum.
+    # has a zero mode, and along it the energy changes at third order: one
+    # side lowers it, so Horn's curve is not a local minimum. The solver's
+    # verdict ("fold") is checked here on the continuous curve, independently.
     res = ts.solve_free((-1, 0, math.pi / 2), (1, 0, -math.pi / 2))
-    assert len(res) == 1 and res[0].stable is None and res.status == "no_stable_minimizer" and res.minimizer is None
+    assert len(res) == 1 and res.status == "no_stable_minimizer" and res.minimizer is None
+    assert res[0].stable is False and res[0].instability == "fold" and "1 at a fold" in res.message
     p = Perturbed(res[0].curve, length_coordinate=True)
     ev, vec = p.hessian()
     assert abs(ev[0]) < 1e-4 * ev[2]
@@ -173,7 +175,8 @@ def test_cli_free_json_contract(capsys):
     assert main(["solve", "--start=-1,0,90", "--end", "1,0,-90", "--free", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["status"] == "no_stable_minimizer" and "no stable minimiser" in out["message"]
-    assert out["solutions"][0]["stable"] is None and not any(s["minimizer"] for s in out["solutions"])
+    assert out["solutions"][0]["stable"] is False and out["solutions"][0]["instability"] == "fold"
+    assert not any(s["minimizer"] for s in out["solutions"])
 
 
 @pytest.mark.parametrize(

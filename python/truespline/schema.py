@@ -90,8 +90,9 @@ class Samples(_Model):
 
 
 class SolutionModel(_Model):
-    """One solution. ``stable`` only for free and fixed length;
-    ``samples`` and ``path`` (SVG path data) only from the server."""
+    """One solution. ``stable`` and ``instability`` (``"saddle"``,
+    ``"fold"`` or null) only for free and fixed length; ``samples`` and
+    ``path`` (SVG path data) only from the server."""
 
     sigma: float
     kappa0: float
@@ -107,6 +108,7 @@ class SolutionModel(_Model):
     regime: str
     minimizer: bool
     stable: Optional[bool] = None
+    instability: Optional[str] = None
     samples: Optional[Samples] = None
     path: Optional[str] = None
 
@@ -296,7 +298,7 @@ class Health(_Model):
 def solution_model(result, i: int, **drawing) -> SolutionModel:
     """Solution ``i`` of a :class:`truespline.SolveResult` as JSON data."""
     s = result[i]
-    stable = {"stable": s.stable} if result.problem.has_stability else {}
+    stable = {"stable": s.stable, "instability": s.instability} if result.problem.has_stability else {}
     return SolutionModel(
         sigma=s.sigma,
         kappa0=s.kappa0,

@@ -7,7 +7,7 @@ use pyo3::exceptions::{PyIndexError, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::{PySlice, PyTuple};
 use truespline_core::{Elastica, Pose};
-use truespline_solvers::{Case, Interpolant, Model, Origin, Problem, Solution, Solved, MAX_PERIODS};
+use truespline_solvers::{Case, Instability, Interpolant, Model, Origin, Problem, Solution, Solved, MAX_PERIODS};
 
 /// One two-pose problem (see :func:`truespline.solve`).
 ///
@@ -186,6 +186,13 @@ impl PySolution {
     fn stable(&self) -> Option<bool> {
         self.inner.stable
     }
+    /// Why it is not a minimum, where ``stable`` is ``False``: ``"saddle"``
+    /// (a negative mode of the second variation) or ``"fold"`` (a zero mode
+    /// with a cubic energy change along it); ``None`` otherwise.
+    #[getter]
+    fn instability(&self) -> Option<&'static str> {
+        self.inner.instability.map(Instability::name)
+    }
     /// Bruckstein–Netravali's scale-invariant energy ``C* = L·∫κ² ds`` (eq. 2.8).
     #[getter]
     fn scale_invariant_energy(&self) -> f64 {
@@ -207,7 +214,7 @@ impl PySolution {
     }
     /// Rebuilds a solution from :meth:`__reduce__`'s state.
     #[classmethod]
-    #[pyo3(signature = (curve, objective, extra_periods, end_error, stable = None))]
+    #[pyo3(signature = (curve, objective, extra_periods, end_error, stable = None, instability = None))]
     fn _from_state(
         _cls: &Bound<'_, pyo3::types::PyType>,
         curve: PyElastica,
@@ -215,16 +222,27 @@ impl PySolution {
         extra_periods: u32,
         end_error: f64,
         stable: Option<bool>,
+        instability: Option<&str>,
     ) -> PyResult<Self> {
         let origin = Origin::from_name(objective)
             .ok_or_else(|| argument_error(format!("unknown solution objective {objective:?}")))?;
+        let instability = match instability {
+            None => None,
+            Some(name) => Some(
+                [Instability::Saddle, Instability::Fold]
+                    .into_iter()
+                    .find(|i| i.name() == name)
+                    .ok_or_else(|| argument_error(format!("unknown instability {name:?}")))?,
+            ),
+        };
         let interpolant = Interpolant { curve: curve.inner, origin, extra_periods, end_error };
-        Ok(PySolution { inner: Solution { interpolant, stable } })
+        Ok(PySolution { inner: Solution { interpolant, stable, instability } })
     }
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
         let s = slf.get();
         let i = &s.inner.interpolant;
-        let args = (s.curve(), s.objective(), i.extra_periods, i.end_error, s.inner.stable).into_pyobject(slf.py())?;
+        let args = (s.curve(), s.objective(), i.extra_periods, i.end_error, s.inner.stable, s.instability())
+            .into_pyobject(slf.py())?;
         Ok((slf.get_type().getattr("_from_state")?, args))
     }
     fn __hash__(&self) -> u64 {

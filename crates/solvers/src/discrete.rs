@@ -307,6 +307,13 @@ pub(crate) fn tridiag(diag: &[f64], off: &[f64], rhs: &[Vec<f64>]) -> Option<(Ve
 
 /// The Newton system; with `solve = false` only its residual (line search).
 fn kkt(psi: &[f64], mult: [f64; 2], cost: &Cost, shift: f64, solve: bool) -> Kkt {
+    kkt_with(psi, mult, cost, shift, solve, None)
+}
+
+/// [`kkt`], solving for the right side `(v, 0)` instead of the residual when
+/// `rhs` is `Some(v)`: the step is then `x` with `(H + shift)x + Bw = v`,
+/// `Bᵀx = 0` (an inverse-iteration step on the constraints' tangent space).
+fn kkt_with(psi: &[f64], mult: [f64; 2], cost: &Cost, shift: f64, solve: bool, rhs: Option<&[f64]>) -> Kkt {
     let [lambda, mu] = mult;
     let nn = psi.len() - 1; // N
     let n = nn - 1; // unknowns Ψ1 … ΨN−1
@@ -368,8 +375,9 @@ fn kkt(psi: &[f64], mult: [f64; 2], cost: &Cost, shift: f64, solve: bool) -> Kkt
         return Kkt { residual, scale, delta_x, step: None, negative: None };
     }
     let k = border.len();
+    let given = rhs;
     let mut rhs: Vec<Vec<f64>> = border.clone();
-    rhs.push(grad.iter().map(|x| -x).collect());
+    rhs.push(given.map_or_else(|| grad.iter().map(|x| -x).collect(), <[f64]>::to_vec));
     let Some((sol, neg_t)) = tridiag(&diag, &off, &rhs) else {
         return Kkt { residual, scale, delta_x, step: None, negative: None };
     };
@@ -377,9 +385,10 @@ fn kkt(psi: &[f64], mult: [f64; 2], cost: &Cost, shift: f64, solve: bool) -> Kkt
     let dot = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(p, q)| p * q).sum::<f64>();
     let schur = DMatrix::from_fn(k, k, |r, c| e[(r, c)] - dot(&border[r], &sol[c]));
     let srhs = DVector::from_fn(k, |r, _| {
-        let s = match (r, ends_x) {
-            (0, _) => -g,
-            (1, Some(cx)) => -cx,
+        let s = match (r, ends_x, given) {
+            (_, _, Some(_)) => 0.0,
+            (0, _, _) => -g,
+            (1, Some(cx), _) => -cx,
             _ => 0.0,
         };
         s - dot(&border[r], &sol[k])
@@ -709,6 +718,31 @@ pub(crate) fn lowest_reduced_eigenvalue(psi: &[f64], lambda: f64, cost: &Cost, s
     };
     lowest_by_bisection(extra, scale, rel)
 }
+
+/// The eigenvector of the lowest eigenvalue `mu` of the reduced Hessian of
+/// `cost + λΔY` at `psi` (interior angles, `Σ cos Ψi·v_i = 0`), by inverse
+/// iteration shifted `gap` below `mu`; scaled to `max |v_i| = 1`. `None` on
+/// a failed factorisation.
+pub(crate) fn lowest_reduced_mode(psi: &[f64], lambda: f64, cost: &Cost, mu: f64, gap: f64) -> Option<Vec<f64>> {
+    let n = psi.len() - 2;
+    // Start from the lowest bending mode, sin(πi/N).
+    let mut v: Vec<f64> = (1..=n).map(|i| (std::f64::consts::PI * i as f64 / (n + 1) as f64).sin()).collect();
+    let shift = gap - mu;
+    for _ in 0..INVERSE_ITERATIONS {
+        let (x, _) = kkt_with(psi, [lambda, 0.0], cost, shift, true, Some(&v)).step?;
+        let top = norm_inf(&x);
+        if !(top > 0.0 && top.is_finite()) {
+            return None;
+        }
+        let sign = if x.iter().zip(&v).map(|(p, q)| p * q).sum::<f64>() < 0.0 { -1.0 } else { 1.0 };
+        v = x.iter().map(|p| sign * p / top).collect();
+    }
+    Some(v)
+}
+
+/// Inverse-iteration steps for [`lowest_reduced_mode`] (with a gap of 1e-3
+/// of the next eigenvalue, each step gains about three digits).
+const INVERSE_ITERATIONS: usize = 8;
 
 /// Tangent angles of `curve` at the midpoints of `links` equal links, for
 /// the discretised second variations: uniform samples of the sub-arc

@@ -397,7 +397,12 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
             expected: "a length above the chord: a curve as long as its chord is the segment, and these end tangents are not along it",
         })?;
         return Ok(StationaryResult {
-            solutions: vec![StationaryCurve { solution: sol, stable: Some(true), lowest_mode: f64::INFINITY }],
+            solutions: vec![StationaryCurve {
+                solution: sol,
+                stable: Some(true),
+                instability: None,
+                lowest_mode: f64::INFINITY,
+            }],
             minimizer: Some(0),
         });
     }
@@ -448,7 +453,10 @@ pub fn solve_length(start: Pose, end: Pose, length: f64, periods: u32) -> Result
         }
     }
     dedupe_and_sort(&mut found, periods, |s| s.curve.bending_energy());
-    Ok(StationaryResult::classify(found, |c| fixed_length_stability(c, LENGTH_STABILITY_LINKS)))
+    Ok(StationaryResult::classify(found, |c| {
+        let (stable, mode) = fixed_length_stability(c, LENGTH_STABILITY_LINKS);
+        (stable, mode, (stable == Some(false)).then_some(crate::stability::Instability::Saddle))
+    }))
 }
 
 /// The discretised fixed-length problem at `curve` on `links` equal links:

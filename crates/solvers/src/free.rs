@@ -22,10 +22,11 @@
 //! perturbing the continuous curves directly.
 
 use crate::discrete::{
-    least_squares_lambda, link_angles, lowest_reduced_eigenvalue, reduced_mode_below, solve_from, Cost,
+    least_squares_lambda, link_angles, lowest_reduced_eigenvalue, lowest_reduced_mode, reduced_mode_below, solve_from,
+    trajectory_cost, Cost,
 };
 use crate::interpolant::Interpolant;
-use crate::stability::verdict;
+use crate::stability::{verdict, Instability};
 use crate::tension::solve_tension;
 use truespline_core::{Elastica, Error, Pose};
 
@@ -43,6 +44,8 @@ pub struct StationaryCurve {
     pub solution: Interpolant,
     /// Strict local minimum under admissible perturbations (`None`: undecided).
     pub stable: Option<bool>,
+    /// Why it is not a minimum (`None` where it is one or undecided).
+    pub instability: Option<Instability>,
     /// The extrapolated lowest mode of the second variation (scaled; see
     /// [`free_length_lowest_mode`]): positive for a minimum; NaN where a
     /// quick verdict (a mode beyond ±0.5) made it unnecessary.
@@ -62,12 +65,15 @@ pub struct StationaryResult {
 
 impl StationaryResult {
     /// Each curve with its verdict from `stability`, and the minimiser.
-    pub(crate) fn classify(found: Vec<Interpolant>, stability: impl Fn(&Elastica) -> (Option<bool>, f64)) -> Self {
+    pub(crate) fn classify(
+        found: Vec<Interpolant>,
+        stability: impl Fn(&Elastica) -> (Option<bool>, f64, Option<Instability>),
+    ) -> Self {
         let solutions: Vec<StationaryCurve> = found
             .into_iter()
             .map(|s| {
-                let (stable, lowest_mode) = stability(&s.curve);
-                StationaryCurve { solution: s, stable, lowest_mode }
+                let (stable, lowest_mode, instability) = stability(&s.curve);
+                StationaryCurve { solution: s, stable, instability, lowest_mode }
             })
             .collect();
         let minimizer = solutions.iter().position(|s| s.stable == Some(true));
@@ -129,19 +135,80 @@ fn discretised(curve: &Elastica, links: usize, polish: bool) -> Option<(Vec<f64>
     Some((at, lam, 2.0 * c * (std::f64::consts::PI / (links - 1) as f64).powi(2)))
 }
 
+/// Angle (radians, the largest turn of the mode) along the null mode at
+/// which the cubic term of a fold is measured.
+const FOLD_STEP: f64 = 0.02;
+
+/// The odd part of `C_D` along the lowest mode of the discretised second
+/// variation at `curve`, relative to `C_D`: `(C(ε) − C(−ε))/(2ε³C)` on the
+/// constraint `ΔY = 0` (each point `Ψ + εv` moved back onto it along its
+/// normal, `cos Ψi`), `ε` = [`FOLD_STEP`], `v` the mode with `max |v_i| = 1`.
+/// Where the lowest mode is zero (a degenerate second variation) a non-zero
+/// cubic term means the curve is a fold: the energy falls on one side.
+pub fn free_length_fold(curve: &Elastica, links: usize) -> Option<f64> {
+    let (at, lam, unit) = discretised(curve, links, true)?;
+    let mu = lowest_reduced_eigenvalue(&at, lam, &Cost::Length, unit, 1e-6)?;
+    let v = lowest_reduced_mode(&at, lam, &Cost::Length, mu, 1e-3 * unit)?;
+    let c0 = trajectory_cost(&at, &Cost::Length);
+    let along = |e: f64| -> Option<f64> {
+        let mut p = at.clone();
+        for (pi, vi) in p[1..at.len() - 1].iter_mut().zip(&v) {
+            *pi += e * vi;
+        }
+        // Back onto Σ sin Ψi = 0 along (cos Ψi) at the interior angles.
+        let normal: Vec<f64> = at[1..at.len() - 1].iter().map(|a| a.cos()).collect();
+        for _ in 0..50 {
+            let g: f64 = p.iter().map(|a| a.sin()).sum();
+            if g.abs() <= 1e-15 * at.len() as f64 {
+                break;
+            }
+            let dg: f64 = p[1..at.len() - 1].iter().zip(&normal).map(|(a, u)| a.cos() * u).sum();
+            let beta = -g / dg;
+            for (pi, u) in p[1..at.len() - 1].iter_mut().zip(&normal) {
+                *pi += beta * u;
+            }
+        }
+        Some(trajectory_cost(&p, &Cost::Length))
+    };
+    let e = FOLD_STEP;
+    Some((along(e)? - along(-e)?) / (2.0 * e.powi(3) * c0))
+}
+
 /// Whether `curve` (a stationary curve of the free-length problem) is a
 /// strict local minimum of `∫κ²` under perturbations that keep its end
 /// points and end tangents: the sign of the lowest mode
 /// ([`free_length_lowest_mode`]) extrapolated to infinitely many links from
 /// `links` and `2·links` (Richardson, the discretisation error is O(1/N));
-/// `None` where it is within [`crate::DEGENERATE`] of zero (the second variation
-/// is degenerate: the test is undecided) or cannot be computed. Also
-/// returns the extrapolated mode.
-pub fn free_length_stability(curve: &Elastica, links: usize) -> (Option<bool>, f64) {
+/// Where it is within [`crate::DEGENERATE`] of zero (the second variation
+/// is degenerate) the cubic term decides ([`free_length_fold`] at `links`
+/// and `2·links`, the same size to 25 % and above [`FOLD_CUBIC`]): a fold,
+/// not a minimum; else `None` (undecided), as where it cannot be computed.
+/// Also returns the extrapolated mode and why it is not a minimum.
+pub fn free_length_stability(curve: &Elastica, links: usize) -> (Option<bool>, f64, Option<Instability>) {
     let base = discretised(curve, links, false);
     let below = |t: f64| {
         let (at, lam, unit) = base.as_ref()?;
         reduced_mode_below(at, *lam, &Cost::Length, t * unit)
     };
-    verdict(below, |n| free_length_lowest_mode(curve, n), links)
+    let (stable, mode) = verdict(below, |n| free_length_lowest_mode(curve, n), links);
+    match stable {
+        Some(true) => (stable, mode, None),
+        Some(false) => (stable, mode, Some(Instability::Saddle)),
+        None => {
+            let cubic = (free_length_fold(curve, links), free_length_fold(curve, 2 * links));
+            match cubic {
+                (Some(a), Some(b))
+                    if a.abs().min(b.abs()) > FOLD_CUBIC && (a.abs() - b.abs()).abs() < 0.25 * b.abs() =>
+                {
+                    (Some(false), mode, Some(Instability::Fold))
+                }
+                _ => (None, mode, None),
+            }
+        }
+    }
 }
+
+/// A relative cubic coefficient ([`free_length_fold`]) above this decides a
+/// degenerate curve as a fold (Horn's symmetric curve: 2.4, 2.2, 2.1 on 200,
+/// 400, 800 links; measured, not from a bound).
+const FOLD_CUBIC: f64 = 0.1;

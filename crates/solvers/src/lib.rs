@@ -41,8 +41,8 @@ pub use fixed_length::{
     end_layer_tension, fixed_length_lowest_mode, fixed_length_stability, solve_length, LENGTH_STABILITY_LINKS,
 };
 pub use free::{
-    free_length_lowest_mode, free_length_stability, solve_free, StationaryCurve, StationaryResult, SAME_CURVE,
-    STABILITY_LINKS,
+    free_length_fold, free_length_lowest_mode, free_length_stability, solve_free, StationaryCurve, StationaryResult,
+    SAME_CURVE, STABILITY_LINKS,
 };
 pub use interpolant::{Interpolant, Origin, ACCEPT};
 pub use problem::{solve, Model, Problem, Reason, Solution, Solved, Status, MAX_PERIODS};
@@ -50,7 +50,7 @@ pub use scale_invariant::{solve_scale_invariant, ScaleInvariantResult};
 pub use spline::{
     solve_spline, solve_spline_from, Spline, SplineProblem, WarmStart, MAX_KNOTS, MAX_NEWTON, SPLINE_TOL,
 };
-pub use stability::DEGENERATE;
+pub use stability::{Instability, DEGENERATE};
 pub use supplement::supplement_length;
 pub use tension::{
     borderline_groups, borderline_polynomial, borderline_roots, objective_value, search_intervals, solve_tension,

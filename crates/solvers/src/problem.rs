@@ -13,6 +13,7 @@ use crate::fixed_length::{end_layer_tension, solve_length};
 use crate::free::{solve_free, StationaryResult};
 use crate::interpolant::Interpolant;
 use crate::scale_invariant::solve_scale_invariant;
+use crate::stability::Instability;
 use crate::tension::{solve_tension, Case, Normalized, RESOLVABLE_TENSION};
 use truespline_core::{ChordFrame, Error, Pose};
 
@@ -190,10 +191,13 @@ pub enum Reason {
         tension: f64,
     },
     /// Stationary curves exist but none is a strict local minimum;
-    /// `undecided` of them have a degenerate second variation.
+    /// `folds` of them are folds, `undecided` have a degenerate second
+    /// variation that the cubic term does not decide, the rest are saddles.
     NoneStable {
         /// Curves whose verdict is undecided.
         undecided: usize,
+        /// Curves at a fold ([`Instability::Fold`]).
+        folds: usize,
     },
 }
 
@@ -205,6 +209,8 @@ pub struct Solution {
     pub interpolant: Interpolant,
     /// Strict local minimum (free and fixed length only).
     pub stable: Option<bool>,
+    /// Why it is not a minimum, where it is not (free and fixed length only).
+    pub instability: Option<Instability>,
 }
 
 /// The answer to a [`Problem`]: every solution, sorted by the model's
@@ -235,10 +241,14 @@ pub struct Solved {
 pub fn solve(problem: &Problem) -> Result<Solved, Error> {
     let Problem { start, end, model, periods } = *problem;
     let plain = |v: Vec<Interpolant>| -> Vec<Solution> {
-        v.into_iter().map(|interpolant| Solution { interpolant, stable: None }).collect()
+        v.into_iter().map(|interpolant| Solution { interpolant, stable: None, instability: None }).collect()
     };
     let stationary = |r: StationaryResult| -> (Vec<Solution>, Option<usize>) {
-        let s = r.solutions.iter().map(|c| Solution { interpolant: c.solution, stable: c.stable }).collect();
+        let s = r
+            .solutions
+            .iter()
+            .map(|c| Solution { interpolant: c.solution, stable: c.stable, instability: c.instability })
+            .collect();
         (s, r.minimizer)
     };
     let (solutions, minimizer, case) = match model {
@@ -284,7 +294,8 @@ impl Solved {
             }
             (false, None) => {
                 let undecided = solutions.iter().filter(|s| s.stable.is_none()).count();
-                (Status::NoStableMinimizer, Some(Reason::NoneStable { undecided }))
+                let folds = solutions.iter().filter(|s| s.instability == Some(Instability::Fold)).count();
+                (Status::NoStableMinimizer, Some(Reason::NoneStable { undecided, folds }))
             }
             (false, Some(_)) => (Status::Ok, None),
         };
@@ -312,7 +323,7 @@ impl Solved {
                     Model::FixedLength { length } => format!("{n} stationary curve(s) of length {length}; {what}"),
                 }
             }
-            (_, Some(Reason::NoneStable { undecided })) => {
+            (_, Some(Reason::NoneStable { undecided, folds })) => {
                 let (what, tail) = match model {
                     Model::FixedLength { length } => (format!(" of length {length}"), ""),
                     // With the length free the infimum of ∫κ² is 0 (a curve of
@@ -323,7 +334,8 @@ impl Solved {
                 };
                 format!(
                     "no stable minimiser: none of the {n} stationary curve(s){what} is a strict local minimum \
-                     ({undecided} with a degenerate second variation, the rest unstable){tail}"
+                     ({folds} at a fold, where the energy falls along a null mode of the second variation; \
+                     {undecided} undecided; the rest saddles){tail}"
                 )
             }
             (_, reason) => no_solution_message(model, start, end, periods, reason, self.case),

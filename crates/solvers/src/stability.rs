@@ -17,6 +17,27 @@ pub const DEGENERATE: f64 = 1e-2;
 /// worst case seen).
 const CLEAR_MODE: f64 = 0.5;
 
+/// Why a stationary curve is not a local minimum.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Instability {
+    /// The second variation has a negative mode: a saddle.
+    Saddle,
+    /// The second variation is degenerate (its lowest mode is zero) and the
+    /// energy changes at third order along the null mode, so it falls on
+    /// one side: a fold, where a stable and an unstable branch meet.
+    Fold,
+}
+
+impl Instability {
+    /// Its API name: `"saddle"` or `"fold"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Instability::Saddle => "saddle",
+            Instability::Fold => "fold",
+        }
+    }
+}
+
 /// `(stable, mode)`: `Some(true)` for a strict local minimum, `Some(false)`
 /// for a saddle, `None` where the extrapolated mode `μ = 2m(2N) − m(N)` is
 /// within [`DEGENERATE`] of zero or cannot be computed.

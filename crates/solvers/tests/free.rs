@@ -3,7 +3,7 @@
 
 use std::f64::consts::FRAC_PI_2;
 use truespline_core::Pose;
-use truespline_solvers::{free_length_lowest_mode, solve_free, DEGENERATE};
+use truespline_solvers::{free_length_fold, free_length_lowest_mode, solve_free, Instability, DEGENERATE};
 
 #[test]
 fn verdicts_at_a_minimum_a_saddle_and_horns_fold() {
@@ -14,10 +14,18 @@ fn verdicts_at_a_minimum_a_saddle_and_horns_fold() {
     let m: Vec<f64> =
         [400, 800, 1600].iter().map(|&n| free_length_lowest_mode(&r.solutions[0].solution.curve, n).unwrap()).collect();
     assert!((m[2] - m[1]).abs() < 1e-3 && m[2] > 1.0, "{m:?}");
-    // ... and to zero at Horn's symmetric data (a fold): undecided.
+    // ... and to zero at Horn's symmetric data, where the cubic term along
+    // the null mode is O(1) and converges: a fold, not a minimum.
     let h = solve_free(Pose::new(-1.0, 0.0, FRAC_PI_2), Pose::new(1.0, 0.0, -FRAC_PI_2), 1).unwrap();
     assert_eq!(h.solutions.len(), 1);
-    assert!(h.solutions[0].stable.is_none() && h.solutions[0].lowest_mode.abs() < DEGENERATE && h.minimizer.is_none());
+    let s = &h.solutions[0];
+    assert!(s.stable == Some(false) && s.instability == Some(Instability::Fold) && h.minimizer.is_none());
+    assert!(s.lowest_mode.abs() < DEGENERATE);
+    let c: Vec<f64> = [400, 800].iter().map(|&n| free_length_fold(&s.solution.curve, n).unwrap().abs()).collect();
+    assert!((c[0] - c[1]).abs() < 0.05 * c[1] && c[1] > 1.0, "{c:?}");
+    // Away from the fold the verdicts are saddles and minima.
+    assert_eq!(r.solutions[1].instability, Some(Instability::Saddle));
+    assert_eq!(r.solutions[0].instability, None);
     // Straight-line data: the segment, E = 0, a minimum.
     let l = solve_free(Pose::new(0.0, 0.0, 0.4), Pose::new(0.4f64.cos(), 0.4f64.sin(), 0.4), 1).unwrap();
     assert_eq!(l.minimizer, Some(0));

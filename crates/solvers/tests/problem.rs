@@ -54,11 +54,12 @@ fn no_solution_carries_its_reason() {
     assert!(s.solutions.is_empty() && s.status == Status::NoSolution && s.minimizer.is_none());
     assert!(matches!(s.reason, Some(Reason::Unresolvable { tension }) if tension > 1e4));
     assert!(s.message().contains("cannot be resolved"));
-    // Horn's symmetric data: one stationary curve, undecided (a fold).
+    // Horn's symmetric data: one stationary curve, a fold.
     let h = Problem::new(Pose::new(-1.0, 0.0, FRAC_PI_2), Pose::new(1.0, 0.0, -FRAC_PI_2), Model::Free, 1);
     let s = solve(&h.unwrap()).unwrap();
     assert_eq!(s.status, Status::NoStableMinimizer);
-    assert_eq!(s.reason, Some(Reason::NoneStable { undecided: 1 }));
+    assert_eq!(s.reason, Some(Reason::NoneStable { undecided: 0, folds: 1 }));
+    assert_eq!(s.solutions[0].stable, Some(false));
     assert!(s.message().starts_with("no stable minimiser"));
 }
 

@@ -127,22 +127,23 @@ def _family_and_fold(out_dir):
     ax[0].set_title("Horn's figure 6: stationary curves, same data and length")
     # The fold: symmetric data with end angle ψ from the chord, both branches.
     psis = np.linspace(0.6, math.pi / 2, 60)
-    branches = {True: [], False: [], None: []}
+    branches = {"stable": [], "saddle": [], "fold": []}
     shown = {}
     for p in psis:
         res = solve_free((-1.0, 0.0, p), (1.0, 0.0, -p))
         for s in res:
-            branches[s.stable].append((p, s.bending_energy / 2))
+            branches["stable" if s.stable else s.instability or "saddle"].append((p, s.bending_energy / 2))
         if abs(p - 1.2) < 0.013 and len(res) == 2:
             shown = {"stable": res[0].curve, "saddle": res[1].curve}
     for k, (lab, col) in {
-        True: ("stable (minimum)", "#009E73"),
-        False: ("unstable (saddle)", "#D55E00"),
-        None: ("degenerate (Horn's curve)", "k"),
+        "stable": ("stable (minimum)", "#009E73"),
+        "saddle": ("unstable (saddle)", "#D55E00"),
+        "fold": ("fold (Horn's curve)", "k"),
     }.items():
         if branches[k]:
             a = np.array(branches[k])
-            ax[1].plot(a[:, 0], a[:, 1], "o" if k is None else ".", color=col, label=lab, ms=7 if k is None else 3)
+            fold = k == "fold"
+            ax[1].plot(a[:, 0], a[:, 1], "o" if fold else ".", color=col, label=lab, ms=7 if fold else 3)
     ax[1].axvline(math.pi / 2, color="0.6", ls=":")
     ax[1].set_xlabel("end angle ψ from the chord (symmetric data)")
     ax[1].set_ylabel("E per quadrant")
@@ -168,8 +169,10 @@ def _family_and_fold(out_dir):
         "falls like 1/N: 0.13, 0.065, 0.032, 0.016, 0.008 on 100…1600 links), and along that mode the energy changes "
         "at third order, so one side lowers it: <b>Horn's curve is not a strict local minimum</b> of ∫κ² with free "
         "length (tests/test_free.py exhibits the lowering perturbation). This matches Horn's own remark that some "
-        "distortions of the optimum change the energy very little. <code>solve_free</code> reports it as "
-        "<code>stable = None</code> (undecided at second order) and the status <code>no_stable_minimizer</code>.</p>"
+        "distortions of the optimum change the energy very little. <code>solve_free</code> decides it so: where the "
+        "extrapolated lowest mode is zero it measures the odd part of the energy along the null mode, relative to the "
+        "energy (2.4, 2.2, 2.1 on 200, 400, 800 links), and reports <code>stable = False</code>, <code>instability = "
+        "'fold'</code> and the status <code>no_stable_minimizer</code>.</p>"
         "<img src='horn_family.svg' alt='stationary family and fold'>"
     )
 
