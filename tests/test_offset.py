@@ -29,18 +29,23 @@ def true_offset(c, d, s):
     return np.c_[e[:, 0] - d * np.sin(e[:, 2]), e[:, 1] + d * np.cos(e[:, 2])]
 
 
-def distance_to_offset(c, d, pts):
+def distance_to_offset(c, d, pts, near=4):
+    # Refined around each of the `near` nearest samples: next to a
+    # self-crossing of the offset the nearest sample can be on the other branch.
     s = np.linspace(0, c.length, 20001)
     tree = cKDTree(true_offset(c, d, s))
-    _, idx = tree.query(pts)
+    _, idx = tree.query(pts, k=near)
     h = s[1]
     out = []
-    for p, i in zip(pts, idx):
+    for p, nearest in zip(pts, idx):
         f = lambda v: float(np.hypot(*(true_offset(c, d, v)[0] - p)))  # noqa: E731
-        r = minimize_scalar(
-            f, bounds=(max(s[i] - h, 0), min(s[i] + h, c.length)), method="bounded", options={"xatol": 1e-13}
-        )
-        out.append(min(r.fun, f(s[i])))
+        best = math.inf
+        for i in nearest:
+            r = minimize_scalar(
+                f, bounds=(max(s[i] - h, 0), min(s[i] + h, c.length)), method="bounded", options={"xatol": 1e-13}
+            )
+            best = min(best, r.fun, f(s[i]))
+        out.append(best)
     return np.array(out)
 
 
@@ -71,3 +76,22 @@ def test_spline_offset_and_errors():
     assert not cusps and np.max(np.abs(sp.distance(bezier_points(pieces)) - 0.05)) <= 1e-6
     with pytest.raises(ts.NonFiniteError):
         ts.Elastica(1.0, 0.5, 0.8, 4.0).offset(math.nan)
+
+
+@pytest.mark.parametrize("d", [0.4, -1.5, 3.0])
+def test_offset_of_many_periods_repeats_one_period(d):
+    # 12.4 periods: one period's offset moved by the period's translation.
+    c = ts.Elastica(2.0, 1.5, 0.7, 12.4 * ts.Elastica(2.0, 1.5, 0.7, 1.0).period)
+    tol = 1e-5
+    pieces, cusps = c.offset(d, tol)
+    k = c.kappa(np.linspace(0, c.length, 400001))
+    crossings = np.count_nonzero(np.sign(1 - d * k[1:]) * np.sign(1 - d * k[:-1]) < 0)
+    assert len(cusps) == crossings
+    assert len(pieces) == len([s for s, _ in cusps if 0 < s < c.length]) + 1
+    for s, pt in cusps:
+        assert abs(1 - d * c.kappa(s)) < 1e-9
+        assert np.allclose(true_offset(c, d, s)[0], pt, atol=1e-11)
+    for p in pieces:  # each piece one continuous chain
+        assert all(np.array_equal(a[3], b[0]) for a, b in zip(p[:-1], p[1:]))
+    pts = bezier_points(pieces, n=9)
+    assert np.max(distance_to_offset(c, d, pts)) <= tol * (1 + 1e-6)

@@ -32,17 +32,31 @@ fn arg(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Arg> {
 
 /// Apply `f` to every element of `s`, writing `width` outputs each; GIL
 /// released. Scalar in, scalar (`width` 1) or 1-d array out; an array of
-/// shape `S` gives shape `S` (`width` 1) or `S + (width,)`.
+/// shape `S` gives shape `S` (`width` 1) or `S + (width,)`. An argument
+/// whose result is not finite (the analytic extension of a curve far past
+/// its end overflows) is refused, never returned as NaN or inf.
 pub(crate) fn map_values<'py, F>(
     py: Python<'py>,
     s: &Bound<'py, PyAny>,
-    name: &str,
+    name: &'static str,
     width: usize,
     f: F,
 ) -> PyResult<Bound<'py, PyAny>>
 where
     F: Fn(f64, &mut [f64]) -> Result<(), Error> + Sync + Send,
 {
+    let f = move |v: f64, o: &mut [f64]| -> Result<(), Error> {
+        f(v, o)?;
+        if o.iter().all(|x| x.is_finite()) {
+            Ok(())
+        } else {
+            Err(Error::OutOfRange {
+                name,
+                value: v,
+                expected: "a value where the result is finite in double precision",
+            })
+        }
+    };
     match arg(s, name)? {
         Arg::Scalar(v) => {
             let mut out = vec![0.0; width];

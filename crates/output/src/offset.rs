@@ -20,9 +20,9 @@ use truespline_core::{ArcLengthCurve, CurveState, Error};
 const CUSP_STEPS: usize = 64;
 /// Most cells of the cusp search.
 const MAX_CUSP_CELLS: usize = 1 << 20;
-/// Most periods of κ an offset may span (each period has its own cusps and
-/// pieces; a longer curve is refused at once rather than after the search).
-pub const MAX_OFFSET_PERIODS: f64 = 1000.0;
+/// Most periods of κ an offset may span: one period is computed and
+/// repeated, and this bounds the answer's size (refused at once beyond).
+pub const MAX_OFFSET_PERIODS: f64 = 10000.0;
 /// Newton/bisection steps inverting `σ(s)`.
 const INVERT_STEPS: usize = 80;
 
@@ -163,6 +163,13 @@ fn refine(g: &dyn Fn(f64) -> Result<f64, Error>, a: f64, b: f64, ga: f64) -> Res
 /// The offset of `curve` at signed distance `d` (left of the direction of
 /// travel for `d > 0`) within `tol`; `dkappa_max ≥ |κ'|` on the curve.
 ///
+/// A curve with a [`translation_period`](ArcLengthCurve::translation_period)
+/// `T` and `k ≥ 2` whole periods has an offset that repeats by the same
+/// translations (the normal at `s + T` is the normal at `s`): the offset of
+/// `[0, T]` is computed once and moved by `x(jT) − x(0)`, the rest from
+/// `[0, L − kT]`; pieces that meet at a period's end without a cusp are
+/// joined.
+///
 /// # Errors
 /// [`Error::NonFinite`] / [`Error::OutOfRange`] for bad `d`, `tol`, or a
 /// curve of more than [`MAX_OFFSET_PERIODS`] periods; as [`fit_bezier`] for
@@ -174,13 +181,82 @@ pub fn offset<C: ArcLengthCurve>(curve: &C, d: f64, dkappa_max: f64, tol: f64) -
         }
     }
     let len = curve.length();
-    if curve.translation_period().is_some_and(|t| len / t > MAX_OFFSET_PERIODS) {
+    let Some(t) = curve.translation_period().filter(|t| len / t >= 2.0) else {
+        return offset_direct(curve, d, dkappa_max, tol);
+    };
+    if len / t > MAX_OFFSET_PERIODS {
         return Err(Error::OutOfRange {
             name: "length",
             value: len,
-            expected: "a curve of at most 1000 periods of its curvature to offset (split it)",
+            expected: "a curve of at most 10000 periods of its curvature to offset (split it)",
         });
     }
+    let copies = (len / t).floor();
+    let one = offset_direct(&Window { base: curve, length: t }, d, dkappa_max, tol)?;
+    let rest_len = (len - copies * t).max(0.0);
+    let rest = offset_direct(&Window { base: curve, length: rest_len }, d, dkappa_max, tol)?;
+    let origin = curve.state_at(0.0)?;
+    let mut out = Offset { pieces: Vec::new(), cusps: Vec::new() };
+    for j in 0..=copies as usize {
+        let (part, span) = if (j as f64) < copies { (&one, t) } else { (&rest, rest_len) };
+        if span == 0.0 {
+            continue;
+        }
+        let at = curve.state_at(j as f64 * t)?;
+        let shift = [at.x - origin.x, at.y - origin.y];
+        let s0 = j as f64 * t;
+        // A cusp at a period's start joins nothing across it.
+        let joined = !out.cusps.last().is_some_and(|c| *c == s0) && !part.cusps.first().is_some_and(|c| *c == 0.0);
+        for (i, piece) in part.pieces.iter().enumerate() {
+            let mut moved = moved_path(piece, shift);
+            match out.pieces.last_mut() {
+                Some(last) if i == 0 && joined => {
+                    if let (Some(end), Some(first)) = (last.segments.last(), moved.segments.first_mut()) {
+                        first.p[0] = end.p[3]; // exactly continuous across the period's end
+                    }
+                    last.segments.extend(moved.segments);
+                    last.max_error = last.max_error.max(moved.max_error);
+                }
+                _ => out.pieces.push(moved),
+            }
+        }
+        for c in &part.cusps {
+            if out.cusps.last() != Some(&(s0 + c)) {
+                out.cusps.push(s0 + c);
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// `path` moved by `shift`.
+fn moved_path(path: &BezierPath, shift: [f64; 2]) -> BezierPath {
+    let mv = |p: [f64; 2]| [p[0] + shift[0], p[1] + shift[1]];
+    BezierPath {
+        start: mv(path.start),
+        segments: path.segments.iter().map(|b| crate::CubicBez { p: b.p.map(mv) }).collect(),
+        max_error: path.max_error,
+    }
+}
+
+/// The first `length` of a curve, as a curve (without its period).
+struct Window<'c, C> {
+    base: &'c C,
+    length: f64,
+}
+
+impl<C: ArcLengthCurve> ArcLengthCurve for Window<'_, C> {
+    fn length(&self) -> f64 {
+        self.length
+    }
+    fn state_at(&self, s: f64) -> Result<CurveState, Error> {
+        self.base.state_at(s)
+    }
+}
+
+/// [`offset`] without the use of a period.
+fn offset_direct<C: ArcLengthCurve>(curve: &C, d: f64, dkappa_max: f64, tol: f64) -> Result<Offset, Error> {
+    let len = curve.length();
     let cuts = cusps(curve, d, dkappa_max)?;
     let mut ends = vec![0.0];
     ends.extend(cuts.iter().copied().filter(|s| *s > 0.0 && *s < len));
