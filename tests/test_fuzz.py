@@ -138,8 +138,10 @@ def _check_solutions(res, start, end):
         e = c.end
         # Each solution meets its end pose (the solvers verify in the chord's frame).
         assert math.hypot(e[0] - end[0], e[1] - end[1]) <= 1e-8 * scale, (e, end)
+        # Directions mod 2π: reducing an angle θ by a rounded 2π costs up to
+        # about 1e-15·|θ| (1e-3 at θ = 1e12 rad), on top of the solvers' 1e-7.
         d = (e[2] - end[2] + math.pi) % (2 * math.pi) - math.pi
-        assert abs(d) <= 1e-7, (e, end)
+        assert abs(d) <= 1e-7 + 1e-15 * abs(end[2]), (e, end)
 
 
 solvers = st.sampled_from(["tension", "free", "length", "scale_invariant"])

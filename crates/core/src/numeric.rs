@@ -47,9 +47,19 @@ impl ChordFrame {
     ///
     /// # Errors
     /// [`Error::NonFinite`] naming the coordinate; [`Error::OutOfRange`]
-    /// (`end`) for coincident points.
+    /// (`end`) for coincident points or a coordinate beyond
+    /// [`MAX_COORDINATE`].
     pub fn new(start: Pose, end: Pose) -> Result<Self, Error> {
         check_poses(start, end)?;
+        let size = start.x.abs().max(start.y.abs()).max(end.x.abs()).max(end.y.abs());
+        if size > MAX_COORDINATE {
+            return Err(Error::OutOfRange {
+                name: "end",
+                value: size,
+                expected:
+                    "coordinates of at most 1e100 in magnitude (the curves' lengths and energies must stay finite)",
+            });
+        }
         let (dx, dy) = (end.x - start.x, end.y - start.y);
         let chord = dx.hypot(dy);
         if !(chord > 0.0) || chord < 1e-300 * (start.x.abs() + start.y.abs()).max(1.0) {
@@ -63,6 +73,11 @@ impl ChordFrame {
         Ok(ChordFrame { chord, phi, psi0: wrap_angle(start.theta - phi), psi1: wrap_angle(end.theta - phi) })
     }
 }
+
+/// Largest coordinate of a two-pose problem: its curves, up to 1e12 chords
+/// long at the extremes of the solvers' ranges, keep lengths, squared
+/// lengths and energies finite.
+pub const MAX_COORDINATE: f64 = 1e100;
 
 /// Every coordinate of `start` and `end` finite, or the first that is not,
 /// named (`start.x` … `end.theta`).
