@@ -257,3 +257,75 @@ def test_special_functions(m, mc, u):
 def test_spline_refusals_are_errors(bad):
     with pytest.raises(ts.TruesplineError):
         ts.spline(bad)
+
+
+arrays = st.one_of(
+    st.lists(st.tuples(st.floats(-3, 3), st.floats(-3, 3), st.floats(-4, 4)), min_size=0, max_size=5),
+    st.lists(st.tuples(maybe_number, maybe_number, maybe_number), min_size=1, max_size=3),
+    st.sampled_from([[], [[0.0, 0.0]], "x", None, [[1.0, 2.0, 3.0, 4.0]]]),
+)
+
+
+@given(
+    model=st.sampled_from(["tension", "free", "length", "scale_invariant", "bogus", 3]),
+    a=arrays,
+    b=arrays,
+    sigma=maybe_number,
+    length=maybe_number,
+    periods=periods,
+)
+def test_problem_and_batches(model, a, b, sigma, length, periods):
+    start = a[0] if isinstance(a, list) and a and isinstance(a[0], tuple) else (0.0, 0.0, 0.0)
+    end = b[0] if isinstance(b, list) and b and isinstance(b[0], tuple) else (1.0, 0.0, 0.0)
+    p = _call(ts.Problem, start, end, model, sigma=sigma, length=length, periods=periods)
+    if p is not None:
+        res = _call(ts.solve, p)
+        if res is not None:
+            _check_solutions(res, p.start, p.end)
+    for call in (
+        lambda: ts.solve_tension_many(a, b, sigma, periods),
+        lambda: ts.solve_many(model, a, b, length=length, periods=periods),
+    ):
+        out = _call(call)
+        if out is not None:
+            assert isinstance(out, dict)
+
+
+@given(a=pose, b=pose)
+def test_compare(a, b):
+    rows = _call(ts.compare, a, b)
+    if rows is not None:
+        for r in rows:
+            assert r.family and r.status
+            if r.status == "ok":
+                _finite(r.energy, r.length)
+                assert r.energy >= 0.0
+    _call(ts.compare_json, a, b)
+
+
+@given(
+    links=st.one_of(st.integers(-2, 60), st.sampled_from([10**400, True])),
+    a=st.one_of(st.lists(st.floats(-3, 3), min_size=0, max_size=4), st.sampled_from([[math.nan], "a", None])),
+    b=st.one_of(st.lists(st.floats(-3, 3), min_size=0, max_size=4), st.sampled_from([[math.inf], "b", None])),
+)
+def test_trajectory_many(links, a, b):
+    out = _call(ts.trajectory_many, links, a, b)
+    if out is not None:
+        assert len(out["psi"]) == len(out["error"])
+
+
+@given(
+    i=st.one_of(st.integers(-6, 6), st.sampled_from([10**400, True, 1.5])),
+    x=maybe_number,
+    y=maybe_number,
+    n=count,
+    tol=maybe_number,
+)
+def test_spline_methods(i, x, y, n, tol):
+    sp = ts.spline([(0, 0), (1, 1), (2, 0), (3, 1)], sigma=0.5)
+    moved = _call(sp.moved, i, x, y)
+    if moved is not None and moved.status == "ok":
+        for seg in moved.segments:
+            _check_curve(seg)
+    for method, args in [("sample", (n,)), ("nearest", ((x, y),)), ("offset", (x, tol)), ("to_bezier", (tol,))]:
+        _call(getattr(sp, method), *args)

@@ -102,12 +102,29 @@ def solve_scale_invariant(start, end, periods: int = 1) -> SolveResult:
     return solve(Problem(start, end, "scale_invariant", periods=periods))
 
 
+def _floats(value, name: str, what: str) -> np.ndarray:
+    """``value`` as a float array, or the package's error naming ``name``."""
+    try:
+        return np.ascontiguousarray(np.asarray(value, dtype=float))
+    except OverflowError:
+        raise _core.OutOfRangeError(
+            f"{name} is out of range: expected {what} (a number too large for a float)"
+        ) from None
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be {what}, got {value!r:.80}") from None
+
+
 def _poses(starts, ends) -> tuple[np.ndarray, np.ndarray]:
-    return (np.ascontiguousarray(np.asarray(starts, dtype=float)), np.ascontiguousarray(np.asarray(ends, dtype=float)))
+    what = "an (n, 3) array of poses (x, y, theta in radians)"
+    return _floats(starts, "starts", what), _floats(ends, "ends", what)
 
 
-def _per_problem(value, n: int) -> np.ndarray:
-    return np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
+def _per_problem(value, n: int, name: str) -> np.ndarray:
+    v = _floats(value, name, "a number or one per problem")
+    try:
+        return np.broadcast_to(v, (n,)).copy()
+    except ValueError:
+        raise _core.ArgumentError(f"{name} must be a number or {n} numbers (one per problem), got {v.size}") from None
 
 
 def solve_tension_many(starts, ends, sigma, periods: int = 1) -> dict:
@@ -121,7 +138,7 @@ def solve_tension_many(starts, ends, sigma, periods: int = 1) -> dict:
     total energy.
     """
     s, e = _poses(starts, ends)
-    return _core.solve_many_raw("tension", s, e, sigma=_per_problem(sigma, len(s)), periods=periods)
+    return _core.solve_many_raw("tension", s, e, sigma=_per_problem(sigma, len(s), "sigma"), periods=periods)
 
 
 def solve_many(model: str, starts, ends, length=None, periods: int = 1) -> dict:
@@ -134,5 +151,5 @@ def solve_many(model: str, starts, ends, length=None, periods: int = 1) -> dict:
     rows of one problem are sorted by the model's energy.
     """
     s, e = _poses(starts, ends)
-    lengths = None if length is None else _per_problem(length, len(s))
+    lengths = None if length is None else _per_problem(length, len(s), "length")
     return _core.solve_many_raw(model, s, e, length=lengths, periods=periods)

@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from truespline import _core
+from truespline.solve import _floats
 
 
 @dataclass
@@ -145,9 +146,9 @@ def trajectory_many(links: int, psi0, psiN, cost: str = "scale_invariant", weigh
     polylines scaled to ΔX = 1), ``lambda``, ``cost``, ``residual``,
     ``found``; and ``error`` (a message per problem, empty where none).
     """
-    a = np.ascontiguousarray(np.asarray(psi0, dtype=float).ravel())
-    b = np.ascontiguousarray(np.asarray(psiN, dtype=float).ravel())
-    w = None if weights is None else np.asarray(weights, dtype=float).ravel().tolist()
+    a = np.ascontiguousarray(_floats(psi0, "psi0", "angles (radians), one per problem").ravel())
+    b = np.ascontiguousarray(_floats(psiN, "psiN", "angles (radians), one per problem").ravel())
+    w = None if weights is None else _floats(weights, "weights", "numbers, one per turn (links - 1)").ravel().tolist()
     bar = None if barrier is None else (float(barrier[0]), float(barrier[1]))
     out = _core.trajectory_many_raw(links, a, b, cost, w, bar)
     psi = out["psi"]
