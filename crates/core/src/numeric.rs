@@ -47,8 +47,8 @@ impl ChordFrame {
     ///
     /// # Errors
     /// [`Error::NonFinite`] naming the coordinate; [`Error::OutOfRange`]
-    /// (`end`) for coincident points or a coordinate beyond
-    /// [`MAX_COORDINATE`].
+    /// (`end`) for coincident points or a coordinate beyond 1e100
+    /// (`MAX_COORDINATE`).
     pub fn new(start: Pose, end: Pose) -> Result<Self, Error> {
         check_poses(start, end)?;
         let size = start.x.abs().max(start.y.abs()).max(end.x.abs()).max(end.y.abs());

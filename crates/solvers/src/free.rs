@@ -142,7 +142,7 @@ const FOLD_STEP: f64 = 0.02;
 /// The odd part of `C_D` along the lowest mode of the discretised second
 /// variation at `curve`, relative to `C_D`: `(C(ε) − C(−ε))/(2ε³C)` on the
 /// constraint `ΔY = 0` (each point `Ψ + εv` moved back onto it along its
-/// normal, `cos Ψi`), `ε` = [`FOLD_STEP`], `v` the mode with `max |v_i| = 1`.
+/// normal, `cos Ψi`), `ε` = 0.02 (`FOLD_STEP`), `v` the mode with `max |v_i| = 1`.
 /// Where the lowest mode is zero (a degenerate second variation) a non-zero
 /// cubic term means the curve is a fold: the energy falls on one side.
 pub fn free_length_fold(curve: &Elastica, links: usize) -> Option<f64> {
@@ -181,7 +181,7 @@ pub fn free_length_fold(curve: &Elastica, links: usize) -> Option<f64> {
 /// `links` and `2·links` (Richardson, the discretisation error is O(1/N));
 /// Where it is within [`crate::DEGENERATE`] of zero (the second variation
 /// is degenerate) the cubic term decides ([`free_length_fold`] at `links`
-/// and `2·links`, the same size to 25 % and above [`FOLD_CUBIC`]): a fold,
+/// and `2·links`, the same size to 25 % and above 0.1, `FOLD_CUBIC`): a fold,
 /// not a minimum; else `None` (undecided), as where it cannot be computed.
 /// Also returns the extrapolated mode and why it is not a minimum.
 pub fn free_length_stability(curve: &Elastica, links: usize) -> (Option<bool>, f64, Option<Instability>) {
