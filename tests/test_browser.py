@@ -7,37 +7,13 @@ Screenshots are saved to build/test-artifacts/ (editor.png, editor-free-compare.
 import json
 import os
 import shutil
-import socket
-import threading
-import time
 import urllib.request
 import xml.etree.ElementTree as ET
 
 import pytest
-import uvicorn
-
-from truespline.server.app import create_app
 
 CHROMIUM = os.environ.get("TRUESPLINE_CHROMIUM") or shutil.which("chromium") or shutil.which("chromium-browser")
 ARTIFACTS = os.path.join(os.path.dirname(__file__), os.pardir, "build", "test-artifacts")
-
-
-@pytest.fixture(scope="module")
-def server():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
-    srv = uvicorn.Server(uvicorn.Config(create_app(), host="127.0.0.1", port=port, log_level="warning"))
-    t = threading.Thread(target=srv.run, daemon=True)
-    t.start()
-    for _ in range(200):
-        if srv.started:
-            break
-        time.sleep(0.05)
-    assert srv.started, "server did not start"
-    yield f"http://127.0.0.1:{port}"
-    srv.should_exit = True
-    t.join(5)
 
 
 @pytest.fixture(scope="module")

@@ -6,14 +6,11 @@ and memory and threads return to their baseline."""
 import concurrent.futures
 import json
 import os
-import socket
 import statistics
 import threading
 import time
 
 import httpx
-import pytest
-import uvicorn
 from starlette.testclient import TestClient
 
 from truespline.server.app import create_app
@@ -116,26 +113,6 @@ def test_answers_are_bounded_in_size():
         big = dict(GOOD, start={"x": 0.0, "y": 0.0, "theta": 1.0}, end={"x": 1.0, "y": 0.0, "theta": -2.0})
         r = c.post("/api/solve", json=dict(big, sigma=5.0, periods=64, samples=2000))
         assert r.status_code == 400 and "fewer samples" in r.json()["error"]
-
-
-@pytest.fixture(scope="module")
-def server():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
-    srv = uvicorn.Server(uvicorn.Config(create_app(), host="127.0.0.1", port=port, log_level="warning"))
-    thread = threading.Thread(target=srv.run, daemon=True)
-    thread.start()
-    url = f"http://127.0.0.1:{port}"
-    for _ in range(200):
-        try:
-            httpx.get(url + "/api/health", timeout=1.0)
-            break
-        except httpx.HTTPError:
-            time.sleep(0.05)
-    yield url
-    srv.should_exit = True
-    thread.join(10)
 
 
 def load(url, clients=8, solves=200):
