@@ -325,7 +325,7 @@ impl Shape {
             let cm1 = if cn > 0.0 { -sn * sn / (1.0 + cn) } else { cn - 1.0 };
             let dcn = (c0 * cm1 + m * c0 * s0 * s0 * sn * sn - s0 * d0 * sn * dn) / den;
             let k = m.sqrt();
-            psi = if angle { 2.0 * ((k * sn1).atan2(dn1) - (k * s0).atan2(d0)) } else { f64::NAN };
+            psi = if angle { 2.0 * angle_difference(k * sn1, dn1, k * s0, d0) } else { f64::NAN };
             kappa = km * cn1;
             dkappa = -km * alpha * sn1 * dn1;
             i_c = s - 2.0 * m / alpha * dd;
@@ -338,7 +338,7 @@ impl Shape {
                 let big_k = self.jac.quarter_period();
                 let q = if big_k.is_finite() { ((self.u0 + v) / (2.0 * big_k)).round() } else { 0.0 };
                 let flip = if q.rem_euclid(2.0) == 1.0 { -1.0 } else { 1.0 };
-                2.0 * (q * PI + (flip * sn1).atan2(flip * cn1) - s0.atan2(c0))
+                2.0 * (q * PI + angle_difference(flip * sn1, flip * cn1, s0, c0))
             } else {
                 f64::NAN
             };
@@ -388,6 +388,21 @@ impl Shape {
             let c = (r_plus_a / (2.0 * self.r)).sqrt().min(1.0);
             self.jac.arg_from(s, c)
         }
+    }
+}
+
+/// `atan2(a, b) − atan2(c, d)` for `b, d ≥ 0` (both angles in
+/// `[−π/2, π/2]`): where the difference is within `π/2` (the scalar
+/// product is positive) one `atan2` of it, `atan2(ad − bc, bd + ac)`,
+/// else the two (the difference near `±π` is on the branch cut of the
+/// one).
+#[inline]
+fn angle_difference(a: f64, b: f64, c: f64, d: f64) -> f64 {
+    let dot = b * d + a * c;
+    if dot > 0.0 {
+        (a * d - b * c).atan2(dot)
+    } else {
+        a.atan2(b) - c.atan2(d)
     }
 }
 

@@ -18,6 +18,100 @@ pub(super) fn step(v: f64) -> f64 {
     1.5e-8 * (1.0 + v.abs())
 }
 
+/// The shift direction is used where `|v| ≥ SHIFT_MIN (1 + |κ0| + |κ0'|)`:
+/// its derivative is exact but is divided by `|v|`, so its rounding
+/// (~1e-16 of the curve's size) grows to at most ~1e-11 there.
+const SHIFT_MIN: f64 = 1e-5;
+
+/// How the state at arc length `s` is differentiated in `(κ0, κ0')` (σ,
+/// `L` and the start pose fixed).
+///
+/// The curvature equation `κ'' = σκ/2 − κ³/2` (BW eq. 3) is autonomous, so
+/// starting the curve ε further along itself, from the same start pose, is
+/// the variation `(δκ0, δκ0') = ε v`, `v = (κ0', κ0'')`, and its effect
+/// follows from the curve itself: `c_ε(s) = P0 + R(−(θ(ε) − θ0))(c(s + ε) −
+/// c(ε))`, so at ε = 0
+/// `δx = cos θ(s) − cos θ0 + κ0 (y(s) − y0)`,
+/// `δy = sin θ(s) − sin θ0 − κ0 (x(s) − x0)`,
+/// `δθ = κ(s) − κ0`, `δκ = κ'(s)`, `δE = κ(s)² − κ0²` (`E = ∫₀ˢ κ²`).
+/// That derivative is exact; one forward difference along the unit `w ⊥ v`
+/// gives the other direction, so a linearisation costs two evaluations
+/// instead of three. Where `v` is too short (near the line and the circle)
+/// both coordinate directions are differenced.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Variation {
+    start: Pose,
+    /// `(sin θ0, cos θ0)`.
+    start_dir: (f64, f64),
+    kappa0: f64,
+    /// `Some((v, w, h))`: the shift direction, the unit `w ⊥ v` and the
+    /// step along `w`; `None`: the coordinate directions.
+    shift: Option<([f64; 2], [f64; 2], f64)>,
+    /// The steps of the perturbed curves in `(κ0, κ0')` (the second unused
+    /// with a shift).
+    steps: [[f64; 2]; 2],
+}
+
+impl Variation {
+    /// The variation of the curve from `start` with σ, `κ0`, `κ0'`.
+    pub(super) fn new(start: Pose, sigma: f64, kappa0: f64, dkappa0: f64) -> Variation {
+        let v = [dkappa0, 0.5 * kappa0 * (sigma - kappa0 * kappa0)];
+        let norm = v[0].hypot(v[1]);
+        let size = 1.0 + kappa0.abs() + dkappa0.abs();
+        let (shift, steps) = if norm >= SHIFT_MIN * size && norm.is_finite() {
+            let w = [-v[1] / norm, v[0] / norm];
+            let h = 1.5e-8 * size;
+            (Some((v, w, h)), [[h * w[0], h * w[1]], [0.0; 2]])
+        } else {
+            (None, [[step(kappa0), 0.0], [0.0, step(dkappa0)]])
+        };
+        Variation { start, start_dir: start.theta.sin_cos(), kappa0, shift, steps }
+    }
+
+    /// The `(δκ0, δκ0')` of the curves to evaluate besides the base curve
+    /// (one with a shift, two without).
+    pub(super) fn perturbed(&self) -> &[[f64; 2]] {
+        if self.shift.is_some() {
+            &self.steps[..1]
+        } else {
+            &self.steps
+        }
+    }
+
+    /// `∂f/∂κ0` and `∂f/∂κ0'` of `f = (x, y, θ, κ, E)` at one arc length,
+    /// from the base curve's state `base` there and the perturbed curves'
+    /// states `fd` there (in the order of [`perturbed`](Self::perturbed)).
+    pub(super) fn columns(&self, base: &CurveState, fd: &[CurveState]) -> [[f64; 5]; 2] {
+        let f0 = vals(base);
+        let diff = |e: &CurveState, h: f64| {
+            let f = vals(e);
+            [0, 1, 2, 3, 4].map(|i| (f[i] - f0[i]) / h)
+        };
+        match self.shift {
+            None => [diff(&fd[0], self.steps[0][0]), diff(&fd[1], self.steps[1][1])],
+            Some((v, w, h)) => {
+                let (sin0, cos0) = self.start_dir;
+                let k0 = self.kappa0;
+                let dv = [
+                    base.theta.cos() - cos0 + k0 * (base.y - self.start.y),
+                    base.theta.sin() - sin0 - k0 * (base.x - self.start.x),
+                    base.kappa - k0,
+                    base.dkappa,
+                    base.kappa * base.kappa - k0 * k0,
+                ];
+                let dw = diff(&fd[0], h);
+                // In the basis (v, w): e = (e·v/|v|²) v + (e·w) w.
+                let n2 = v[0] * v[0] + v[1] * v[1];
+                let along = |e: [f64; 2]| {
+                    let (a, b) = ((e[0] * v[0] + e[1] * v[1]) / n2, e[0] * w[0] + e[1] * w[1]);
+                    [0, 1, 2, 3, 4].map(|i| a * dv[i] + b * dw[i])
+                };
+                [along([1.0, 0.0]), along([0.0, 1.0])]
+            }
+        }
+    }
+}
+
 /// An affine function of the step in the start and end knot angles and σ:
 /// `c + s·δθs + e·δθe + sig·δσ`.
 #[derive(Debug, Clone, Copy, Default)]
@@ -95,38 +189,38 @@ impl SegLin {
         base: &CurveState,
         with_sigma: bool,
     ) -> Option<SegLin> {
-        let e0 = end_of(start, sigma, [u[0] + step(u[0]), u[1], u[2]])?;
-        let e1 = end_of(start, sigma, [u[0], u[1] + step(u[1]), u[2]])?;
+        let var = Variation::new(start, sigma, u[0], u[1]);
+        let mut fd = [CurveState::default(); 2];
+        for (e, d) in fd.iter_mut().zip(var.perturbed()) {
+            *e = end_of(start, sigma, [u[0] + d[0], u[1] + d[1], u[2]])?;
+        }
+        let cols = var.columns(base, &fd[..var.perturbed().len()]);
         let es = if with_sigma {
             Some(Elastica::new(start, sigma + step(sigma), u[0], u[1], u[2]).ok()?.end())
         } else {
             None
         };
-        Self::from_ends(start, target, sigma, u, base, &e0, &e1, es.as_ref())
+        Self::from_columns(start, target, sigma, u, base, cols, es.as_ref())
     }
 
-    /// The linearisation from the end states of the segment (`base`) and of
-    /// the curves with `κ0`, `κ0'` and (where given) σ moved by [`step`].
-    #[allow(clippy::too_many_arguments)]
-    pub(super) fn from_ends(
+    /// The linearisation from the end state of the segment (`base`), its
+    /// derivatives in `κ0`, `κ0'` ([`Variation::columns`]) and (where given)
+    /// the end of the curve with σ moved by [`step`].
+    pub(super) fn from_columns(
         start: Pose,
         target: [f64; 3],
         sigma: f64,
         u: [f64; 3],
         base: &CurveState,
-        e0: &CurveState,
-        e1: &CurveState,
+        [d0, d1]: [[f64; 5]; 2],
         es: Option<&CurveState>,
     ) -> Option<SegLin> {
         let f0 = vals(base);
-        let fd = |e: &CurveState, h: f64| {
-            let f = vals(e);
-            [0, 1, 2, 3, 4].map(|i| (f[i] - f0[i]) / h)
-        };
-        let d0 = fd(e0, step(u[0]));
-        let d1 = fd(e1, step(u[1]));
         let dl = [base.theta.cos(), base.theta.sin(), base.kappa, base.dkappa, base.kappa * base.kappa];
-        let ds = es.map_or([0.0; 5], |e| fd(e, step(sigma)));
+        let ds = es.map_or([0.0; 5], |e| {
+            let f = vals(e);
+            [0, 1, 2, 3, 4].map(|i| (f[i] - f0[i]) / step(sigma))
+        });
         // ∂(x, y, θ)/∂θs: the rotation about the start point.
         let dt = [-(base.y - start.y), base.x - start.x, 1.0];
         let g = [base.x - target[0], base.y - target[1], base.theta - target[2]];
@@ -215,4 +309,45 @@ pub(super) fn polish(start: Pose, target: [f64; 3], sigma: f64, mut u: [f64; 3])
         }
     }
     (phi.sqrt() < POLISH_TOL).then_some(u)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `Variation::columns` against central differences of the closed form
+    /// (step 1e-5: truncation ~1e-10, rounding ~1e-11) in every regime and
+    /// where the shift direction is too short (line, circle). Tolerance
+    /// 1e-6 relative: the one forward difference is good to ~1e-8.
+    #[test]
+    fn columns_match_central_differences() {
+        let start = Pose::new(0.3, -0.2, 0.7);
+        let cases = [
+            (0.5, 0.8, -0.3, 1.2),  // inflectional, σ > 0
+            (0.0, 1.1, 0.4, 2.0),   // free, σ = 0
+            (0.2, 1.5, 0.1, 3.0),   // non-inflectional
+            (-0.4, 0.3, 0.9, 1.5),  // σ < 0
+            (1.0, 1.0, 0.0, 2.5),   // circle κ² = σ: v = 0
+            (0.5, 0.0, 0.0, 1.0),   // line: v = 0
+            (0.5, 1e-7, 2e-7, 1.0), // v below SHIFT_MIN
+        ];
+        for (sigma, k0, dk0, len) in cases {
+            let var = Variation::new(start, sigma, k0, dk0);
+            let at = |a: f64, b: f64| Elastica::new(start, sigma, a, b, len).unwrap().end();
+            let base = at(k0, dk0);
+            let fd: Vec<CurveState> = var.perturbed().iter().map(|d| at(k0 + d[0], dk0 + d[1])).collect();
+            let cols = var.columns(&base, &fd);
+            let h = 1e-5;
+            let central = |e1: CurveState, e0: CurveState| {
+                let (f1, f0) = (vals(&e1), vals(&e0));
+                [0, 1, 2, 3, 4].map(|i| (f1[i] - f0[i]) / (2.0 * h))
+            };
+            let want = [central(at(k0 + h, dk0), at(k0 - h, dk0)), central(at(k0, dk0 + h), at(k0, dk0 - h))];
+            for (c, w) in cols.iter().zip(&want) {
+                for (a, b) in c.iter().zip(w) {
+                    assert!((a - b).abs() <= 1e-6 * (1.0 + b.abs()), "σ {sigma} κ0 {k0} κ0' {dk0}: {a} vs {b}");
+                }
+            }
+        }
+    }
 }

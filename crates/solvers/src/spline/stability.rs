@@ -6,9 +6,9 @@ use super::layout::{Layout, Side, State};
 use super::linear::Inertia;
 use super::memo::{self, SegMemo, STABILITY_EPS};
 use super::newton::assemble;
-use super::segment::{self, SegLin};
+use super::segment::{self, SegLin, Variation};
 use crate::problem::Model;
-use truespline_core::Elastica;
+use truespline_core::{CurveState, Elastica};
 
 /// A reduced-Hessian pivot or stability criterion within this (relative)
 /// of zero is degenerate: the verdict is undecided.
@@ -26,9 +26,9 @@ pub(super) const MAX_CONJUGATE_GRID: usize = 4096;
 
 /// Segment `i`'s conjugate points and its linearisation, from one set of
 /// curves: zeros in `(0, L]` of the free-length Jacobi determinant
-/// `D(s) = det ∂(x, y, θ)(s)/∂(κ0, κ0', s)` on a grid, by the forward
-/// differences of [`SegLin`] (whose end states are the grid's last
-/// points). `None` where `D(L)` is numerically 0 (a conjugate point at the
+/// `D(s) = det ∂(x, y, θ)(s)/∂(κ0, κ0', s)` on a grid, by the
+/// derivatives of [`Variation`] (the grid's last points give the
+/// linearisation). `None` where `D(L)` is numerically 0 (a conjugate point at the
 /// end: degenerate) or an evaluation fails.
 pub(super) fn segment_stability(lay: &Layout, st: &State, i: usize, with_sigma: bool) -> Option<(usize, SegLin)> {
     let (start, target, sigma) = (st.start(lay, i), st.target(lay, i), st.sigma);
@@ -36,14 +36,23 @@ pub(super) fn segment_stability(lay: &Layout, st: &State, i: usize, with_sigma: 
     let base = Elastica::new(start, sigma, k0, dk0, len).ok()?;
     let n = ((CONJUGATE_CELLS as f64 * base.periods().min(1e6)).ceil() as usize)
         .clamp(MIN_CONJUGATE_GRID, MAX_CONJUGATE_GRID);
-    let (h1, h2) = (segment::step(k0), segment::step(dk0));
+    let var = Variation::new(start, sigma, k0, dk0);
     let a = base.sample(n + 1).ok()?;
-    let b = Elastica::new(start, sigma, k0 + h1, dk0, len).ok()?.sample(n + 1).ok()?;
-    let c = Elastica::new(start, sigma, k0, dk0 + h2, len).ok()?.sample(n + 1).ok()?;
+    let fd: Vec<Vec<CurveState>> = var
+        .perturbed()
+        .iter()
+        .map(|d| Elastica::new(start, sigma, k0 + d[0], dk0 + d[1], len).ok()?.sample(n + 1).ok())
+        .collect::<Option<_>>()?;
+    let columns = |j: usize| {
+        let mut at = [CurveState::default(); 2];
+        for (t, f) in at.iter_mut().zip(&fd) {
+            *t = f[j];
+        }
+        var.columns(&a[j], &at[..fd.len()])
+    };
     let det = |j: usize| {
-        let (p, q, r) = (a[j], b[j], c[j]);
-        let col1 = [(q.x - p.x) / h1, (q.y - p.y) / h1, (q.theta - p.theta) / h1];
-        let col2 = [(r.x - p.x) / h2, (r.y - p.y) / h2, (r.theta - p.theta) / h2];
+        let p = a[j];
+        let [col1, col2] = columns(j);
         let col3 = [p.theta.cos(), p.theta.sin(), p.kappa];
         col1[0] * (col2[1] * col3[2] - col2[2] * col3[1]) - col1[1] * (col2[0] * col3[2] - col2[2] * col3[0])
             + col1[2] * (col2[0] * col3[1] - col2[1] * col3[0])
@@ -59,7 +68,7 @@ pub(super) fn segment_stability(lay: &Layout, st: &State, i: usize, with_sigma: 
     } else {
         None
     };
-    let lin = SegLin::from_ends(start, target, sigma, st.u[i], &a[n], &b[n], &c[n], es.as_ref())?;
+    let lin = SegLin::from_columns(start, target, sigma, st.u[i], &a[n], columns(n), es.as_ref())?;
     Some((count, lin))
 }
 
