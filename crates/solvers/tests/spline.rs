@@ -131,3 +131,27 @@ fn warm_solve_after_a_move_equals_the_cold_solve() {
         }
     }
 }
+
+/// A drag (40 small moves of one knot, each warm-started from the last):
+/// every warm result has the energy and the stability verdict of the solve
+/// without the memo (which evaluates every conjugate-point count afresh).
+#[test]
+fn drag_keeps_the_verdicts_of_fresh_solves() {
+    use truespline_solvers::{solve_spline_from, WarmStart};
+    let knots: Vec<[f64; 2]> = (0..12).map(|i| [i as f64 * 0.6, 0.8 * (0.9 * i as f64).sin()]).collect();
+    for model in [Model::Tension { sigma: 0.3 }, Model::ScaleInvariant, Model::Free] {
+        let mut pts = knots.clone();
+        let mut last = solve_spline(&problem(pts.clone(), false, model));
+        for step in 0..40 {
+            pts[5][1] += 0.02;
+            pts[5][0] -= 0.01 * (step % 3) as f64;
+            let p = problem(pts.clone(), false, model);
+            let warm = solve_spline_from(&p, &last);
+            let plain = solve_spline_from(&p, &Spline { warm: WarmStart::default(), ..last.clone() });
+            assert_eq!(warm.status, plain.status, "{model:?} step {step}");
+            assert_eq!(warm.stable, plain.stable, "{model:?} step {step}");
+            assert!((warm.energy() - plain.energy()).abs() <= 1e-10 * plain.energy(), "{model:?} step {step}");
+            last = warm;
+        }
+    }
+}

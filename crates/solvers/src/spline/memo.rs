@@ -13,13 +13,20 @@ pub(super) type Inputs = [f64; 8];
 /// Inputs within this (relative) of the memo's are the same for Newton:
 /// the end moves by about this much, far below the 1e-12 tolerance.
 pub(super) const EVAL_EPS: f64 = 1e-14;
-/// Inputs within this of the memo's reuse the conjugate-point count and
-/// the linearisation in the stability verdict (an integer count and the
-/// signs of pivots do not move under such changes away from degeneracy).
+/// Inputs within this of the memo's reuse the linearisation in the
+/// stability verdict (the signs of pivots do not move under such changes
+/// away from degeneracy, [`DEGENERATE_PIVOT`](super::stability::DEGENERATE_PIVOT)).
 pub(super) const STABILITY_EPS: f64 = 1e-12;
+/// The conjugate-point count depends on the shape `(κ0, κ0', L, σ)` only
+/// (the Jacobi determinant is invariant under rigid motions) and is reused
+/// while the shape moved less than this fraction of the grid's margin (the
+/// smallest `|D(s_j)|` relative to the largest): each grid value moves by
+/// the change times its sensitivity, of order 1 relative in the
+/// unit-mean-chord frame, so no sign on the grid changes.
+pub(super) const COUNT_REUSE: f64 = 1e-3;
 
 /// Whether `a` and `b` agree to `eps` relative.
-pub(super) fn same(a: &Inputs, b: &Inputs, eps: f64) -> bool {
+pub(super) fn same(a: &[f64], b: &[f64], eps: f64) -> bool {
     a.iter().zip(b).all(|(x, y)| (x - y).abs() <= eps * (1.0 + x.abs().max(y.abs())))
 }
 
@@ -30,14 +37,21 @@ pub(super) struct SegMemo {
     pub end: Option<(Inputs, CurveState)>,
     /// Linearisation at these inputs, with σ's column when the flag is set.
     pub lin: Option<(Inputs, bool, SegLin)>,
-    /// Conjugate points at these inputs.
-    pub conjugate: Option<(Inputs, usize)>,
+    /// Conjugate points at this shape `(κ0, κ0', L, σ)`, and the grid's margin.
+    pub conjugate: Option<([f64; 4], usize, f64)>,
 }
 
 impl SegMemo {
     /// The memoised end at `at`, if any.
     pub fn end_at(&self, at: &Inputs) -> Option<CurveState> {
         self.end.as_ref().filter(|(k, _)| same(k, at, EVAL_EPS)).map(|(_, e)| *e)
+    }
+    /// The memoised conjugate-point count at the shape of `at`, if it
+    /// moved less than [`COUNT_REUSE`] of the margin.
+    pub fn count_at(&self, at: &Inputs) -> Option<usize> {
+        self.conjugate
+            .filter(|(k, _, margin)| same(k, &at[4..], (COUNT_REUSE * margin).max(STABILITY_EPS)))
+            .map(|(_, n, _)| n)
     }
     /// The memoised linearisation at `at` (within `eps`), with σ's column if `sigma`.
     pub fn lin_at(&self, at: &Inputs, sigma: bool, eps: f64) -> Option<SegLin> {

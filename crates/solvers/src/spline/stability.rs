@@ -4,7 +4,7 @@
 
 use super::layout::{Layout, Side, State};
 use super::linear::Inertia;
-use super::memo::{self, SegMemo, STABILITY_EPS};
+use super::memo::{SegMemo, STABILITY_EPS};
 use super::newton::assemble;
 use super::segment::{self, SegLin, Variation};
 use crate::problem::Model;
@@ -28,9 +28,15 @@ pub(super) const MAX_CONJUGATE_GRID: usize = 4096;
 /// curves: zeros in `(0, L]` of the free-length Jacobi determinant
 /// `D(s) = det ∂(x, y, θ)(s)/∂(κ0, κ0', s)` on a grid, by the
 /// derivatives of [`Variation`] (the grid's last points give the
-/// linearisation). `None` where `D(L)` is numerically 0 (a conjugate point at the
-/// end: degenerate) or an evaluation fails.
-pub(super) fn segment_stability(lay: &Layout, st: &State, i: usize, with_sigma: bool) -> Option<(usize, SegLin)> {
+/// linearisation), with the grid's margin `min |D(s_j)| / max |D(s_j)|`.
+/// `None` where `D(L)` is numerically 0 (a conjugate point at the end:
+/// degenerate) or an evaluation fails.
+pub(super) fn segment_stability(
+    lay: &Layout,
+    st: &State,
+    i: usize,
+    with_sigma: bool,
+) -> Option<(usize, f64, SegLin)> {
     let (start, target, sigma) = (st.start(lay, i), st.target(lay, i), st.sigma);
     let [k0, dk0, len] = st.u[i];
     let base = Elastica::new(start, sigma, k0, dk0, len).ok()?;
@@ -58,7 +64,7 @@ pub(super) fn segment_stability(lay: &Layout, st: &State, i: usize, with_sigma: 
             + col1[2] * (col2[0] * col3[1] - col2[1] * col3[0])
     };
     let d: Vec<f64> = (1..=n).map(det).collect();
-    let big = d.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let (big, small) = d.iter().fold((0.0f64, f64::INFINITY), |(b, s), v| (b.max(v.abs()), s.min(v.abs())));
     if !(big > 0.0) || d[n - 1].abs() <= 1e-7 * big {
         return None;
     }
@@ -69,7 +75,7 @@ pub(super) fn segment_stability(lay: &Layout, st: &State, i: usize, with_sigma: 
         None
     };
     let lin = SegLin::from_columns(start, target, sigma, st.u[i], &a[n], columns(n), es.as_ref())?;
-    Some((count, lin))
+    Some((count, small / big, lin))
 }
 
 /// The stability verdict of the module doc, at the converged state; each
@@ -81,12 +87,18 @@ pub(super) fn stability(lay: &Layout, st: &State, model: Model, memo: &mut [SegM
     let mut lins = Vec::with_capacity(lay.segs.len());
     for (i, m) in memo.iter_mut().enumerate() {
         let at = st.inputs(lay, i);
-        let known = m.conjugate.filter(|(k, _)| memo::same(k, &at, STABILITY_EPS)).map(|(_, n)| n);
-        let (count, lin) = match (known, m.lin_at(&at, with_sigma, STABILITY_EPS)) {
+        let (count, lin) = match (m.count_at(&at), m.lin_at(&at, with_sigma, STABILITY_EPS)) {
             (Some(n), Some(l)) => (n, l),
+            (Some(n), None) => {
+                let end = m.end_at(&at).or_else(|| st.end(lay, i))?;
+                let l = SegLin::new(st.start(lay, i), st.target(lay, i), st.sigma, st.u[i], &end, with_sigma)?;
+                m.lin = Some((at, with_sigma, l));
+                (n, l)
+            }
             _ => {
-                let (n, l) = segment_stability(lay, st, i, with_sigma)?;
-                (m.conjugate, m.lin) = (Some((at, n)), Some((at, with_sigma, l)));
+                let (n, margin, l) = segment_stability(lay, st, i, with_sigma)?;
+                let shape = [at[4], at[5], at[6], at[7]];
+                (m.conjugate, m.lin) = (Some((shape, n, margin)), Some((at, with_sigma, l)));
                 (n, l)
             }
         };
