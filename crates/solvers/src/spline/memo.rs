@@ -4,7 +4,7 @@
 //! one knot moved costs what the change reaches (the correction decays
 //! geometrically away from the knot), not the whole spline.
 
-use super::segment::SegLin;
+use super::segment::{rotated, Columns, SegLin};
 use truespline_core::CurveState;
 
 /// What a segment's end state and linearisation depend on.
@@ -20,15 +20,22 @@ pub(super) const STABILITY_EPS: f64 = 1e-12;
 /// The conjugate-point count depends on the shape `(κ0, κ0', L, σ)` only
 /// (the Jacobi determinant is invariant under rigid motions) and is reused
 /// while the shape moved less than this fraction of the grid's margin (the
-/// smallest `|D(s_j)|` relative to the largest): each grid value moves by
-/// the change times its sensitivity, of order 1 relative in the
-/// unit-mean-chord frame, so no sign on the grid changes.
+/// smallest `|D(s_j)|/s_j⁴` relative to the largest, see
+/// [`segment_stability`](super::stability::segment_stability)): each grid
+/// value moves by the change times its sensitivity, of order 1 relative in
+/// the unit-mean-chord frame, so no sign on the grid changes.
 pub(super) const COUNT_REUSE: f64 = 1e-3;
 
 /// Whether `a` and `b` agree to `eps` relative.
 pub(super) fn same(a: &[f64], b: &[f64], eps: f64) -> bool {
     a.iter().zip(b).all(|(x, y)| (x - y).abs() <= eps * (1.0 + x.abs().max(y.abs())))
 }
+
+/// Newton reuses a segment's derivative columns while its shape `(κ0, κ0',
+/// L, σ)` moved less than this (relative): the step is then exact to this
+/// fraction of itself, so the convergence stays far faster than the
+/// 1e-12 tolerance needs (each step multiplies the error by ~1e-6).
+pub(super) const COLUMNS_REUSE: f64 = 1e-6;
 
 /// One segment's memo.
 #[derive(Debug, Clone, Default)]
@@ -37,6 +44,9 @@ pub(super) struct SegMemo {
     pub end: Option<(Inputs, CurveState)>,
     /// Linearisation at these inputs, with σ's column when the flag is set.
     pub lin: Option<(Inputs, bool, SegLin)>,
+    /// Derivative columns at this shape, in the segment's start frame
+    /// ([`rotated`] by −θ0), with σ's column when the flag is set.
+    pub columns: Option<([f64; 4], bool, Columns)>,
     /// Conjugate points at this shape `(κ0, κ0', L, σ)`, and the grid's margin.
     pub conjugate: Option<([f64; 4], usize, f64)>,
 }
@@ -45,6 +55,18 @@ impl SegMemo {
     /// The memoised end at `at`, if any.
     pub fn end_at(&self, at: &Inputs) -> Option<CurveState> {
         self.end.as_ref().filter(|(k, _)| same(k, at, EVAL_EPS)).map(|(_, e)| *e)
+    }
+    /// The memoised columns for the shape of `at` within [`COLUMNS_REUSE`],
+    /// rotated to its start angle, with σ's column if `sigma`.
+    pub fn columns_at(&self, at: &Inputs, sigma: bool) -> Option<Columns> {
+        self.columns
+            .as_ref()
+            .filter(|(k, s, _)| (*s || !sigma) && same(k, &at[4..], COLUMNS_REUSE))
+            .map(|(_, _, c)| rotated(c, at[0]))
+    }
+    /// Memoise `cols`, the columns at `at` in the caller's frame.
+    pub fn keep_columns(&mut self, at: &Inputs, sigma: bool, cols: &Columns) {
+        self.columns = Some(([at[4], at[5], at[6], at[7]], sigma, rotated(cols, -at[0])));
     }
     /// The memoised conjugate-point count at the shape of `at`, if it
     /// moved less than [`COUNT_REUSE`] of the margin.

@@ -4,7 +4,7 @@
 use super::layout::{Layout, Side, State};
 use super::linear::Bordered;
 use super::memo::{self, SegMemo};
-use super::segment::{Lin, SegLin};
+use super::segment::{self, Lin, SegLin};
 use super::{MAX_NEWTON, SPLINE_TOL};
 use truespline_core::CurveState;
 
@@ -126,7 +126,16 @@ pub(super) fn newton(
                 if let Some(l) = memo[i].lin_at(&at, unknown_sigma, memo::EVAL_EPS) {
                     return Some(l);
                 }
-                let l = SegLin::new(st.start(lay, i), st.target(lay, i), st.sigma, st.u[i], &ends[i], unknown_sigma)?;
+                let start = st.start(lay, i);
+                let cols = match memo[i].columns_at(&at, unknown_sigma) {
+                    Some(c) => c,
+                    None => {
+                        let c = segment::columns(start, st.sigma, st.u[i], &ends[i], unknown_sigma)?;
+                        memo[i].keep_columns(&at, unknown_sigma, &c);
+                        c
+                    }
+                };
+                let l = SegLin::from_columns(start, st.target(lay, i), st.u[i], &ends[i], cols)?;
                 memo[i].lin = Some((at, unknown_sigma, l));
                 Some(l)
             })

@@ -112,6 +112,37 @@ impl Variation {
     }
 }
 
+/// The derivatives of `(x, y, θ, κ, E)` at the end in `κ0`, `κ0'` and σ
+/// (zero where σ is given).
+pub(super) type Columns = [[f64; 5]; 3];
+
+/// `cols` with their `(x, y)` parts rotated by `angle`: the columns of the
+/// same shape with its start angle moved by `angle`.
+pub(super) fn rotated(cols: &Columns, angle: f64) -> Columns {
+    let (sin, cos) = angle.sin_cos();
+    cols.map(|c| [c[0] * cos - c[1] * sin, c[0] * sin + c[1] * cos, c[2], c[3], c[4]])
+}
+
+/// The columns at `u` (end state `base`): `κ0`, `κ0'` by [`Variation`],
+/// σ (where `with_sigma`) by a forward difference. `None` where an
+/// evaluation fails.
+pub(super) fn columns(start: Pose, sigma: f64, u: [f64; 3], base: &CurveState, with_sigma: bool) -> Option<Columns> {
+    let var = Variation::new(start, sigma, u[0], u[1]);
+    let mut fd = [CurveState::default(); 2];
+    for (e, d) in fd.iter_mut().zip(var.perturbed()) {
+        *e = end_of(start, sigma, [u[0] + d[0], u[1] + d[1], u[2]])?;
+    }
+    let [d0, d1] = var.columns(base, &fd[..var.perturbed().len()]);
+    let ds = if with_sigma { sigma_column(start, sigma, u, base)? } else { [0.0; 5] };
+    Some([d0, d1, ds])
+}
+
+/// `∂(x, y, θ, κ, E)/∂σ` at the end by a forward difference.
+pub(super) fn sigma_column(start: Pose, sigma: f64, u: [f64; 3], base: &CurveState) -> Option<[f64; 5]> {
+    let (f0, f) = (vals(base), vals(&Elastica::new(start, sigma + step(sigma), u[0], u[1], u[2]).ok()?.end()));
+    Some([0, 1, 2, 3, 4].map(|i| (f[i] - f0[i]) / step(sigma)))
+}
+
 /// An affine function of the step in the start and end knot angles and σ:
 /// `c + s·δθs + e·δθe + sig·δσ`.
 #[derive(Debug, Clone, Copy, Default)]
@@ -189,38 +220,19 @@ impl SegLin {
         base: &CurveState,
         with_sigma: bool,
     ) -> Option<SegLin> {
-        let var = Variation::new(start, sigma, u[0], u[1]);
-        let mut fd = [CurveState::default(); 2];
-        for (e, d) in fd.iter_mut().zip(var.perturbed()) {
-            *e = end_of(start, sigma, [u[0] + d[0], u[1] + d[1], u[2]])?;
-        }
-        let cols = var.columns(base, &fd[..var.perturbed().len()]);
-        let es = if with_sigma {
-            Some(Elastica::new(start, sigma + step(sigma), u[0], u[1], u[2]).ok()?.end())
-        } else {
-            None
-        };
-        Self::from_columns(start, target, sigma, u, base, cols, es.as_ref())
+        Self::from_columns(start, target, u, base, columns(start, sigma, u, base, with_sigma)?)
     }
 
-    /// The linearisation from the end state of the segment (`base`), its
-    /// derivatives in `κ0`, `κ0'` ([`Variation::columns`]) and (where given)
-    /// the end of the curve with σ moved by [`step`].
+    /// The linearisation from the end state of the segment (`base`) and
+    /// its derivatives in `κ0`, `κ0'` and σ ([`columns`]).
     pub(super) fn from_columns(
         start: Pose,
         target: [f64; 3],
-        sigma: f64,
         u: [f64; 3],
         base: &CurveState,
-        [d0, d1]: [[f64; 5]; 2],
-        es: Option<&CurveState>,
+        [d0, d1, ds]: Columns,
     ) -> Option<SegLin> {
-        let f0 = vals(base);
         let dl = [base.theta.cos(), base.theta.sin(), base.kappa, base.dkappa, base.kappa * base.kappa];
-        let ds = es.map_or([0.0; 5], |e| {
-            let f = vals(e);
-            [0, 1, 2, 3, 4].map(|i| (f[i] - f0[i]) / step(sigma))
-        });
         // ∂(x, y, θ)/∂θs: the rotation about the start point.
         let dt = [-(base.y - start.y), base.x - start.x, 1.0];
         let g = [base.x - target[0], base.y - target[1], base.theta - target[2]];

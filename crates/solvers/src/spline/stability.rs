@@ -28,7 +28,8 @@ pub(super) const MAX_CONJUGATE_GRID: usize = 4096;
 /// curves: zeros in `(0, L]` of the free-length Jacobi determinant
 /// `D(s) = det ∂(x, y, θ)(s)/∂(κ0, κ0', s)` on a grid, by the
 /// derivatives of [`Variation`] (the grid's last points give the
-/// linearisation), with the grid's margin `min |D(s_j)| / max |D(s_j)|`.
+/// linearisation), with the grid's margin `min |D̂_j| / max |D̂_j|`,
+/// `D̂_j = D(s_j)/(s_j/L)⁴`.
 /// `None` where `D(L)` is numerically 0 (a conjugate point at the end:
 /// degenerate) or an evaluation fails.
 pub(super) fn segment_stability(
@@ -64,18 +65,20 @@ pub(super) fn segment_stability(
             + col1[2] * (col2[0] * col3[1] - col2[1] * col3[0])
     };
     let d: Vec<f64> = (1..=n).map(det).collect();
-    let (big, small) = d.iter().fold((0.0f64, f64::INFINITY), |(b, s), v| (b.max(v.abs()), s.min(v.abs())));
+    let big = d.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    // D(s) = s⁴/12 + O(s⁵) for every curve (from the first terms of x, y,
+    // θ in κ0, κ0'), so the margin is taken of D(s_j)/s_j⁴, bounded and
+    // smooth: its smallest value relative to its largest.
+    let scaled: Vec<f64> = d.iter().enumerate().map(|(j, v)| (v / ((j + 1) as f64 / n as f64).powi(4)).abs()).collect();
+    let (top, small) = scaled.iter().fold((0.0f64, f64::INFINITY), |(b, s), v| (b.max(*v), s.min(*v)));
     if !(big > 0.0) || d[n - 1].abs() <= 1e-7 * big {
         return None;
     }
     let count = d.windows(2).filter(|w| (w[0] > 0.0) != (w[1] > 0.0)).count();
-    let es = if with_sigma {
-        Some(Elastica::new(start, sigma + segment::step(sigma), k0, dk0, len).ok()?.end())
-    } else {
-        None
-    };
-    let lin = SegLin::from_columns(start, target, sigma, st.u[i], &a[n], columns(n), es.as_ref())?;
-    Some((count, small / big, lin))
+    let [d0, d1] = columns(n);
+    let ds = if with_sigma { segment::sigma_column(start, sigma, st.u[i], &a[n])? } else { [0.0; 5] };
+    let lin = SegLin::from_columns(start, target, st.u[i], &a[n], [d0, d1, ds])?;
+    Some((count, small / top, lin))
 }
 
 /// The stability verdict of the module doc, at the converged state; each
