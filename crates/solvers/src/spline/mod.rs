@@ -107,7 +107,7 @@ pub fn solve_spline(problem: &SplineProblem) -> Spline {
     for i in 0..lay.segs.len() {
         st.u[i] = chord_guess(st.start(&lay, i), st.target(&lay, i));
     }
-    run(problem, &lay, st, vec![SegMemo::default(); lay.segs.len()])
+    run(problem, &lay, st, vec![SegMemo::default(); lay.segs.len()], None)
 }
 
 /// Solve `problem` starting from `previous` (a solved spline through the
@@ -136,7 +136,7 @@ pub fn solve_spline_from(problem: &SplineProblem, previous: &Spline) -> Spline {
                 st.theta[k] = t;
             }
         }
-        let warm = run(problem, &lay, st, w.memo.clone());
+        let warm = run(problem, &lay, st, w.memo.clone(), Some((previous, w.as_ref())));
         return if warm.status == Status::NoSolution { solve_spline(problem) } else { warm };
     }
     let lay = Layout::new(problem);
@@ -159,7 +159,7 @@ pub fn solve_spline_from(problem: &SplineProblem, previous: &Spline) -> Spline {
         wrap
     };
     let st = State { theta, u, sigma: previous.sigma * c * c, wrap };
-    let warm = run(problem, &lay, st, vec![SegMemo::default(); lay.segs.len()]);
+    let warm = run(problem, &lay, st, vec![SegMemo::default(); lay.segs.len()], None);
     if warm.status == Status::NoSolution {
         solve_spline(problem)
     } else {
@@ -174,8 +174,9 @@ pub fn solve_spline_from(problem: &SplineProblem, previous: &Spline) -> Spline {
 /// unit mean chord) continued along σ (tension, free) or the length (fixed
 /// length), or for the scale-invariant energy the tension spline at σ = 1
 /// as Newton's start. Of the splines found, a stable one is preferred, then
-/// the one of least energy.
-fn run(problem: &SplineProblem, lay: &Layout, st: State, mut memo: Vec<SegMemo>) -> Spline {
+/// the one of least energy. `prev`: the spline warm-started from, whose
+/// segments and verified ends are kept where a segment did not change.
+fn run(problem: &SplineProblem, lay: &Layout, st: State, mut memo: Vec<SegMemo>, prev: Option<(&Spline, &Warm)>) -> Spline {
     let side = side_of(problem, lay);
     let (mut used, mut res) = (0, f64::INFINITY);
     let mut found: Vec<(State, Option<bool>)> = Vec::new();
@@ -196,7 +197,7 @@ fn run(problem: &SplineProblem, lay: &Layout, st: State, mut memo: Vec<SegMemo>)
     if let Some(d) = direct {
         let verdict = stability(lay, &d, problem.model, memo);
         if verdict != Some(false) {
-            return finish(problem, lay, Some((d, verdict)), used, res, memo);
+            return finish(problem, lay, Some((d, verdict)), used, res, memo, prev);
         }
         found.push((d, verdict));
     }
@@ -244,7 +245,7 @@ fn run(problem: &SplineProblem, lay: &Layout, st: State, mut memo: Vec<SegMemo>)
     let best = found
         .into_iter()
         .min_by(|a, b| (a.1 != Some(true)).cmp(&(b.1 != Some(true))).then(energy(&a.0).total_cmp(&energy(&b.0))));
-    finish(problem, lay, best, used, res, memo)
+    finish(problem, lay, best, used, res, memo, prev)
 }
 
 /// The side equation of the problem's energy.
@@ -269,7 +270,9 @@ fn objective(lay: &Layout, st: &State, model: Model) -> f64 {
 }
 
 /// The spline in the caller's frame, verified, with its stability
-/// verdict (`None` for the state: no spline was found).
+/// verdict (`None` for the state: no spline was found). A segment equal
+/// to `prev`'s (same start, σ, κ0, κ0', L bit for bit) keeps `prev`'s
+/// segment and its evaluated end.
 fn finish(
     problem: &SplineProblem,
     lay: &Layout,
@@ -277,6 +280,7 @@ fn finish(
     iterations: usize,
     residual: f64,
     memo: &mut Vec<SegMemo>,
+    prev: Option<(&Spline, &Warm)>,
 ) -> Spline {
     let failed = |iterations, residual| Spline {
         problem: problem.clone(),
@@ -293,18 +297,29 @@ fn finish(
     };
     let c = lay.scale;
     let mut segments = vec![None; lay.segs.len()];
+    let mut ends = vec![CurveState::default(); lay.segs.len()];
     for (t, &o) in lay.seg_orig.iter().enumerate() {
         let p = lay.pts[lay.segs[t][0]];
         let start = Pose::new(p[0] * c + lay.origin[0], p[1] * c + lay.origin[1], st.theta[lay.segs[t][2]]);
         let [k0, dk0, len] = st.u[t];
-        segments[o] = Elastica::new(start, st.sigma / (c * c), k0 / c, dk0 / (c * c), len * c).ok();
+        let data = (start, st.sigma / (c * c), k0 / c, dk0 / (c * c), len * c);
+        let kept = prev.and_then(|(sp, w)| {
+            let seg = sp.segments.get(o)?;
+            ((seg.start(), seg.sigma(), seg.kappa0(), seg.dkappa0(), seg.length()) == data).then(|| (*seg, w.ends[o]))
+        });
+        // Else one closed-form evaluation of the end in the caller's frame:
+        // the check below, and finite ends and energies (as `Elastica::new_checked`).
+        (segments[o], ends[o]) = match kept {
+            Some((seg, end)) => (Some(seg), end),
+            None => match Elastica::new(data.0, data.1, data.2, data.3, data.4) {
+                Ok(seg) => (Some(seg), seg.end()),
+                Err(_) => (None, CurveState::default()),
+            },
+        };
     }
     let Some(segments) = segments.into_iter().collect::<Option<Vec<Elastica>>>() else {
         return failed(iterations, residual);
     };
-    // One closed-form evaluation of each end in the caller's frame: the
-    // check below, and finite ends and energies (as `Elastica::new_checked`).
-    let ends: Vec<CurveState> = segments.iter().map(|c| c.end()).collect();
     let finite = ends.iter().all(|e| [e.x, e.y, e.theta, e.kappa, e.dkappa, e.energy].iter().all(|v| v.is_finite()));
     if !finite || !verified(problem, &segments, &ends) {
         return failed(iterations, residual);
@@ -316,7 +331,7 @@ fn finish(
         (true, _) => Status::NoStableMinimizer,
     };
     let sigma = st.sigma / (c * c);
-    let warm = WarmStart(Some(Arc::new(Warm { origin: lay.origin, scale: c, state: st, memo: std::mem::take(memo) })));
+    let warm = WarmStart(Some(Arc::new(Warm { origin: lay.origin, scale: c, state: st, memo: std::mem::take(memo), ends })));
     Spline { problem: problem.clone(), segments, sigma, stable, status, iterations, residual, warm }
 }
 

@@ -165,13 +165,24 @@ pub(super) fn newton(
         }
         let mut accepted = false;
         for _ in 0..MAX_BACKTRACK {
+            // Steps whose effect on the residuals is a tenth of the tolerance
+            // are not taken: a segment out of the change's reach stays bit for
+            // bit what it was (its memo, and in a warm solve its verified
+            // predecessor, remain valid).
+            let tiny = |v: f64, d: f64| d.abs() <= 0.1 * SPLINE_TOL * (1.0 + v.abs());
             let trial = State {
-                theta: st.theta.iter().zip(&dtheta).map(|(t, d)| t + alpha * d).collect(),
+                theta: st.theta.iter().zip(&dtheta).map(|(&t, d)| if tiny(t, alpha * d) { t } else { t + alpha * d }).collect(),
                 u: st
                     .u
                     .iter()
                     .zip(&du)
-                    .map(|(u, d)| [u[0] + alpha * d[0], u[1] + alpha * d[1], u[2] + alpha * d[2]])
+                    .map(|(&u, d)| {
+                        if (0..3).all(|j| tiny(u[j], alpha * d[j])) {
+                            u
+                        } else {
+                            [u[0] + alpha * d[0], u[1] + alpha * d[1], u[2] + alpha * d[2]]
+                        }
+                    })
                     .collect(),
                 sigma: st.sigma + alpha * dsigma,
                 wrap: st.wrap,

@@ -45,6 +45,8 @@ pub(super) struct Warm {
     pub(super) scale: f64,
     pub(super) state: State,
     pub(super) memo: Vec<SegMemo>,
+    /// Each segment's end, evaluated in the caller's frame and verified.
+    pub(super) ends: Vec<CurveState>,
 }
 
 impl PartialEq for WarmStart {

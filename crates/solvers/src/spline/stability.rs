@@ -19,7 +19,7 @@ pub(super) const DEGENERATE_PIVOT: f64 = 1e-9;
 pub(super) const CONJUGATE_CELLS: usize = 16;
 
 /// At least this many grid cells per segment.
-pub(super) const MIN_CONJUGATE_GRID: usize = 8;
+pub(super) const MIN_CONJUGATE_GRID: usize = 4;
 
 /// At most this many grid points per segment.
 pub(super) const MAX_CONJUGATE_GRID: usize = 4096;
