@@ -271,8 +271,8 @@ fn objective(lay: &Layout, st: &State, model: Model) -> f64 {
 
 /// The spline in the caller's frame, verified, with its stability
 /// verdict (`None` for the state: no spline was found). A segment equal
-/// to `prev`'s (same start, σ, κ0, κ0', L bit for bit) keeps `prev`'s
-/// segment and its evaluated end.
+/// to `prev`'s (start, σ, κ0, κ0', L bit for bit) keeps `prev`'s segment
+/// and its evaluated end; the check below verifies it against the knots.
 fn finish(
     problem: &SplineProblem,
     lay: &Layout,

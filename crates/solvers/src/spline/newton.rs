@@ -164,35 +164,23 @@ pub(super) fn newton(
             alpha = alpha.min(1.0 / big);
         }
         let mut accepted = false;
-        for _ in 0..MAX_BACKTRACK {
-            // Steps whose effect on the residuals is a tenth of the tolerance
-            // are not taken: a segment out of the change's reach stays bit for
-            // bit what it was (its memo, and in a warm solve its verified
-            // predecessor, remain valid).
-            let tiny = |v: f64, d: f64| d.abs() <= 0.1 * SPLINE_TOL * (1.0 + v.abs());
-            let trial = State {
-                theta: st.theta.iter().zip(&dtheta).map(|(&t, d)| if tiny(t, alpha * d) { t } else { t + alpha * d }).collect(),
-                u: st
-                    .u
-                    .iter()
-                    .zip(&du)
-                    .map(|(&u, d)| {
-                        if (0..3).all(|j| tiny(u[j], alpha * d[j])) {
-                            u
-                        } else {
-                            [u[0] + alpha * d[0], u[1] + alpha * d[1], u[2] + alpha * d[2]]
-                        }
-                    })
-                    .collect(),
-                sigma: st.sigma + alpha * dsigma,
-                wrap: st.wrap,
-            };
-            if let Some(e) = trial.memo_ends(lay, memo) {
-                let rt = residuals(lay, &trial, &e, side);
-                let pt = merit(&rt);
-                if pt < (1.0 - 1e-4 * alpha) * phi || (pt <= phi && max_abs(&rt) < SPLINE_TOL) {
-                    (*st, ends, r, phi) = (trial, e, rt, pt);
-                    accepted = true;
+        'backtrack: for _ in 0..MAX_BACKTRACK {
+            // First without the steps below a tenth of the tolerance, so that
+            // segments out of the change's reach stay bit for bit what they
+            // were (their memo, and in a warm solve their verified
+            // predecessors, remain valid); where that trial is refused, whole.
+            for drop in [true, false] {
+                let (trial, dropped) = stepped(st, &dtheta, &du, dsigma, alpha, drop);
+                if let Some(e) = trial.memo_ends(lay, memo) {
+                    let rt = residuals(lay, &trial, &e, side);
+                    let pt = merit(&rt);
+                    if pt < (1.0 - 1e-4 * alpha) * phi || (pt <= phi && max_abs(&rt) < SPLINE_TOL) {
+                        (*st, ends, r, phi) = (trial, e, rt, pt);
+                        accepted = true;
+                        break 'backtrack;
+                    }
+                }
+                if !dropped {
                     break;
                 }
             }
@@ -205,6 +193,47 @@ pub(super) fn newton(
     let res = max_abs(&r);
     (budget, res < SPLINE_TOL, res)
 }
+
+/// `st` moved by `alpha` times the step; where `drop`, without the steps
+/// of at most [`TINY_STEP`] (a segment's `(κ0, κ0', L)` only when all
+/// three are). Returns whether any step was dropped.
+fn stepped(st: &State, dtheta: &[f64], du: &[[f64; 3]], dsigma: f64, alpha: f64, drop: bool) -> (State, bool) {
+    let tiny = |d: f64| drop && (alpha * d).abs() <= TINY_STEP;
+    let mut dropped = false;
+    let theta = st
+        .theta
+        .iter()
+        .zip(dtheta)
+        .map(|(&t, &d)| {
+            let skip = tiny(d) && d != 0.0;
+            dropped |= skip;
+            if skip {
+                t
+            } else {
+                t + alpha * d
+            }
+        })
+        .collect();
+    let u = st
+        .u
+        .iter()
+        .zip(du)
+        .map(|(&u, d)| {
+            let skip = d.iter().all(|&v| tiny(v)) && d.iter().any(|&v| v != 0.0);
+            dropped |= skip;
+            if skip {
+                u
+            } else {
+                [u[0] + alpha * d[0], u[1] + alpha * d[1], u[2] + alpha * d[2]]
+            }
+        })
+        .collect();
+    (State { theta, u, sigma: st.sigma + alpha * dsigma, wrap: st.wrap }, dropped)
+}
+
+/// Steps of an angle or a segment unknown at most this (unit mean chord)
+/// are tried without: a tenth of the tolerance.
+const TINY_STEP: f64 = 0.1 * SPLINE_TOL;
 
 /// Most Newton solves of one continuation.
 pub(super) const MAX_CONTINUATION: usize = 40;
