@@ -1,0 +1,151 @@
+//! Campaigns of 10,000 random curves in every regime (σ of both signs,
+//! inflectional and not, up to several periods of κ): the global nearest
+//! point and the curve–line intersections against brute force, sampling
+//! plus local refinement, independent of the branch and bound.
+
+use truespline_core::{golden_min, Elastica, Pose};
+use truespline_geometry::{intersect_line, nearest, CurvatureBounds};
+
+const CURVES: usize = 10_000;
+/// Samples per curve of the brute force.
+const SAMPLES: usize = 2_000;
+
+/// A small deterministic generator (SplitMix64), so that every run and
+/// machine draws the same curves.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        (z ^ (z >> 31)) as f64 / u64::MAX as f64
+    }
+    fn range(&mut self, a: f64, b: f64) -> f64 {
+        a + (b - a) * self.next()
+    }
+}
+
+/// A random curve: σ ∈ [−2, 2], κ0, κ0' ∈ [−2, 2], L ∈ [0.2, 8].
+fn curve(rng: &mut Rng) -> Elastica {
+    loop {
+        let start = Pose::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-3.2, 3.2));
+        let (sigma, k0, dk0, len) = (rng.range(-2.0, 2.0), rng.range(-2.0, 2.0), rng.range(-2.0, 2.0), rng.range(0.2, 8.0));
+        if let Ok(c) = Elastica::new_checked(start, sigma, k0, dk0, len) {
+            return c;
+        }
+    }
+}
+
+fn bounds(c: &Elastica) -> CurvatureBounds {
+    let km = c.kappa_m();
+    CurvatureBounds { kappa: km.abs() * (1.0 + 1e-12), dkappa: 0.5 * (km * km - c.sigma()).abs() * (1.0 + 1e-12) }
+}
+
+fn point(c: &Elastica, s: f64) -> [f64; 2] {
+    let (x, y) = c.point(s).unwrap();
+    [x, y]
+}
+
+/// The least distance by sampling, then a golden-section polish of every
+/// sampled local minimum within `h` of the best (|d'| ≤ 1, so the true
+/// minimum of any basin is within `h` of its best sample).
+fn brute_distance(c: &Elastica, p: [f64; 2]) -> f64 {
+    let d = |s: f64| {
+        let q = point(c, s);
+        (q[0] - p[0]).hypot(q[1] - p[1])
+    };
+    let h = c.length() / SAMPLES as f64;
+    let v: Vec<f64> = (0..=SAMPLES).map(|i| d(i as f64 * h)).collect();
+    let best = v.iter().copied().fold(f64::INFINITY, f64::min);
+    let mut out = best;
+    for i in 0..=SAMPLES {
+        let local = (i == 0 || v[i] <= v[i - 1]) && (i == SAMPLES || v[i] <= v[i + 1]);
+        if local && v[i] <= best + h {
+            let (lo, hi) = (((i as f64 - 1.0) * h).max(0.0), ((i as f64 + 1.0) * h).min(c.length()));
+            let (_, m) = golden_min(|s| Ok::<_, ()>(d(s)), lo, hi, 120).unwrap();
+            out = out.min(m);
+        }
+    }
+    out
+}
+
+#[test]
+fn nearest_on_ten_thousand_curves_matches_brute_force() {
+    let mut rng = Rng(1);
+    for k in 0..CURVES {
+        let c = curve(&mut rng);
+        let at = point(&c, rng.range(0.0, c.length()));
+        let p = if k % 4 == 0 {
+            // A centre of curvature: many points at nearly the same distance.
+            let st = c.state(rng.range(0.0, c.length())).unwrap();
+            let r = 1.0 / st.kappa.abs().max(0.05);
+            let side = st.kappa.signum();
+            [st.x - side * r * st.theta.sin(), st.y + side * r * st.theta.cos()]
+        } else {
+            [at[0] + rng.range(-2.0, 2.0), at[1] + rng.range(-2.0, 2.0)]
+        };
+        let got = nearest(&c, p, bounds(&c), 1e-12).unwrap();
+        let want = brute_distance(&c, p);
+        // Ours is certified within 1e-12 of the least distance; the brute
+        // force's polish ends within rounding of a local minimum.
+        assert!(got.distance <= want + 1e-12, "curve {k}: {} > {want}", got.distance);
+        assert!(want - got.distance < 1e-9, "curve {k}: {} vs {want}", got.distance);
+        let q = point(&c, got.s);
+        assert!((q[0] - p[0]).hypot(q[1] - p[1]) - got.distance < 1e-12, "curve {k}: foot point");
+    }
+}
+
+#[test]
+fn line_intersections_on_ten_thousand_curves_match_sign_changes() {
+    let mut rng = Rng(2);
+    let mut crossings = 0;
+    for k in 0..CURVES {
+        let c = curve(&mut rng);
+        let q = point(&c, rng.range(0.0, c.length()));
+        let a = rng.range(0.0, std::f64::consts::PI);
+        let dir = [a.cos(), a.sin()];
+        let f = |s: f64| {
+            let x = point(&c, s);
+            dir[0] * (x[1] - q[1]) - dir[1] * (x[0] - q[0])
+        };
+        let hits = intersect_line(&c, bounds(&c), q, dir, 1e-12).unwrap();
+        // Every hit is on the line.
+        for h in &hits {
+            assert!(f(h.s).abs() < 1e-9, "curve {k}: hit at s = {} is {} off the line", h.s, f(h.s));
+        }
+        // Every sign change of the sampled distance is a hit (bisection to
+        // 1e-13 in s brackets the root).
+        let h = c.length() / SAMPLES as f64;
+        let mut prev = f(0.0);
+        for i in 1..=SAMPLES {
+            let (mut lo, mut hi) = ((i - 1) as f64 * h, i as f64 * h);
+            let fi = f(hi);
+            if (prev > 0.0) != (fi > 0.0) && prev != 0.0 && fi != 0.0 {
+                let flo = prev;
+                for _ in 0..200 {
+                    if hi - lo < 1e-13 {
+                        break;
+                    }
+                    let mid = 0.5 * (lo + hi);
+                    if (f(mid) > 0.0) == (flo > 0.0) {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                crossings += 1;
+                let root = 0.5 * (lo + hi);
+                assert!(
+                    hits.iter().any(|x| (x.s - root).abs() < 1e-9),
+                    "curve {k}: crossing at s = {root} missing from {:?}",
+                    hits.iter().map(|x| x.s).collect::<Vec<_>>()
+                );
+            }
+            prev = fi;
+        }
+    }
+    // The campaign is not vacuous: every line passes through a curve point.
+    assert!(crossings >= CURVES, "{crossings} crossings");
+}
