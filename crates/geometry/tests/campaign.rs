@@ -149,3 +149,78 @@ fn line_intersections_on_ten_thousand_curves_match_sign_changes() {
     // The campaign is not vacuous: every line passes through a curve point.
     assert!(crossings >= CURVES, "{crossings} crossings");
 }
+
+/// Polyline vertices of `c`, `n + 1` of them.
+fn polyline(c: &Elastica, n: usize) -> Vec<[f64; 2]> {
+    (0..=n).map(|i| point(c, c.length() * i as f64 / n as f64)).collect()
+}
+
+/// `x1(s) = x2(t)` by Newton from `(s, t)`: `Some` where it converges
+/// inside both curves.
+fn refine(a: &Elastica, b: &Elastica, mut s: f64, mut t: f64) -> Option<(f64, f64)> {
+    for _ in 0..50 {
+        let (p, q) = (a.state(s).ok()?, b.state(t).ok()?);
+        let (rx, ry) = (p.x - q.x, p.y - q.y);
+        if rx.hypot(ry) < 1e-14 {
+            return Some((s, t));
+        }
+        // J = [T1, −T2]; solve J (ds, dt) = −r.
+        let (c1, s1, c2, s2) = (p.theta.cos(), p.theta.sin(), q.theta.cos(), q.theta.sin());
+        let det = -c1 * s2 + s1 * c2;
+        if det.abs() < 1e-12 {
+            return None;
+        }
+        s += (rx * s2 - ry * c2) / det;
+        t += (s1 * rx - c1 * ry) / det;
+        if !(0.0..=a.length()).contains(&s) || !(0.0..=b.length()).contains(&t) {
+            return None;
+        }
+    }
+    None
+}
+
+/// Curve pairs (the second started on the first with another direction):
+/// every transversal crossing of the two dense polylines, refined by
+/// Newton, is among the intersections found, and each intersection found
+/// is a common point.
+#[test]
+fn curve_intersections_on_ten_thousand_pairs_match_polylines() {
+    let mut rng = Rng(3);
+    let n = 256;
+    let mut crossings = 0;
+    for k in 0..CURVES {
+        let a = curve(&mut rng);
+        let b0 = curve(&mut rng);
+        let at = point(&a, rng.range(0.0, a.length()));
+        let s0 = b0.start();
+        let b = b0.translated(at[0] - s0.x, at[1] - s0.y).unwrap();
+        let hits = truespline_geometry::intersect_curves(&a, bounds(&a), &b, bounds(&b), false, false, 1e-12).unwrap();
+        for h in &hits {
+            let (p, q) = (point(&a, h.s), point(&b, h.t));
+            assert!((p[0] - q[0]).hypot(p[1] - q[1]) < 1e-9, "pair {k}: hit ({}, {}) is not common", h.s, h.t);
+        }
+        let (pa, pb) = (polyline(&a, n), polyline(&b, n));
+        let (ha, hb) = (a.length() / n as f64, b.length() / n as f64);
+        let cross = |o: [f64; 2], p: [f64; 2], q: [f64; 2]| (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0]);
+        for i in 0..n {
+            for j in 0..n {
+                let (p1, p2, q1, q2) = (pa[i], pa[i + 1], pb[j], pb[j + 1]);
+                let (d1, d2) = (cross(q1, q2, p1), cross(q1, q2, p2));
+                let (d3, d4) = (cross(p1, p2, q1), cross(p1, p2, q2));
+                if (d1 > 0.0) == (d2 > 0.0) || (d3 > 0.0) == (d4 > 0.0) {
+                    continue;
+                }
+                let (u, v) = (d1 / (d1 - d2), d3 / (d3 - d4));
+                let Some((s, t)) = refine(&a, &b, (i as f64 + u) * ha, (j as f64 + v) * hb) else { continue };
+                crossings += 1;
+                assert!(
+                    hits.iter().any(|h| (h.s - s).abs() < 1e-8 && (h.t - t).abs() < 1e-8),
+                    "pair {k}: crossing ({s}, {t}) missing from {:?}",
+                    hits.iter().map(|h| (h.s, h.t)).collect::<Vec<_>>()
+                );
+            }
+        }
+    }
+    // Not vacuous: about half the pairs cross away from their common point.
+    assert!(crossings >= CURVES / 2, "{crossings} crossings");
+}
