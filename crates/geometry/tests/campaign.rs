@@ -31,7 +31,8 @@ impl Rng {
 fn curve(rng: &mut Rng) -> Elastica {
     loop {
         let start = Pose::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-3.2, 3.2));
-        let (sigma, k0, dk0, len) = (rng.range(-2.0, 2.0), rng.range(-2.0, 2.0), rng.range(-2.0, 2.0), rng.range(0.2, 8.0));
+        let (sigma, k0, dk0, len) =
+            (rng.range(-2.0, 2.0), rng.range(-2.0, 2.0), rng.range(-2.0, 2.0), rng.range(0.2, 8.0));
         if let Ok(c) = Elastica::new_checked(start, sigma, k0, dk0, len) {
             return c;
         }
@@ -201,7 +202,8 @@ fn curve_intersections_on_ten_thousand_pairs_match_polylines() {
         }
         let (pa, pb) = (polyline(&a, n), polyline(&b, n));
         let (ha, hb) = (a.length() / n as f64, b.length() / n as f64);
-        let cross = |o: [f64; 2], p: [f64; 2], q: [f64; 2]| (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0]);
+        let cross =
+            |o: [f64; 2], p: [f64; 2], q: [f64; 2]| (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0]);
         for i in 0..n {
             for j in 0..n {
                 let (p1, p2, q1, q2) = (pa[i], pa[i + 1], pb[j], pb[j + 1]);

@@ -176,7 +176,13 @@ pub fn solve_spline_from(problem: &SplineProblem, previous: &Spline) -> Spline {
 /// as Newton's start. Of the splines found, a stable one is preferred, then
 /// the one of least energy. `prev`: the spline warm-started from, whose
 /// segments and verified ends are kept where a segment did not change.
-fn run(problem: &SplineProblem, lay: &Layout, st: State, mut memo: Vec<SegMemo>, prev: Option<(&Spline, &Warm)>) -> Spline {
+fn run(
+    problem: &SplineProblem,
+    lay: &Layout,
+    st: State,
+    mut memo: Vec<SegMemo>,
+    prev: Option<(&Spline, &Warm)>,
+) -> Spline {
     let side = side_of(problem, lay);
     let (mut used, mut res) = (0, f64::INFINITY);
     let mut found: Vec<(State, Option<bool>)> = Vec::new();
@@ -331,7 +337,8 @@ fn finish(
         (true, _) => Status::NoStableMinimizer,
     };
     let sigma = st.sigma / (c * c);
-    let warm = WarmStart(Some(Arc::new(Warm { origin: lay.origin, scale: c, state: st, memo: std::mem::take(memo), ends })));
+    let warm =
+        WarmStart(Some(Arc::new(Warm { origin: lay.origin, scale: c, state: st, memo: std::mem::take(memo), ends })));
     Spline { problem: problem.clone(), segments, sigma, stable, status, iterations, residual, warm }
 }
 

@@ -214,20 +214,19 @@ fn stepped(st: &State, dtheta: &[f64], du: &[[f64; 3]], dsigma: f64, alpha: f64,
             }
         })
         .collect();
-    let u = st
-        .u
-        .iter()
-        .zip(du)
-        .map(|(&u, d)| {
-            let skip = d.iter().all(|&v| tiny(v)) && d.iter().any(|&v| v != 0.0);
-            dropped |= skip;
-            if skip {
-                u
-            } else {
-                [u[0] + alpha * d[0], u[1] + alpha * d[1], u[2] + alpha * d[2]]
-            }
-        })
-        .collect();
+    let u =
+        st.u.iter()
+            .zip(du)
+            .map(|(&u, d)| {
+                let skip = d.iter().all(|&v| tiny(v)) && d.iter().any(|&v| v != 0.0);
+                dropped |= skip;
+                if skip {
+                    u
+                } else {
+                    [u[0] + alpha * d[0], u[1] + alpha * d[1], u[2] + alpha * d[2]]
+                }
+            })
+            .collect();
     (State { theta, u, sigma: st.sigma + alpha * dsigma, wrap: st.wrap }, dropped)
 }
 

@@ -32,12 +32,7 @@ pub(super) const MAX_CONJUGATE_GRID: usize = 4096;
 /// `D̂_j = D(s_j)/(s_j/L)⁴`.
 /// `None` where `D(L)` is numerically 0 (a conjugate point at the end:
 /// degenerate) or an evaluation fails.
-pub(super) fn segment_stability(
-    lay: &Layout,
-    st: &State,
-    i: usize,
-    with_sigma: bool,
-) -> Option<(usize, f64, SegLin)> {
+pub(super) fn segment_stability(lay: &Layout, st: &State, i: usize, with_sigma: bool) -> Option<(usize, f64, SegLin)> {
     let (start, target, sigma) = (st.start(lay, i), st.target(lay, i), st.sigma);
     let [k0, dk0, len] = st.u[i];
     let base = Elastica::new(start, sigma, k0, dk0, len).ok()?;
