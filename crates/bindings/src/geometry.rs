@@ -10,16 +10,9 @@ use truespline_core::ArcLengthCurve;
 use truespline_core::Elastica;
 use truespline_geometry::{nearest, CurvatureBounds};
 
-/// `|κ| ≤ |κ_m|`, `|κ'| ≤ |κ_m² − σ|/2` over all `curves` (see
-/// [`CurvatureBounds`]); a hair of slack for the rounding of `κ_m`.
+/// [`CurvatureBounds::of_elastica`] over all `curves`.
 pub(crate) fn bounds(curves: &[Elastica]) -> CurvatureBounds {
-    let (mut kappa, mut dkappa) = (0.0f64, 0.0f64);
-    for c in curves {
-        let km = c.kappa_m();
-        kappa = kappa.max(km.abs());
-        dkappa = dkappa.max(0.5 * (km * km - c.sigma()).abs());
-    }
-    CurvatureBounds { kappa: kappa * (1.0 + 1e-12), dkappa: dkappa * (1.0 + 1e-12) }
+    CurvatureBounds::of_elastica(curves)
 }
 
 /// The default tolerance of a query: `1e-12` of the size of the problem

@@ -17,7 +17,7 @@
 //! can stop in the wrong basin; this cannot.
 
 use std::collections::BinaryHeap;
-use truespline_core::{ArcLengthCurve, CurveState, Error};
+use truespline_core::{ArcLengthCurve, CurveState, Elastica, Error};
 
 /// Most curve evaluations of one query: beyond it the query returns an
 /// error rather than run on (a tolerance far below the curve's rounding).
@@ -76,6 +76,20 @@ pub struct CurvatureBounds {
     pub kappa: f64,
     /// `max |κ'|`.
     pub dkappa: f64,
+}
+
+impl CurvatureBounds {
+    /// The bounds over all `curves`: `|κ| ≤ |κ_m|`, `|κ'| ≤ |κ_m² − σ|/2`,
+    /// with a hair of slack (1e-12 relative) for the rounding of `κ_m`.
+    pub fn of_elastica<'a>(curves: impl IntoIterator<Item = &'a Elastica>) -> CurvatureBounds {
+        let (mut kappa, mut dkappa) = (0.0f64, 0.0f64);
+        for c in curves {
+            let km = c.kappa_m();
+            kappa = kappa.max(km.abs());
+            dkappa = dkappa.max(0.5 * (km * km - c.sigma()).abs());
+        }
+        CurvatureBounds { kappa: kappa * (1.0 + 1e-12), dkappa: dkappa * (1.0 + 1e-12) }
+    }
 }
 
 /// The search state: the curve, the point, the best so far, the cells.

@@ -40,8 +40,7 @@ fn curve(rng: &mut Rng) -> Elastica {
 }
 
 fn bounds(c: &Elastica) -> CurvatureBounds {
-    let km = c.kappa_m();
-    CurvatureBounds { kappa: km.abs() * (1.0 + 1e-12), dkappa: 0.5 * (km * km - c.sigma()).abs() * (1.0 + 1e-12) }
+    CurvatureBounds::of_elastica([c])
 }
 
 fn point(c: &Elastica, s: f64) -> [f64; 2] {

@@ -6,8 +6,7 @@ use truespline_core::{golden_min, ArcLengthCurve, Elastica, Pose};
 use truespline_geometry::{nearest, CurvatureBounds};
 
 fn bounds(c: &Elastica) -> CurvatureBounds {
-    let km = c.kappa_m();
-    CurvatureBounds { kappa: km.abs() * (1.0 + 1e-12), dkappa: 0.5 * (km * km - c.sigma()).abs() * (1.0 + 1e-12) }
+    CurvatureBounds::of_elastica([c])
 }
 
 fn brute(c: &Elastica, p: [f64; 2]) -> f64 {

@@ -112,11 +112,7 @@ impl kurbo::ParamCurveNearest for KurboElastica {
     /// The globally nearest point ([`truespline_geometry::nearest`]).
     fn nearest(&self, p: Point, accuracy: f64) -> kurbo::Nearest {
         let c = &self.0;
-        let km = c.kappa_m();
-        let b = CurvatureBounds {
-            kappa: km.abs() * (1.0 + 1e-12),
-            dkappa: 0.5 * (km * km - c.sigma()).abs() * (1.0 + 1e-12),
-        };
+        let b = CurvatureBounds::of_elastica([c]);
         let tol = accuracy.max(1e-15 * c.length().max(1.0));
         match nearest(c, [p.x, p.y], b, tol) {
             Ok(n) => {
