@@ -193,9 +193,12 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
     let (l1, l2) = (c1.length(), c2.length());
     let gap = if same { std::f64::consts::PI / b1.kappa.max(1e-300) } else { 0.0 };
     let mut found: Vec<Hit> = Vec::new();
-    let mut stack = vec![((0.0, l1), (0.0, l2))];
+    // Each entry carries the midpoint state of a cell it shares with its
+    // parent (the cell that was not halved), evaluated once.
+    let mut stack: Vec<((f64, f64), (f64, f64), Option<CurveState>, Option<CurveState>)> =
+        vec![((0.0, l1), (0.0, l2), None, None)];
     let mut visited = 0usize;
-    while let Some(((a1, e1), (a2, e2))) = stack.pop() {
+    while let Some(((a1, e1), (a2, e2), known1, known2)) = stack.pop() {
         visited += 1;
         if visited > MAX_CELLS {
             return Err(too_many());
@@ -212,7 +215,14 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
             }
         }
         let (m1, w1, m2, w2) = (0.5 * (a1 + e1), 0.5 * (e1 - a1), 0.5 * (a2 + e2), 0.5 * (e2 - a2));
-        let (p, r) = (c1.state_at(m1)?, c2.state_at(m2)?);
+        let p = match known1 {
+            Some(st) => st,
+            None => c1.state_at(m1)?,
+        };
+        let r = match known2 {
+            Some(st) => st,
+            None => c2.state_at(m2)?,
+        };
         let d = (p.x - r.x).hypot(p.y - r.y);
         if d > w1 + w2 + tol {
             continue;
@@ -238,6 +248,18 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
         let gamma = (t1.1 * t2.0 - t1.0 * t2.1).abs().asin();
         let (alpha1, alpha2) = (k1 * w1, k2 * w2);
         let cones_apart = alpha1 < 0.5 && alpha2 < 0.5 && gamma > alpha1 + alpha2 + 1e-3;
+        if cones_apart {
+            // Each arc's signed distance to the other's midpoint tangent is
+            // monotone (its derivative sin(θ(s) − θ_m) keeps its sign: the
+            // tangents stay within α of their midpoint one and γ > α), so
+            // an arc whose two ends lie beyond the other's band, on one
+            // side, never enters it: no intersection.
+            if beyond(c1, (a1, e1), &r, t2, 0.5 * k2 * w2 * w2 + tol)?
+                || beyond(c2, (a2, e2), &p, t1, 0.5 * k1 * w1 * w1 + tol)?
+            {
+                continue;
+            }
+        }
         if cones_apart || (small1 && small2) {
             if let Some(h) = newton_pair(c1, c2, m1, m2, (a1, e1), (a2, e2), tol)? {
                 let inside = h.s >= a1 - tol && h.s <= e1 + tol && h.t >= a2 - tol && h.t <= e2 + tol;
@@ -254,11 +276,11 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
             // (Newton did not converge: halve and try again.)
         }
         if w1 >= w2 {
-            stack.push(((m1, e1), (a2, e2)));
-            stack.push(((a1, m1), (a2, e2)));
+            stack.push(((m1, e1), (a2, e2), None, Some(r)));
+            stack.push(((a1, m1), (a2, e2), None, Some(r)));
         } else {
-            stack.push(((a1, e1), (m2, e2)));
-            stack.push(((a1, e1), (a2, m2)));
+            stack.push(((a1, e1), (m2, e2), Some(p), None));
+            stack.push(((a1, e1), (a2, m2), Some(p), None));
         }
     }
     let scale = (l1 + l2).max(1.0);
@@ -274,6 +296,15 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
         found.dedup_by(|x, y| (x.s - y.s).abs() <= 1e-9 * scale && (x.t - y.t).abs() <= 1e-9 * scale);
     }
     Ok(found)
+}
+
+/// Whether the arc of `c` over `cell`, whose signed distance to the line
+/// through `o` with direction angle `(sin, cos)` = `t` is monotone, has
+/// both ends beyond `band` of that line on one side.
+fn beyond<C: ArcLengthCurve>(c: &C, cell: (f64, f64), o: &CurveState, t: (f64, f64), band: f64) -> Result<bool, Error> {
+    let side = |st: CurveState| (st.x - o.x) * t.0 - (st.y - o.y) * t.1;
+    let (u, v) = (side(c.state_at(cell.0)?), side(c.state_at(cell.1)?));
+    Ok((u > band && v > band) || (u < -band && v < -band))
 }
 
 /// Newton on `x₁(s) − x₂(t) = 0` from `(s, t)`, kept near the given

@@ -45,6 +45,8 @@ struct Cell {
     a: f64,
     b: f64,
     mid: f64,
+    /// The state at `mid`.
+    at_mid: CurveState,
     /// A lower bound of `h = 1 + κ (x − p)·n` on the cell (`d²'' = 2h`).
     h_low: f64,
     bound: f64,
@@ -129,14 +131,17 @@ impl<C: ArcLengthCurve> Search<'_, C> {
         let m = 2.0 * (h.abs() + spread);
         let taylor = d * d - f1.abs() * w - 0.5 * m * w * w;
         let bound = (d - w).max(taylor.max(0.0).sqrt());
-        self.heap.push(Cell { a, b, mid, h_low: h - spread, bound });
+        self.heap.push(Cell { a, b, mid, at_mid: st, h_low: h - spread, bound });
         Ok(())
     }
 
     /// The minimum of `|x(s) − p|²` on a cell where it is strictly convex:
     /// Newton on `g(s) = (x − p)·t` (`g' = 1 + κ (x − p)·n > 0`) from the
     /// midpoint, kept inside the cell by bisection on the sign of `g`
-    /// (every point evaluated competes for the best).
+    /// (every point evaluated competes for the best). Where a step leaves
+    /// the cell, the end it points to is evaluated first: if `g` has the
+    /// same sign there, `g` has no root in the cell and that end is the
+    /// cell's minimum.
     fn convex_min(&mut self, c: Cell) -> Result<(), Error> {
         let p = self.p;
         let g = |st: &CurveState| {
@@ -145,8 +150,8 @@ impl<C: ArcLengthCurve> Search<'_, C> {
             (dx * cs + dy * sn, 1.0 + st.kappa * (-dx * sn + dy * cs))
         };
         let (mut lo, mut hi) = (c.a, c.b);
-        let mut s = c.mid;
-        let mut st = self.curve.state_at(s)?;
+        let (mut s, mut st) = (c.mid, c.at_mid);
+        let mut ends_open = [true, true];
         for _ in 0..NEWTON_STEPS {
             let (gv, dg) = g(&st);
             if gv > 0.0 {
@@ -155,6 +160,14 @@ impl<C: ArcLengthCurve> Search<'_, C> {
                 lo = s;
             }
             let mut next = s - gv / dg;
+            let side = usize::from(next >= hi);
+            if !(next > lo && next < hi) && [lo, hi][side] == [c.a, c.b][side] && ends_open[side] {
+                ends_open[side] = false;
+                let (ge, _) = g(&self.at([c.a, c.b][side])?);
+                if (side == 0 && ge >= 0.0) || (side == 1 && ge <= 0.0) {
+                    return Ok(());
+                }
+            }
             if !(next > lo && next < hi) {
                 next = 0.5 * (lo + hi);
             }
