@@ -14,8 +14,11 @@
 //! midpoint (`|x'| = 1`) and, where `κ_max w < ½`, within `κ_max w²/2` of
 //! its midpoint tangent (a fat line); pairs of cells apart by either test
 //! are dropped. Where the tangent cones of the two cells (half-angles
-//! `κ_max w`) are disjoint as lines, the arcs meet at most once and Newton
-//! on `x₁(s) − x₂(t) = 0` from the midpoints decides; other pairs are
+//! `κ_max w`) are disjoint as lines, the arcs meet at most once, and each
+//! arc's signed distance to the other's midpoint tangent is monotone: a
+//! pair where one arc's two ends lie beyond the other's fat line on one
+//! side is dropped, else Newton on `x₁(s) − x₂(t) = 0` from the midpoints
+//! decides; other pairs are
 //! halved, down to [`MIN_CELL`] (tangential contacts), where Newton's point
 //! is kept when the two points meet to `tol`. A curve meets itself only at points at least `π/κ_max`
 //! apart in arc length (Schur's comparison theorem: a shorter arc's chord
