@@ -117,6 +117,15 @@ SECTIONS = [
         "one Python call per query on one core, same run. Ours are global with a certificate. Goal: within 2× of "
         "pyclothoids per query.",
     ),
+    (
+        "Geometry queries in Rust, next to a kurbo cubic",
+        "cargo bench -p truespline-output --bench geometry",
+        "One thread, the curves and points of the section above; kurbo's `ParamCurveNearest::nearest` and "
+        "`PathSeg::intersect_line` on the Hermite cubic through the same end poses (control arms L/3), what a "
+        "Rust user would otherwise hold. kurbo solves a polynomial (the cubic's nearest point is a quintic's "
+        "roots, its line crossings a cubic's); the elastica has no polynomial form, so ours subdivide with "
+        "certified bounds. kurbo has no cubic–cubic intersection.",
+    ),
 ]
 
 
