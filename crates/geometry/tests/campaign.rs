@@ -4,7 +4,7 @@
 //! plus local refinement, independent of the branch and bound.
 
 use truespline_core::{golden_min, Elastica, Pose};
-use truespline_geometry::{intersect_line, nearest, CurvatureBounds};
+use truespline_geometry::{intersect_curves, intersect_line, nearest, CurvatureBounds};
 
 const CURVES: usize = 10_000;
 /// Samples per curve of the brute force.
@@ -194,7 +194,7 @@ fn curve_intersections_on_ten_thousand_pairs_match_polylines() {
         let at = point(&a, rng.range(0.0, a.length()));
         let s0 = b0.start();
         let b = b0.translated(at[0] - s0.x, at[1] - s0.y).unwrap();
-        let hits = truespline_geometry::intersect_curves(&a, bounds(&a), &b, bounds(&b), false, false, 1e-12).unwrap();
+        let hits = intersect_curves(&a, bounds(&a), &b, bounds(&b), false, false, 1e-12).unwrap();
         for h in &hits {
             let (p, q) = (point(&a, h.s), point(&b, h.t));
             assert!((p[0] - q[0]).hypot(p[1] - q[1]) < 1e-9, "pair {k}: hit ({}, {}) is not common", h.s, h.t);
@@ -224,4 +224,53 @@ fn curve_intersections_on_ten_thousand_pairs_match_polylines() {
     }
     // Not vacuous: about half the pairs cross away from their common point.
     assert!(crossings >= CURVES / 2, "{crossings} crossings");
+}
+
+/// Self-intersections: every transversal crossing of the curve's dense
+/// polyline with itself (segments not adjacent), refined by Newton to two
+/// distinct arc lengths, is among the self-intersections found, and each
+/// one found is a double point.
+#[test]
+fn self_intersections_on_ten_thousand_curves_match_polylines() {
+    let mut rng = Rng(4);
+    let n = 256;
+    let mut crossings = 0;
+    for k in 0..CURVES {
+        // Three times as long, so that many curves loop.
+        let c0 = curve(&mut rng);
+        let c = c0.with_length(3.0 * c0.length()).unwrap();
+        let b = bounds(&c);
+        let hits = intersect_curves(&c, b, &c, b, true, false, 1e-12).unwrap();
+        for h in &hits {
+            let (p, q) = (point(&c, h.s), point(&c, h.t));
+            assert!(h.s < h.t && (p[0] - q[0]).hypot(p[1] - q[1]) < 1e-9, "curve {k}: ({}, {})", h.s, h.t);
+        }
+        let pl = polyline(&c, n);
+        let step = c.length() / n as f64;
+        let cross =
+            |o: [f64; 2], p: [f64; 2], q: [f64; 2]| (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0]);
+        for i in 0..n {
+            for j in i + 2..n {
+                let (p1, p2, q1, q2) = (pl[i], pl[i + 1], pl[j], pl[j + 1]);
+                let (d1, d2) = (cross(q1, q2, p1), cross(q1, q2, p2));
+                let (d3, d4) = (cross(p1, p2, q1), cross(p1, p2, q2));
+                if (d1 > 0.0) == (d2 > 0.0) || (d3 > 0.0) == (d4 > 0.0) {
+                    continue;
+                }
+                let (u, v) = (d1 / (d1 - d2), d3 / (d3 - d4));
+                let Some((s, t)) = refine(&c, &c, (i as f64 + u) * step, (j as f64 + v) * step) else { continue };
+                if t - s < 1e-6 {
+                    continue;
+                }
+                crossings += 1;
+                assert!(
+                    hits.iter().any(|h| (h.s - s).abs() < 1e-8 && (h.t - t).abs() < 1e-8),
+                    "curve {k}: double point ({s}, {t}) missing from {:?}",
+                    hits.iter().map(|h| (h.s, h.t)).collect::<Vec<_>>()
+                );
+            }
+        }
+    }
+    // Not vacuous: curves of several periods loop.
+    assert!(crossings >= CURVES / 2, "{crossings} double points");
 }
