@@ -111,7 +111,7 @@ pub fn intersect_line<C: ArcLengthCurve>(
             if fa == 0.0 {
                 hits.push(a);
             } else if fa * fb < 0.0 {
-                hits.push(root(curve, q, u, a, b, fa)?);
+                hits.push(root(curve, q, u, (a, b), fa, (f, f1))?);
             }
             continue;
         }
@@ -148,12 +148,23 @@ pub fn intersect_line<C: ArcLengthCurve>(
         .collect()
 }
 
-/// The zero of the monotone `f` on `[a, b]` (`f(a) = fa`, sign change).
-fn root<C: ArcLengthCurve>(curve: &C, q: [f64; 2], u: [f64; 2], a: f64, b: f64, fa: f64) -> Result<f64, Error> {
+/// The zero of the monotone `f` on `[a, b]` (`f(a) = fa`, sign change),
+/// from the midpoint, where `(f, f') = at_mid`.
+fn root<C: ArcLengthCurve>(
+    curve: &C,
+    q: [f64; 2],
+    u: [f64; 2],
+    (a, b): (f64, f64),
+    fa: f64,
+    at_mid: (f64, f64),
+) -> Result<f64, Error> {
     let (mut lo, mut hi) = (a, b);
     let mut s = 0.5 * (a + b);
-    for _ in 0..NEWTON_STEPS {
-        let (f, f1) = line_f(&curve.state_at(s)?, q, u);
+    let (mut f, mut f1) = at_mid;
+    for it in 0..NEWTON_STEPS {
+        if it > 0 {
+            (f, f1) = line_f(&curve.state_at(s)?, q, u);
+        }
         if f == 0.0 {
             return Ok(s);
         }
