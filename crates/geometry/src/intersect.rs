@@ -26,6 +26,8 @@
 //! self-intersections pairs of cells closer than that are skipped.
 
 use crate::nearest::CurvatureBounds;
+use std::cell::RefCell;
+use std::collections::HashMap;
 use truespline_core::{ArcLengthCurve, CurveState, Error};
 
 /// Cells shorter than this fraction of the curve's length are final.
@@ -207,12 +209,12 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
     let (l1, l2) = (c1.length(), c2.length());
     let gap = if same { std::f64::consts::PI / b1.kappa.max(1e-300) } else { 0.0 };
     let mut found: Vec<Hit> = Vec::new();
-    // Each entry carries the midpoint state of a cell it shares with its
-    // parent (the cell that was not halved), evaluated once.
-    let mut stack: Vec<((f64, f64), (f64, f64), Option<CurveState>, Option<CurveState>)> =
-        vec![((0.0, l1), (0.0, l2), None, None)];
+    // Cells share midpoints and ends with their parents and neighbours:
+    // each state is evaluated once.
+    let (c1, c2) = (&Memo::new(c1), &Memo::new(c2));
+    let mut stack = vec![((0.0, l1), (0.0, l2))];
     let mut visited = 0usize;
-    while let Some(((a1, e1), (a2, e2), known1, known2)) = stack.pop() {
+    while let Some(((a1, e1), (a2, e2))) = stack.pop() {
         visited += 1;
         if visited > MAX_CELLS {
             return Err(too_many());
@@ -229,14 +231,7 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
             }
         }
         let (m1, w1, m2, w2) = (0.5 * (a1 + e1), 0.5 * (e1 - a1), 0.5 * (a2 + e2), 0.5 * (e2 - a2));
-        let p = match known1 {
-            Some(st) => st,
-            None => c1.state_at(m1)?,
-        };
-        let r = match known2 {
-            Some(st) => st,
-            None => c2.state_at(m2)?,
-        };
+        let (p, r) = (c1.state_at(m1)?, c2.state_at(m2)?);
         let d = (p.x - r.x).hypot(p.y - r.y);
         if d > w1 + w2 + tol {
             continue;
@@ -290,11 +285,11 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
             // (Newton did not converge: halve and try again.)
         }
         if w1 >= w2 {
-            stack.push(((m1, e1), (a2, e2), None, Some(r)));
-            stack.push(((a1, m1), (a2, e2), None, Some(r)));
+            stack.push(((m1, e1), (a2, e2)));
+            stack.push(((a1, m1), (a2, e2)));
         } else {
-            stack.push(((a1, e1), (m2, e2), Some(p), None));
-            stack.push(((a1, e1), (a2, m2), Some(p), None));
+            stack.push(((a1, e1), (m2, e2)));
+            stack.push(((a1, e1), (a2, m2)));
         }
     }
     let scale = (l1 + l2).max(1.0);
@@ -310,6 +305,33 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
         found.dedup_by(|x, y| (x.s - y.s).abs() <= 1e-9 * scale && (x.t - y.t).abs() <= 1e-9 * scale);
     }
     Ok(found)
+}
+
+/// A curve whose states are kept by arc length (bit for bit), so that a
+/// state shared by several cells is evaluated once.
+struct Memo<'a, C> {
+    curve: &'a C,
+    seen: RefCell<HashMap<u64, CurveState>>,
+}
+
+impl<'a, C: ArcLengthCurve> Memo<'a, C> {
+    fn new(curve: &'a C) -> Self {
+        Memo { curve, seen: RefCell::new(HashMap::new()) }
+    }
+}
+
+impl<C: ArcLengthCurve> ArcLengthCurve for Memo<'_, C> {
+    fn length(&self) -> f64 {
+        self.curve.length()
+    }
+    fn state_at(&self, s: f64) -> Result<CurveState, Error> {
+        if let Some(st) = self.seen.borrow().get(&s.to_bits()) {
+            return Ok(*st);
+        }
+        let st = self.curve.state_at(s)?;
+        self.seen.borrow_mut().insert(s.to_bits(), st);
+        Ok(st)
+    }
 }
 
 /// Whether the arc of `c` over `cell`, whose signed distance to the line
