@@ -240,14 +240,14 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
         let small2 = e2 - a2 <= MIN_CELL * l2.max(1e-300);
         let (k1, k2) = (b1.kappa, b2.kappa);
         let (t1, t2) = (p.theta.sin_cos(), r.theta.sin_cos());
-        // Fat lines: an arc of half-length w with |κ| ≤ k stays within
-        // k w²/2 of its midpoint tangent; the other arc's disk beyond that
-        // band cannot meet it.
+        // Fat lines: an arc of half-length w with |κ| ≤ k, k w ≤ π/2, stays
+        // within the circle's sagitta (1 − cos kw)/k ≤ k w²/2 of its midpoint
+        // tangent (its tangent turns by at most k|s| there); the other arc's
+        // disk beyond that band cannot meet it.
+        let (band1, band2) = (band(k1, w1), band(k2, w2));
         let off1 = ((r.x - p.x) * t1.0 - (r.y - p.y) * t1.1).abs();
         let off2 = ((p.x - r.x) * t2.0 - (p.y - r.y) * t2.1).abs();
-        if (k1 * w1 < 0.5 && off1 > 0.5 * k1 * w1 * w1 + w2 + tol)
-            || (k2 * w2 < 0.5 && off2 > 0.5 * k2 * w2 * w2 + w1 + tol)
-        {
+        if off1 > band1 + w2 + tol || off2 > band2 + w1 + tol {
             continue;
         }
         // The cone test (Sederberg): the tangents of each arc lie within
@@ -263,9 +263,7 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
             // tangents stay within α of their midpoint one and γ > α), so
             // an arc whose two ends lie beyond the other's band, on one
             // side, never enters it: no intersection.
-            if beyond(c1, (a1, e1), &r, t2, 0.5 * k2 * w2 * w2 + tol)?
-                || beyond(c2, (a2, e2), &p, t1, 0.5 * k1 * w1 * w1 + tol)?
-            {
+            if beyond(c1, (a1, e1), &r, t2, band2 + tol)? || beyond(c2, (a2, e2), &p, t1, band1 + tol)? {
                 continue;
             }
         }
@@ -305,6 +303,19 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
         found.dedup_by(|x, y| (x.s - y.s).abs() <= 1e-9 * scale && (x.t - y.t).abs() <= 1e-9 * scale);
     }
     Ok(found)
+}
+
+/// How far an arc of half-length `w` with `|κ| ≤ k` can stray from its
+/// midpoint tangent: the sagitta `(1 − cos kw)/k = 2 sin²(kw/2)/k` where
+/// `kw ≤ π/2`, else unbounded (infinite).
+fn band(k: f64, w: f64) -> f64 {
+    if k * w > std::f64::consts::FRAC_PI_2 {
+        f64::INFINITY
+    } else if k > 0.0 {
+        2.0 * (0.5 * k * w).sin().powi(2) / k
+    } else {
+        0.0
+    }
 }
 
 /// A curve whose states are kept by arc length (bit for bit), so that a
