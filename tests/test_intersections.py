@@ -7,6 +7,7 @@ regime; tangential contacts checked on the circle."""
 from __future__ import annotations
 
 import math
+import pickle
 import warnings
 
 import numpy as np
@@ -62,6 +63,11 @@ def test_curve_curve_against_dense_polylines():
             assert abs(s - s_ref) < 1e-8 and abs(t - t_ref) < 1e-8
             assert np.allclose(c1.point(s), pt, atol=1e-9) and np.allclose(c2.point(t), pt, atol=1e-9)
         total += len(got)
+        # Repeated queries read the curves' kept states: the same answer,
+        # bit for bit, as on fresh copies of the curves.
+        assert (
+            c1.intersections(c2) == got == pickle.loads(pickle.dumps(c1)).intersections(pickle.loads(pickle.dumps(c2)))
+        )
     assert total > 50  # the random pairs do cross
 
 

@@ -8,6 +8,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use rayon::prelude::*;
 use truespline_core::{CurveState, Elastica, Error, JacobiParam, Pose, MAX_SAMPLES};
+use truespline_geometry::{Cached, CurvatureBounds, StateCache, SEGMENT_LEVELS};
 
 /// A hash of floats that agrees with `==`: `-0.0` hashes as `0.0` (NaN
 /// never compares equal, so its hash is free). FNV-1a over the bits.
@@ -28,10 +29,26 @@ pub(crate) fn hash_f64s(values: &[f64]) -> u64 {
 #[derive(Clone)]
 pub(crate) struct PyElastica {
     pub(crate) inner: Elastica,
+    /// States kept across this curve's geometry queries.
+    states: StateCache,
+}
+
+impl From<Elastica> for PyElastica {
+    fn from(inner: Elastica) -> Self {
+        PyElastica { inner, states: StateCache::new(SEGMENT_LEVELS) }
+    }
+}
+
+impl PyElastica {
+    /// The curve as the geometry queries read it (through its state
+    /// cache), and its curvature bounds.
+    pub(crate) fn query(&self) -> (Cached<'_, Elastica>, CurvatureBounds) {
+        (self.states.with(&self.inner), crate::geometry::bounds(&[self.inner]))
+    }
 }
 
 fn wrap(r: Result<Elastica, Error>) -> PyResult<PyElastica> {
-    r.map(|inner| PyElastica { inner }).map_err(py_err)
+    r.map(PyElastica::from).map_err(py_err)
 }
 
 /// Uniform arc-length samples of a curve: arrays ``s, x, y, theta, kappa,
@@ -304,7 +321,7 @@ impl PyElastica {
     /// Split at arc length ``s`` into two segments.
     fn split(&self, s: Real) -> PyResult<(Self, Self)> {
         let (a, b) = self.inner.split(s.0).map_err(py_err)?;
-        Ok((PyElastica { inner: a }, PyElastica { inner: b }))
+        Ok((a.into(), b.into()))
     }
 
     /// Cubic Bézier control points, shape (n, 4, 2), within distance ``tol``.
@@ -328,14 +345,8 @@ impl PyElastica {
     /// of the least distance (branch and bound on the 1-Lipschitz distance).
     #[pyo3(signature = (point, tol = None))]
     fn nearest(&self, py: Python<'_>, point: (Real, Real), tol: Option<Real>) -> PyResult<(f64, f64, (f64, f64))> {
-        let c = self.inner;
-        crate::geometry::nearest_point(
-            py,
-            &c,
-            crate::geometry::bounds(&[c]),
-            (point.0 .0, point.1 .0),
-            tol.map(|t| t.0),
-        )
+        let (c, b) = self.query();
+        crate::geometry::nearest_point(py, &c, b, (point.0 .0, point.1 .0), tol.map(|t| t.0))
     }
     /// Distance of each point of an ``(n, 2)`` array to the curve: ``(n,)``.
     #[pyo3(signature = (points, tol = None))]
@@ -345,8 +356,8 @@ impl PyElastica {
         points: &Bound<'py, PyAny>,
         tol: Option<Real>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        let c = self.inner;
-        crate::geometry::distances(py, &c, crate::geometry::bounds(&[c]), points, tol.map(|t| t.0))
+        let (c, b) = self.query();
+        crate::geometry::distances(py, &c, b, points, tol.map(|t| t.0))
     }
     /// Every point where the curve meets the line through ``point`` along
     /// ``direction``: ``[(s, t, (x, y))]`` sorted by ``s`` (``t`` the signed
@@ -359,9 +370,9 @@ impl PyElastica {
         direction: (Real, Real),
         tol: Option<Real>,
     ) -> PyResult<crate::geometry::Hits> {
-        let c = self.inner;
+        let (c, b) = self.query();
         let (p, d) = ((point.0 .0, point.1 .0), (direction.0 .0, direction.1 .0));
-        crate::geometry::line_hits(py, &c, crate::geometry::bounds(&[c]), p, d, tol.map(|t| t.0))
+        crate::geometry::line_hits(py, &c, b, p, d, tol.map(|t| t.0))
     }
     /// Every intersection with ``other`` (an ``Elastica`` or a ``Spline``):
     /// ``[(s, t, (x, y))]``, ``s`` on this curve, ``t`` on ``other``.
@@ -372,24 +383,24 @@ impl PyElastica {
         other: &Bound<'_, PyAny>,
         tol: Option<Real>,
     ) -> PyResult<crate::geometry::Hits> {
-        let c = self.inner;
-        crate::geometry::intersections_with(py, &c, crate::geometry::bounds(&[c]), other, tol.map(|t| t.0))
+        let (c, b) = self.query();
+        crate::geometry::intersections_with(py, &c, b, other, tol.map(|t| t.0))
     }
     /// The arc length of ``point``, a point on the curve (within ``tol``,
     /// default 1e-9 of its length; else :class:`OutOfRangeError`).
     #[pyo3(signature = (point, tol = None))]
     fn s_at_point(&self, py: Python<'_>, point: (Real, Real), tol: Option<Real>) -> PyResult<f64> {
-        let c = self.inner;
-        crate::geometry::s_at(py, &c, crate::geometry::bounds(&[c]), (point.0 .0, point.1 .0), tol.map(|t| t.0))
+        let (c, b) = self.query();
+        crate::geometry::s_at(py, &c, b, (point.0 .0, point.1 .0), tol.map(|t| t.0))
     }
     /// The curve split at ``points`` on it: the pieces between them, in order.
     #[pyo3(signature = (points, tol = None))]
     fn split_at_points(&self, py: Python<'_>, points: Vec<(Real, Real)>, tol: Option<Real>) -> PyResult<Vec<Self>> {
+        let (q, b) = self.query();
         let c = self.inner;
-        let b = crate::geometry::bounds(&[c]);
         let mut cuts = vec![0.0, c.length()];
         for p in points {
-            cuts.push(crate::geometry::s_at(py, &c, b, (p.0 .0, p.1 .0), tol.map(|t| t.0))?);
+            cuts.push(crate::geometry::s_at(py, &q, b, (p.0 .0, p.1 .0), tol.map(|t| t.0))?);
         }
         cuts.sort_by(f64::total_cmp);
         cuts.dedup_by(|x, y| (*x - *y).abs() <= 1e-12 * c.length().max(1.0));
@@ -434,8 +445,7 @@ impl PyElastica {
     /// The points where the curve crosses itself: ``[(s, t, (x, y))]`` with ``s < t``.
     #[pyo3(signature = (tol = None))]
     fn self_intersections(&self, py: Python<'_>, tol: Option<Real>) -> PyResult<crate::geometry::Hits> {
-        let c = self.inner;
-        let b = crate::geometry::bounds(&[c]);
+        let (c, b) = self.query();
         crate::geometry::curve_hits(py, &c, b, &c, b, Some(false), tol.map(|t| t.0))
     }
     /// Draw the Bézier fit within ``tol`` into a fontTools pen (``moveTo``,

@@ -191,12 +191,12 @@ pub(crate) fn intersections_with<A: ArcLengthCurve + Sync>(
     tol: Option<f64>,
 ) -> PyResult<Hits> {
     if let Ok(o) = other.downcast::<crate::curve::PyElastica>() {
-        let o = o.get().inner;
-        return curve_hits(py, c1, b1, &o, bounds(&[o]), None, tol);
+        let (c2, b2) = o.get().query();
+        return curve_hits(py, c1, b1, &c2, b2, None, tol);
     }
     let sp = other
         .downcast::<crate::spline::PySpline>()
         .map_err(|_| pyo3::exceptions::PyTypeError::new_err("other must be an Elastica or a Spline"))?;
-    let sp = sp.get();
-    curve_hits(py, c1, b1, sp.solved(), sp.bounds()?, None, tol)
+    let (c2, b2) = sp.get().query()?;
+    curve_hits(py, c1, b1, &c2, b2, None, tol)
 }

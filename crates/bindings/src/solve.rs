@@ -136,7 +136,7 @@ impl PySolution {
     /// The curve, in the caller's coordinates.
     #[getter]
     fn curve(&self) -> PyElastica {
-        PyElastica { inner: *self.curve_ref() }
+        PyElastica::from(*self.curve_ref())
     }
     /// Tension σ (for fixed length the multiplier of the length).
     #[getter]

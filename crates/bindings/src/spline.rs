@@ -7,13 +7,30 @@ use numpy::{PyArrayDyn, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use truespline_core::{Elastica, Error, Pose};
+use truespline_geometry::{Cached, CurvatureBounds, StateCache};
 use truespline_solvers::{solve_spline, solve_spline_from, Model, Spline, SplineProblem, Status, MAX_KNOTS};
 
 /// An elastic spline through knots (see :func:`truespline.spline`).
 #[pyclass(frozen, eq, name = "Spline", module = "truespline")]
-#[derive(Clone, PartialEq)]
+#[derive(Clone)]
 pub(crate) struct PySpline {
     inner: Spline,
+    /// States kept across this spline's geometry queries.
+    states: StateCache,
+}
+
+impl From<Spline> for PySpline {
+    fn from(inner: Spline) -> Self {
+        let states = StateCache::for_pieces(inner.segments.len());
+        PySpline { inner, states }
+    }
+}
+
+impl PartialEq for PySpline {
+    /// Splines are equal when they solve the same problem to the same curve.
+    fn eq(&self, other: &Self) -> bool {
+        self.inner == other.inner
+    }
 }
 
 /// `obj` as an (n, 2) float array.
@@ -92,7 +109,7 @@ pub(crate) fn spline_raw(
     total_length: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<PySpline> {
     let p = problem(points, closed, tangents, corners, energy, sigma, total_length)?;
-    Ok(PySpline { inner: py.allow_threads(|| solve_spline(&p)) })
+    Ok(py.allow_threads(|| solve_spline(&p)).into())
 }
 
 /// The arguments of [`spline_raw`] after `py`, as pickled.
@@ -136,22 +153,17 @@ pub(crate) fn spline_from_state(
         .collect::<Result<Vec<_>, Error>>()
         .map_err(py_err)?;
     let status = Status::from_name(status).ok_or_else(|| argument_error(format!("unknown status {status:?}")))?;
-    Ok(PySpline {
-        inner: Spline { problem, segments, sigma, stable, status, iterations, residual, warm: Default::default() },
-    })
+    Ok(Spline { problem, segments, sigma, stable, status, iterations, residual, warm: Default::default() }.into())
 }
 
 impl PySpline {
-    /// The solved spline.
-    pub(crate) fn solved(&self) -> &Spline {
-        &self.inner
-    }
-    /// Bounds of |κ| and |κ'| on the whole spline (over its segments).
-    pub(crate) fn bounds(&self) -> PyResult<truespline_geometry::CurvatureBounds> {
+    /// The spline as the geometry queries read it (through its state
+    /// cache), and the bounds of |κ| and |κ'| over its segments.
+    pub(crate) fn query(&self) -> PyResult<(Cached<'_, Spline>, CurvatureBounds)> {
         if self.inner.segments.is_empty() {
             return Err(py_err(Error::NoCurve("no spline was found, so there is nothing to query")));
         }
-        Ok(crate::geometry::bounds(&self.inner.segments))
+        Ok((self.states.with(&self.inner), crate::geometry::bounds(&self.inner.segments)))
     }
     fn column<'py>(&self, py: Python<'py>, j: usize) -> Bound<'py, PyArrayDyn<f64>> {
         let v: Vec<f64> = self.inner.knot_data().iter().map(|k| k[j]).collect();
@@ -190,7 +202,7 @@ impl PySpline {
     /// The segments, knot ``i`` to knot ``i + 1`` (empty without a spline).
     #[getter]
     fn segments(&self) -> Vec<PyElastica> {
-        self.inner.segments.iter().map(|c| PyElastica { inner: *c }).collect()
+        self.inner.segments.iter().map(|&c| PyElastica::from(c)).collect()
     }
     /// Knot positions, shape (n, 2).
     #[getter]
@@ -299,7 +311,8 @@ impl PySpline {
     /// distance, (x, y))`` with ``s`` along the whole spline.
     #[pyo3(signature = (point, tol = None))]
     fn nearest(&self, py: Python<'_>, point: (Real, Real), tol: Option<Real>) -> PyResult<(f64, f64, (f64, f64))> {
-        crate::geometry::nearest_point(py, &self.inner, self.bounds()?, (point.0 .0, point.1 .0), tol.map(|t| t.0))
+        let (c, b) = self.query()?;
+        crate::geometry::nearest_point(py, &c, b, (point.0 .0, point.1 .0), tol.map(|t| t.0))
     }
     /// Distance of each point of an ``(n, 2)`` array to the spline: ``(n,)``.
     #[pyo3(signature = (points, tol = None))]
@@ -309,7 +322,8 @@ impl PySpline {
         points: &Bound<'py, PyAny>,
         tol: Option<Real>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        crate::geometry::distances(py, &self.inner, self.bounds()?, points, tol.map(|t| t.0))
+        let (c, b) = self.query()?;
+        crate::geometry::distances(py, &c, b, points, tol.map(|t| t.0))
     }
     /// Every point where the spline meets the line through ``point`` along
     /// ``direction``: ``[(s, t, (x, y))]``, ``s`` along the whole spline.
@@ -322,7 +336,8 @@ impl PySpline {
         tol: Option<Real>,
     ) -> PyResult<crate::geometry::Hits> {
         let (p, d) = ((point.0 .0, point.1 .0), (direction.0 .0, direction.1 .0));
-        crate::geometry::line_hits(py, &self.inner, self.bounds()?, p, d, tol.map(|t| t.0))
+        let (c, b) = self.query()?;
+        crate::geometry::line_hits(py, &c, b, p, d, tol.map(|t| t.0))
     }
     /// Every intersection with ``other`` (an ``Elastica`` or a ``Spline``).
     #[pyo3(signature = (other, tol = None))]
@@ -332,13 +347,15 @@ impl PySpline {
         other: &Bound<'_, PyAny>,
         tol: Option<Real>,
     ) -> PyResult<crate::geometry::Hits> {
-        crate::geometry::intersections_with(py, &self.inner, self.bounds()?, other, tol.map(|t| t.0))
+        let (c, b) = self.query()?;
+        crate::geometry::intersections_with(py, &c, b, other, tol.map(|t| t.0))
     }
     /// The arc length (along the whole spline) of ``point``, a point on it
     /// (within ``tol``, default 1e-9 of its length).
     #[pyo3(signature = (point, tol = None))]
     fn s_at_point(&self, py: Python<'_>, point: (Real, Real), tol: Option<Real>) -> PyResult<f64> {
-        crate::geometry::s_at(py, &self.inner, self.bounds()?, (point.0 .0, point.1 .0), tol.map(|t| t.0))
+        let (c, b) = self.query()?;
+        crate::geometry::s_at(py, &c, b, (point.0 .0, point.1 .0), tol.map(|t| t.0))
     }
     /// The curvature comb at ``n`` samples over the whole spline: ``(base,
     /// tips)``, each ``(n, 2)``, tips at ``x − scale·κ·n``.
@@ -373,21 +390,13 @@ impl PySpline {
         d: Real,
         tol: Real,
     ) -> PyResult<(Vec<Bound<'py, PyArrayDyn<f64>>>, crate::geometry::Hits1)> {
-        crate::geometry::offset_of(py, &self.inner, self.bounds()?, d.0, tol.0)
+        crate::geometry::offset_of(py, &self.inner, self.query()?.1, d.0, tol.0)
     }
     /// The points where the spline crosses itself: ``[(s, t, (x, y))]``, ``s < t``.
     #[pyo3(signature = (tol = None))]
     fn self_intersections(&self, py: Python<'_>, tol: Option<Real>) -> PyResult<crate::geometry::Hits> {
-        let b = self.bounds()?;
-        crate::geometry::curve_hits(
-            py,
-            &self.inner,
-            b,
-            &self.inner,
-            b,
-            Some(self.inner.problem.closed),
-            tol.map(|t| t.0),
-        )
+        let (c, b) = self.query()?;
+        crate::geometry::curve_hits(py, &c, b, &c, b, Some(self.inner.problem.closed), tol.map(|t| t.0))
     }
     /// Draw the Bézier fit within ``tol`` into a fontTools pen: ``moveTo``
     /// the first knot, ``curveTo`` per piece (knots are piece ends), then
@@ -407,7 +416,7 @@ impl PySpline {
         let corners: Vec<usize> = (0..knots.len()).filter(|&k| p.corners[k]).collect();
         let q = SplineProblem::new(knots, p.closed, p.tangents.clone(), &corners, p.model).map_err(py_err)?;
         let prev = &self.inner;
-        Ok(PySpline { inner: py.allow_threads(|| solve_spline_from(&q, prev)) })
+        Ok(py.allow_threads(|| solve_spline_from(&q, prev)).into())
     }
     fn __len__(&self) -> usize {
         self.inner.segments.len()

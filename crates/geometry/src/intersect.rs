@@ -10,24 +10,32 @@
 //! tangency) the cells shrink to [`MIN_CELL`] of the length, and the point
 //! of least `|f|` counts when `|f| ≤ tol` (the tangential case).
 //!
-//! Curve–curve: the arc of a cell lies in the disk of radius `w` about its
-//! midpoint (`|x'| = 1`) and, where `κ_max w < ½`, within `κ_max w²/2` of
-//! its midpoint tangent (a fat line); pairs of cells apart by either test
-//! are dropped. Where the tangent cones of the two cells (half-angles
-//! `κ_max w`) are disjoint as lines, the arcs meet at most once, and each
-//! arc's signed distance to the other's midpoint tangent is monotone: a
-//! pair where one arc's two ends lie beyond the other's fat line on one
-//! side is dropped, else Newton on `x₁(s) − x₂(t) = 0` from the midpoints
-//! decides; other pairs are
-//! halved, down to [`MIN_CELL`] (tangential contacts), where Newton's point
-//! is kept when the two points meet to `tol`. A curve meets itself only at points at least `π/κ_max`
-//! apart in arc length (Schur's comparison theorem: a shorter arc's chord
-//! is at least that of the circle of curvature `κ_max`), so for
+//! Curve–curve: the arc of a cell of half-length `w` lies in the disk of
+//! radius `w` about its midpoint (`|x'| = 1`) and, where `κ_max w ≤ π/2`,
+//! within the sagitta `(1 − cos κ_max w)/κ_max` of its midpoint tangent (a
+//! fat line). The other arc's distance to that tangent moves from its
+//! midpoint value by at most `min(w, |sin γ| w + κ_max w²/2)` (`γ` the
+//! angle between the midpoint tangents); pairs of cells apart by the disks
+//! or by either fat line are dropped. Where the tangent cones of the two
+//! cells (half-angles `κ_max w`) are disjoint as lines, the arcs meet at
+//! most once, and each arc's signed distance to the other's midpoint
+//! tangent is monotone: a pair where one arc's two ends lie beyond the
+//! other's fat line on one side is dropped, a pair holding a point already
+//! found is done, else Newton on `x₁(s) − x₂(t) = 0` from the midpoints
+//! decides (a point where the curves meet is kept wherever Newton finds
+//! it). Other pairs are halved, down to [`MIN_CELL`] (tangential
+//! contacts), where Newton's point is kept when the two points meet to
+//! `tol`. A curve meets itself only at points at least `π/κ_max` apart in
+//! arc length (Schur's comparison theorem: a shorter arc's chord is at
+//! least that of the circle of curvature `κ_max`), so for
 //! self-intersections pairs of cells closer than that are skipped.
+//!
+//! Cells carry the states at their ends and midpoints, so each pair costs
+//! at most its new midpoints; a curve read through a
+//! [`StateCache`](crate::StateCache) keeps those across queries, and then
+//! only Newton's points are evaluated.
 
 use crate::nearest::CurvatureBounds;
-use std::cell::RefCell;
-use std::collections::HashMap;
 use truespline_core::{ArcLengthCurve, CurveState, Error};
 
 /// Cells shorter than this fraction of the curve's length are final.
@@ -209,12 +217,14 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
     let (l1, l2) = (c1.length(), c2.length());
     let gap = if same { std::f64::consts::PI / b1.kappa.max(1e-300) } else { 0.0 };
     let mut found: Vec<Hit> = Vec::new();
-    // Cells share midpoints and ends with their parents and neighbours:
-    // each state is evaluated once.
-    let (c1, c2) = (&Memo::new(c1), &Memo::new(c2));
-    let mut stack = vec![((0.0, l1), (0.0, l2))];
+    // Each cell carries the states at its ends (and at its midpoint, once
+    // known), so only a new midpoint is evaluated (curves read through a
+    // `StateCache` keep those across calls).
+    let mut stack = Vec::with_capacity(64);
+    stack.push((Arc::whole(c1)?, Arc::whole(c2)?));
     let mut visited = 0usize;
-    while let Some(((a1, e1), (a2, e2))) = stack.pop() {
+    while let Some((mut arc1, mut arc2)) = stack.pop() {
+        let ((a1, e1), (a2, e2)) = ((arc1.a, arc1.e), (arc2.a, arc2.e));
         visited += 1;
         if visited > MAX_CELLS {
             return Err(too_many());
@@ -231,50 +241,63 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
             }
         }
         let (m1, w1, m2, w2) = (0.5 * (a1 + e1), 0.5 * (e1 - a1), 0.5 * (a2 + e2), 0.5 * (e2 - a2));
-        let (p, r) = (c1.state_at(m1)?, c2.state_at(m2)?);
-        let d = (p.x - r.x).hypot(p.y - r.y);
-        if d > w1 + w2 + tol {
+        let (k1, k2) = (b1.kappa, b2.kappa);
+        let (Mid { at: p, dir: t1, band: band1 }, Mid { at: r, dir: t2, band: band2 }) =
+            (arc1.mid(c1, k1)?, arc2.mid(c2, k2)?);
+        let reach = w1 + w2 + tol;
+        if (p.x - r.x).powi(2) + (p.y - r.y).powi(2) > reach * reach {
             continue;
         }
         let small1 = e1 - a1 <= MIN_CELL * l1.max(1e-300);
         let small2 = e2 - a2 <= MIN_CELL * l2.max(1e-300);
-        let (k1, k2) = (b1.kappa, b2.kappa);
-        let (t1, t2) = (p.theta.sin_cos(), r.theta.sin_cos());
         // Fat lines: an arc of half-length w with |κ| ≤ k, k w ≤ π/2, stays
         // within the circle's sagitta (1 − cos kw)/k ≤ k w²/2 of its midpoint
-        // tangent (its tangent turns by at most k|s| there); the other arc's
-        // disk beyond that band cannot meet it.
-        let (band1, band2) = (band(k1, w1), band(k2, w2));
+        // tangent (its tangent turns by at most k|s| there: `band`); the
+        // other arc's disk beyond that band cannot meet it.
+        // The other arc's distance g to that tangent has |g'(m)| = |sin γ|
+        // at its midpoint (γ the angle between the midpoint tangents) and
+        // |g''| ≤ k, so it strays from g(m) by at most
+        // min(w, |sin γ| w + k w²/2) (the line test of `intersect_line`).
+        let sin_gamma = (t1.1 * t2.0 - t1.0 * t2.1).abs();
+        let reach1 = w1.min(sin_gamma * w1 + 0.5 * k1 * w1 * w1);
+        let reach2 = w2.min(sin_gamma * w2 + 0.5 * k2 * w2 * w2);
         let off1 = ((r.x - p.x) * t1.0 - (r.y - p.y) * t1.1).abs();
         let off2 = ((p.x - r.x) * t2.0 - (p.y - r.y) * t2.1).abs();
-        if off1 > band1 + w2 + tol || off2 > band2 + w1 + tol {
+        if off1 > band1 + reach2 + tol || off2 > band2 + reach1 + tol {
             continue;
         }
         // The cone test (Sederberg): the tangents of each arc lie within
         // k·w of its midpoint tangent; where the two cones (as lines) are
         // disjoint, the arcs meet at most once, and Newton from the
         // midpoints finds the point, inside the cells or not.
-        let gamma = (t1.1 * t2.0 - t1.0 * t2.1).abs().asin();
         let (alpha1, alpha2) = (k1 * w1, k2 * w2);
-        let cones_apart = alpha1 < 0.5 && alpha2 < 0.5 && gamma > alpha1 + alpha2 + 1e-3;
+        let cones_apart = alpha1 < 0.5 && alpha2 < 0.5 && sin_gamma.asin() > alpha1 + alpha2 + 1e-3;
         if cones_apart {
             // Each arc's signed distance to the other's midpoint tangent is
             // monotone (its derivative sin(θ(s) − θ_m) keeps its sign: the
             // tangents stay within α of their midpoint one and γ > α), so
             // an arc whose two ends lie beyond the other's band, on one
             // side, never enters it: no intersection.
-            if beyond(c1, (a1, e1), &r, t2, band2 + tol)? || beyond(c2, (a2, e2), &p, t1, band1 + tol)? {
+            if beyond(&arc1, &r, t2, band2 + tol) || beyond(&arc2, &p, t1, band1 + tol) {
                 continue;
             }
         }
+        let inside = |h: &Hit| h.s >= a1 - tol && h.s <= e1 + tol && h.t >= a2 - tol && h.t <= e2 + tol;
+        // Arcs with cones apart meet at most once: a point already found
+        // in these cells (by Newton from a neighbouring pair) is that one.
+        if cones_apart && found.iter().any(inside) {
+            continue;
+        }
         if cones_apart || (small1 && small2) {
-            if let Some(h) = newton_pair(c1, c2, m1, m2, (a1, e1), (a2, e2), tol)? {
-                let inside = h.s >= a1 - tol && h.s <= e1 + tol && h.t >= a2 - tol && h.t <= e2 + tol;
+            if let Some(h) = newton_pair(c1, c2, (p, r), (m1, m2), (a1, e1), (a2, e2), (k1, k2), tol)? {
+                // A point where the curves meet to tol is an intersection
+                // wherever Newton found it; the pair that holds it skips
+                // its own search (above), and duplicates merge below.
                 let apart = (h.t - h.s).abs();
-                if inside && !(same && (apart < gap || (closed && l1 - apart < gap))) {
+                if !(same && (apart < gap || (closed && l1 - apart < gap))) {
                     found.push(h);
                 }
-                if inside || cones_apart {
+                if inside(&h) || cones_apart {
                     continue;
                 }
             } else if small1 && small2 {
@@ -283,11 +306,13 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
             // (Newton did not converge: halve and try again.)
         }
         if w1 >= w2 {
-            stack.push(((m1, e1), (a2, e2)));
-            stack.push(((a1, m1), (a2, e2)));
+            let (lo, hi) = arc1.halves(m1, p);
+            stack.push((hi, arc2));
+            stack.push((lo, arc2));
         } else {
-            stack.push(((a1, e1), (m2, e2)));
-            stack.push(((a1, e1), (a2, m2)));
+            let (lo, hi) = arc2.halves(m2, r);
+            stack.push((arc1, hi));
+            stack.push((arc1, lo));
         }
     }
     let scale = (l1 + l2).max(1.0);
@@ -318,56 +343,75 @@ fn band(k: f64, w: f64) -> f64 {
     }
 }
 
-/// A curve whose states are kept by arc length (bit for bit), so that a
-/// state shared by several cells is evaluated once.
-struct Memo<'a, C> {
-    curve: &'a C,
-    seen: RefCell<HashMap<u64, CurveState>>,
+/// Whether `arc`, whose signed distance to the line through `o` with
+/// direction angle `(sin, cos)` = `t` is monotone, has both ends beyond
+/// `band` of that line on one side.
+fn beyond(arc: &Arc, o: &CurveState, t: (f64, f64), band: f64) -> bool {
+    let side = |st: &CurveState| (st.x - o.x) * t.0 - (st.y - o.y) * t.1;
+    let (u, v) = (side(&arc.at_a), side(&arc.at_e));
+    (u > band && v > band) || (u < -band && v < -band)
 }
 
-impl<'a, C: ArcLengthCurve> Memo<'a, C> {
-    fn new(curve: &'a C) -> Self {
-        Memo { curve, seen: RefCell::new(HashMap::new()) }
-    }
+/// A cell `[a, e]` of a curve with the states at its ends and, once
+/// evaluated, what the tests need at its midpoint.
+#[derive(Clone, Copy)]
+struct Arc {
+    a: f64,
+    e: f64,
+    at_a: CurveState,
+    at_e: CurveState,
+    at_mid: Option<Mid>,
 }
 
-impl<C: ArcLengthCurve> ArcLengthCurve for Memo<'_, C> {
-    fn length(&self) -> f64 {
-        self.curve.length()
+/// The midpoint of a cell: its state, `(sin θ, cos θ)` and the [`band`]
+/// of its fat line.
+#[derive(Clone, Copy)]
+struct Mid {
+    at: CurveState,
+    dir: (f64, f64),
+    band: f64,
+}
+
+impl Arc {
+    fn whole<C: ArcLengthCurve>(c: &C) -> Result<Arc, Error> {
+        let l = c.length();
+        Ok(Arc { a: 0.0, e: l, at_a: c.state_at(0.0)?, at_e: c.state_at(l)?, at_mid: None })
     }
-    fn state_at(&self, s: f64) -> Result<CurveState, Error> {
-        if let Some(st) = self.seen.borrow().get(&s.to_bits()) {
-            return Ok(*st);
+    /// The midpoint (evaluated on first use) on a curve with `|κ| ≤ k`.
+    fn mid<C: ArcLengthCurve>(&mut self, c: &C, k: f64) -> Result<Mid, Error> {
+        if let Some(m) = self.at_mid {
+            return Ok(m);
         }
-        let st = self.curve.state_at(s)?;
-        self.seen.borrow_mut().insert(s.to_bits(), st);
-        Ok(st)
+        let at = c.state_at(0.5 * (self.a + self.e))?;
+        let m = Mid { at, dir: at.theta.sin_cos(), band: band(k, 0.5 * (self.e - self.a)) };
+        self.at_mid = Some(m);
+        Ok(m)
+    }
+    /// The two halves at the midpoint `m` with state `at_m`.
+    fn halves(&self, m: f64, at_m: CurveState) -> (Arc, Arc) {
+        (
+            Arc { a: self.a, e: m, at_a: self.at_a, at_e: at_m, at_mid: None },
+            Arc { a: m, e: self.e, at_a: at_m, at_e: self.at_e, at_mid: None },
+        )
     }
 }
 
-/// Whether the arc of `c` over `cell`, whose signed distance to the line
-/// through `o` with direction angle `(sin, cos)` = `t` is monotone, has
-/// both ends beyond `band` of that line on one side.
-fn beyond<C: ArcLengthCurve>(c: &C, cell: (f64, f64), o: &CurveState, t: (f64, f64), band: f64) -> Result<bool, Error> {
-    let side = |st: CurveState| (st.x - o.x) * t.0 - (st.y - o.y) * t.1;
-    let (u, v) = (side(c.state_at(cell.0)?), side(c.state_at(cell.1)?));
-    Ok((u > band && v > band) || (u < -band && v < -band))
-}
-
-/// Newton on `x₁(s) − x₂(t) = 0` from `(s, t)`, kept near the given
-/// cells, iterated to rounding: the intersection where the points then
+/// Newton on `x₁(s) − x₂(t) = 0` from `(s, t)` (where the states are
+/// `start`), kept near the given
+/// cells (`kappa` bounds each curve's `|κ|`), iterated to rounding: the intersection where the points then
 /// meet to `tol`, else `None`.
 fn newton_pair<A: ArcLengthCurve, B: ArcLengthCurve>(
     c1: &A,
     c2: &B,
-    mut s: f64,
-    mut t: f64,
+    start: (CurveState, CurveState),
+    (mut s, mut t): (f64, f64),
     r1: (f64, f64),
     r2: (f64, f64),
+    kappa: (f64, f64),
     tol: f64,
 ) -> Result<Option<Hit>, Error> {
-    for _ in 0..NEWTON_STEPS {
-        let (p, q) = (c1.state_at(s)?, c2.state_at(t)?);
+    for it in 0..NEWTON_STEPS {
+        let (p, q) = if it == 0 { start } else { (c1.state_at(s)?, c2.state_at(t)?) };
         let (fx, fy) = (p.x - q.x, p.y - q.y);
         if fx == 0.0 && fy == 0.0 {
             return Ok(Some(Hit { s, t, point: [p.x, p.y] }));
@@ -381,12 +425,31 @@ fn newton_pair<A: ArcLengthCurve, B: ArcLengthCurve>(
         }
         let ds = (-fx * -s2 - (-c2_) * -fy) / det;
         let dt = (c1_ * -fy - s1 * -fx) / det;
-        s = (s + ds).clamp(r1.0 - (r1.1 - r1.0), r1.1 + (r1.1 - r1.0)).clamp(0.0, c1.length());
-        t = (t + dt).clamp(r2.0 - (r2.1 - r2.0), r2.1 + (r2.1 - r2.0)).clamp(0.0, c2.length());
-        // Converged to rounding: the step is below the arc lengths' ulp scale.
+        // Converged to rounding: the step is below the arc lengths' ulp
+        // scale, so this point is the answer.
         if ds.abs() + dt.abs() <= 4e-16 * (1.0 + s.abs() + t.abs()) {
-            break;
+            return Ok((fx.hypot(fy) <= tol).then_some(Hit { s, t, point: [0.5 * (p.x + q.x), 0.5 * (p.y + q.y)] }));
         }
+        let next = (
+            (s + ds).clamp(r1.0 - (r1.1 - r1.0), r1.1 + (r1.1 - r1.0)).clamp(0.0, c1.length()),
+            (t + dt).clamp(r2.0 - (r2.1 - r2.0), r2.1 + (r2.1 - r2.0)).clamp(0.0, c2.length()),
+        );
+        // Held at the clamps: no intersection in reach.
+        if next == (s, t) {
+            return Ok(None);
+        }
+        // A step so short that the tangent lines are the curves to
+        // rounding: |x(s + h) − x(s) − h x'(s)| ≤ k h²/2, and Newton's next
+        // error is below that over |det|. Its end is the answer, with no
+        // evaluation there.
+        let remainder = 0.5 * (kappa.0 * ds * ds + kappa.1 * dt * dt);
+        if next == (s + ds, t + dt) && remainder <= 1e-16 * det.abs() * (1.0 + s.abs() + t.abs()) {
+            let a = [p.x + ds * c1_, p.y + ds * s1];
+            let b = [q.x + dt * c2_, q.y + dt * s2];
+            let meet = (a[0] - b[0]).hypot(a[1] - b[1]) <= tol;
+            return Ok(meet.then_some(Hit { s: next.0, t: next.1, point: [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])] }));
+        }
+        (s, t) = next;
     }
     let (p, q) = (c1.state_at(s)?, c2.state_at(t)?);
     Ok(((p.x - q.x).hypot(p.y - q.y) <= tol).then_some(Hit { s, t, point: [0.5 * (p.x + q.x), 0.5 * (p.y + q.y)] }))

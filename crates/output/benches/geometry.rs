@@ -3,7 +3,8 @@
 //! same queries on a kurbo cubic through the same end poses (the Hermite
 //! cubic, control arms L/3: what a Rust user would otherwise hold), kurbo's
 //! `ParamCurveNearest::nearest` and `PathSeg::intersect_line`; and our
-//! curve–curve intersections per pair (kurbo has none for cubics). Same
+//! curve–curve intersections per pair (kurbo has none for cubics); each
+//! also through a `StateCache` per curve, as for repeated queries. Same
 //! run, best of 5.
 //! Run: `cargo bench -p truespline-output --bench geometry`.
 
@@ -11,7 +12,7 @@ use kurbo::{CubicBez, Line, ParamCurveNearest, PathSeg, Point};
 use std::hint::black_box;
 use std::time::Instant;
 use truespline_core::{Elastica, Pose};
-use truespline_geometry::{intersect_curves, intersect_line, nearest, CurvatureBounds};
+use truespline_geometry::{intersect_curves, intersect_line, nearest, CurvatureBounds, StateCache, SEGMENT_LEVELS};
 
 /// Seconds per query: best of 5 runs of `f`, which makes `n` queries.
 fn best(n: usize, f: &mut dyn FnMut()) -> f64 {
@@ -105,11 +106,29 @@ fn main() {
             black_box(intersect_curves(&curves[*i], bounds[*i], b, bb, false, false, tol).expect("intersections"));
         }
     });
+    // The same queries through a per-curve StateCache (kept across the runs).
+    let caches: Vec<StateCache> = (0..2 * curves.len()).map(|_| StateCache::new(SEGMENT_LEVELS)).collect();
+    let cached_nearest = best(n, &mut || {
+        for ((c, b), k) in curves.iter().zip(&bounds).zip(&caches) {
+            for p in &points {
+                black_box(nearest(&k.with(c), *p, *b, tol).expect("a nearest point"));
+            }
+        }
+    });
+    let cached_pair = best(pairs.len(), &mut || {
+        for (i, b) in &pairs {
+            let bb = CurvatureBounds::of_elastica([b]);
+            let (k1, k2) = (caches[*i].with(&curves[*i]), caches[curves.len() + *i].with(b));
+            black_box(intersect_curves(&k1, bounds[*i], &k2, bb, false, false, tol).expect("intersections"));
+        }
+    });
     println!("| query | truespline (exact elastica, global) | kurbo (cubic) | ratio |");
     println!("|---|---|---|---|");
     let row =
         |name: &str, a: f64, b: f64| println!("| {name} | {:.2} µs | {:.2} µs | {:.2} |", a * 1e6, b * 1e6, a / b);
     row("nearest point, per query", ours, theirs);
     row("curve–line intersections, per line", ours_line, theirs_line);
+    row("nearest point, repeated on one curve (`StateCache`)", cached_nearest, theirs);
     println!("| curve–curve intersections, per pair | {:.2} µs | — | — |", ours_pair * 1e6);
+    println!("| curve–curve intersections, repeated pair (`StateCache`) | {:.2} µs | — | — |", cached_pair * 1e6);
 }
