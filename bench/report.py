@@ -114,7 +114,9 @@ SECTIONS = [
         f"{PY} bench/bench_geometry.py",
         "Nearest point per query and intersections per pair on elastic segments of length 2, next to the same "
         "queries on pyclothoids' clothoid (`ClosestPoint`, `IntersectionArcLengths`) through the same end poses, "
-        "one Python call per query on one core, same run. Ours are global with a certificate. Goal: within 2× of "
+        "one Python call per query on one core, same run. Ours are global with a certificate. Repeated queries "
+        "on the same curve objects (both keep per-curve state: ours the subdivision's states, Clothoids its "
+        "bounding-box tree), and the first query on fresh curves, construction included. Goal: within 2× of "
         "pyclothoids per query.",
     ),
     (
@@ -124,7 +126,8 @@ SECTIONS = [
         "`PathSeg::intersect_line` on the Hermite cubic through the same end poses (control arms L/3), what a "
         "Rust user would otherwise hold. kurbo solves a polynomial (the cubic's nearest point is a quintic's "
         "roots, its line crossings a cubic's); the elastica has no polynomial form, so ours subdivide with "
-        "certified bounds. kurbo has no cubic–cubic intersection.",
+        "certified bounds. kurbo has no cubic–cubic intersection. The `StateCache` rows keep each curve's "
+        "subdivision states across queries, as the Python objects do.",
     ),
 ]
 
