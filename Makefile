@@ -80,7 +80,7 @@ docs: build
 	@echo "API reference: build/docs/index.html"
 
 # Every table of docs/benchmarks.md, regenerated (bench/report.py runs them all).
-bench: build
+bench: build libspiro
 	$(PIP) install --quiet pyclothoids
 	$(PY) bench/report.py
 

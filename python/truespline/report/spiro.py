@@ -59,6 +59,8 @@ def segments(points, closed: bool, kind: bytes = b"c"):
     ``kind`` (``b"c"``: G2, as the elastic spline; ``b"o"``: Spiro's G4),
     open ends '{' … '}'."""
     lib = library()
+    if lib is None:
+        raise RuntimeError("libspiro is not installed: install Debian's libspiro1 (`make libspiro`)")
     n = len(points)
     types = [kind] * n if closed else [b"{"] + [kind] * (n - 2) + [b"}"]
     cps = (_CP * n)(*[_CP(float(x), float(y), t) for (x, y), t in zip(points, types)])
