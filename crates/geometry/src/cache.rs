@@ -16,15 +16,15 @@ use truespline_core::{ArcLengthCurve, CurveState, Error};
 type Slot = OnceLock<(f64, CurveState)>;
 
 /// Levels of the subdivision kept for one elastic segment: `2^7 + 1`
-/// states (about 8 KiB), enough for the cells of a typical query.
+/// states (about 9 KiB), enough for the cells of a typical query.
 pub const SEGMENT_LEVELS: u32 = 7;
-/// The most levels a cache keeps (`2^16 + 1` states, about 4 MiB).
+/// The most levels a cache keeps (`2^16 + 1` states, about 5 MB).
 pub const MAX_LEVELS: u32 = 16;
 
 /// The states of one curve at `s_j ≈ j L / 2^levels`, `j = 0 … 2^levels`,
 /// each filled by the first query that evaluates it; allocated on first
 /// use. Safe to share between threads.
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct StateCache {
     levels: u32,
     slots: OnceLock<Box<[Slot]>>,
@@ -61,6 +61,13 @@ impl StateCache {
         }
         let slots = self.slots.get_or_init(|| (0..=n).map(|_| OnceLock::new()).collect());
         slots.get(r as usize)
+    }
+}
+
+impl Default for StateCache {
+    /// An empty cache of [`SEGMENT_LEVELS`] levels.
+    fn default() -> Self {
+        StateCache::new(SEGMENT_LEVELS)
     }
 }
 
