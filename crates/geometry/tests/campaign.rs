@@ -3,41 +3,15 @@
 //! point and the curve–line intersections against brute force, sampling
 //! plus local refinement, independent of the branch and bound.
 
-use truespline_core::{golden_min, Elastica, Pose};
+mod support;
+
+use support::{curve, Rng};
+use truespline_core::{golden_min, Elastica};
 use truespline_geometry::{intersect_curves, intersect_line, nearest, CurvatureBounds};
 
 const CURVES: usize = 10_000;
 /// Samples per curve of the brute force.
 const SAMPLES: usize = 2_000;
-
-/// A small deterministic generator (SplitMix64), so that every run and
-/// machine draws the same curves.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        (z ^ (z >> 31)) as f64 / u64::MAX as f64
-    }
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next()
-    }
-}
-
-/// A random curve: σ ∈ [−2, 2], κ0, κ0' ∈ [−2, 2], L ∈ [0.2, 8].
-fn curve(rng: &mut Rng) -> Elastica {
-    loop {
-        let start = Pose::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-3.2, 3.2));
-        let (sigma, k0, dk0, len) =
-            (rng.range(-2.0, 2.0), rng.range(-2.0, 2.0), rng.range(-2.0, 2.0), rng.range(0.2, 8.0));
-        if let Ok(c) = Elastica::new_checked(start, sigma, k0, dk0, len) {
-            return c;
-        }
-    }
-}
 
 fn bounds(c: &Elastica) -> CurvatureBounds {
     CurvatureBounds::of_elastica([c])

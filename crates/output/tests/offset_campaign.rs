@@ -6,8 +6,12 @@
 //! the pieces start and end on o at the cusps, and the cusps are the
 //! zeros of 1 − dκ(s), checked against the sign changes on a grid.
 
+#[path = "../../geometry/tests/support/mod.rs"]
+mod support;
+
 use std::collections::HashMap;
-use truespline_core::{ArcLengthCurve, CurveState, Elastica, Pose};
+use support::{curve, Rng};
+use truespline_core::{ArcLengthCurve, CurveState, Elastica};
 use truespline_geometry::CurvatureBounds;
 use truespline_output::offset;
 
@@ -17,34 +21,6 @@ const CURVES: usize = 300;
 /// Samples of o per curve, and of 1 − dκ for the cusps.
 const SAMPLES: usize = 4_000;
 const TOL: f64 = 1e-4;
-
-/// SplitMix64, so that every run and machine draws the same curves.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        (z ^ (z >> 31)) as f64 / u64::MAX as f64
-    }
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next()
-    }
-}
-
-/// σ ∈ [−2, 2], κ0, κ0' ∈ [−2, 2], L ∈ [0.2, 8].
-fn curve(rng: &mut Rng) -> Elastica {
-    loop {
-        let start = Pose::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-3.2, 3.2));
-        let (sigma, k0, dk0, len) =
-            (rng.range(-2.0, 2.0), rng.range(-2.0, 2.0), rng.range(-2.0, 2.0), rng.range(0.2, 8.0));
-        if let Ok(c) = Elastica::new_checked(start, sigma, k0, dk0, len) {
-            return c;
-        }
-    }
-}
 
 /// The point of the parallel curve at state `st`.
 fn parallel(st: &CurveState, d: f64) -> [f64; 2] {
