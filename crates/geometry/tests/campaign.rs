@@ -153,6 +153,18 @@ fn refine(a: &Elastica, b: &Elastica, mut s: f64, mut t: f64) -> Option<(f64, f6
     None
 }
 
+/// Where the segments `p` and `q` cross transversally: the fractions
+/// `(u, v)` along each, by orientation tests.
+fn crossing(p: [[f64; 2]; 2], q: [[f64; 2]; 2]) -> Option<(f64, f64)> {
+    let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+    let (d1, d2) = (cross(q[0], q[1], p[0]), cross(q[0], q[1], p[1]));
+    let (d3, d4) = (cross(p[0], p[1], q[0]), cross(p[0], p[1], q[1]));
+    if (d1 > 0.0) == (d2 > 0.0) || (d3 > 0.0) == (d4 > 0.0) {
+        return None;
+    }
+    Some((d1 / (d1 - d2), d3 / (d3 - d4)))
+}
+
 /// Curve pairs (the second started on the first with another direction):
 /// every transversal crossing of the two dense polylines, refined by
 /// Newton, is among the intersections found, and each intersection found
@@ -175,17 +187,9 @@ fn curve_intersections_on_ten_thousand_pairs_match_polylines() {
         }
         let (pa, pb) = (polyline(&a, n), polyline(&b, n));
         let (ha, hb) = (a.length() / n as f64, b.length() / n as f64);
-        let cross =
-            |o: [f64; 2], p: [f64; 2], q: [f64; 2]| (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0]);
         for i in 0..n {
             for j in 0..n {
-                let (p1, p2, q1, q2) = (pa[i], pa[i + 1], pb[j], pb[j + 1]);
-                let (d1, d2) = (cross(q1, q2, p1), cross(q1, q2, p2));
-                let (d3, d4) = (cross(p1, p2, q1), cross(p1, p2, q2));
-                if (d1 > 0.0) == (d2 > 0.0) || (d3 > 0.0) == (d4 > 0.0) {
-                    continue;
-                }
-                let (u, v) = (d1 / (d1 - d2), d3 / (d3 - d4));
+                let Some((u, v)) = crossing([pa[i], pa[i + 1]], [pb[j], pb[j + 1]]) else { continue };
                 let Some((s, t)) = refine(&a, &b, (i as f64 + u) * ha, (j as f64 + v) * hb) else { continue };
                 crossings += 1;
                 assert!(
@@ -221,17 +225,9 @@ fn self_intersections_on_ten_thousand_curves_match_polylines() {
         }
         let pl = polyline(&c, n);
         let step = c.length() / n as f64;
-        let cross =
-            |o: [f64; 2], p: [f64; 2], q: [f64; 2]| (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0]);
         for i in 0..n {
             for j in i + 2..n {
-                let (p1, p2, q1, q2) = (pl[i], pl[i + 1], pl[j], pl[j + 1]);
-                let (d1, d2) = (cross(q1, q2, p1), cross(q1, q2, p2));
-                let (d3, d4) = (cross(p1, p2, q1), cross(p1, p2, q2));
-                if (d1 > 0.0) == (d2 > 0.0) || (d3 > 0.0) == (d4 > 0.0) {
-                    continue;
-                }
-                let (u, v) = (d1 / (d1 - d2), d3 / (d3 - d4));
+                let Some((u, v)) = crossing([pl[i], pl[i + 1]], [pl[j], pl[j + 1]]) else { continue };
                 let Some((s, t)) = refine(&c, &c, (i as f64 + u) * step, (j as f64 + v) * step) else { continue };
                 if t - s < 1e-6 {
                     continue;
