@@ -43,7 +43,7 @@ impl PyElastica {
     /// The curve as the geometry queries read it (through its state
     /// cache), and its curvature bounds.
     pub(crate) fn query(&self) -> (Cached<'_, Elastica>, CurvatureBounds) {
-        (self.states.with(&self.inner), crate::geometry::bounds(&[self.inner]))
+        (self.states.with(&self.inner), CurvatureBounds::of_elastica([&self.inner]))
     }
 }
 
@@ -439,8 +439,7 @@ impl PyElastica {
         d: Real,
         tol: Real,
     ) -> PyResult<(Vec<Bound<'py, PyArrayDyn<f64>>>, crate::geometry::Hits1)> {
-        let c = self.inner;
-        crate::geometry::offset_of(py, &c, crate::geometry::bounds(&[c]), d.0, tol.0)
+        crate::geometry::offset_of(py, &self.inner, self.query().1, d.0, tol.0)
     }
     /// The points where the curve crosses itself: ``[(s, t, (x, y))]`` with ``s < t``.
     #[pyo3(signature = (tol = None))]

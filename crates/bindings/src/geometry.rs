@@ -7,13 +7,7 @@ use numpy::{PyArrayDyn, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use rayon::prelude::*;
 use truespline_core::ArcLengthCurve;
-use truespline_core::Elastica;
 use truespline_geometry::{nearest, CurvatureBounds};
-
-/// [`CurvatureBounds::of_elastica`] over all `curves`.
-pub(crate) fn bounds(curves: &[Elastica]) -> CurvatureBounds {
-    CurvatureBounds::of_elastica(curves)
-}
 
 /// The default tolerance of a query: `1e-12` of the size of the problem
 /// (the curve's length and the point's distance from the origin).

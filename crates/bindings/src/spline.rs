@@ -17,12 +17,15 @@ pub(crate) struct PySpline {
     inner: Spline,
     /// States kept across this spline's geometry queries.
     states: StateCache,
+    /// Bounds of |κ| and |κ'| over the segments.
+    bounds: CurvatureBounds,
 }
 
 impl From<Spline> for PySpline {
     fn from(inner: Spline) -> Self {
         let states = StateCache::for_pieces(inner.segments.len());
-        PySpline { inner, states }
+        let bounds = CurvatureBounds::of_elastica(&inner.segments);
+        PySpline { inner, states, bounds }
     }
 }
 
@@ -163,7 +166,7 @@ impl PySpline {
         if self.inner.segments.is_empty() {
             return Err(py_err(Error::NoCurve("no spline was found, so there is nothing to query")));
         }
-        Ok((self.states.with(&self.inner), crate::geometry::bounds(&self.inner.segments)))
+        Ok((self.states.with(&self.inner), self.bounds))
     }
     fn column<'py>(&self, py: Python<'py>, j: usize) -> Bound<'py, PyArrayDyn<f64>> {
         let v: Vec<f64> = self.inner.knot_data().iter().map(|k| k[j]).collect();
