@@ -147,7 +147,8 @@ def test_extensionality_a_knot_inserted_on_the_spline_changes_nothing(energy, cl
     assert abs(more.length - sp.length) < 1e-9 * sp.length
     assert abs(more.bending_energy - sp.bending_energy) < 1e-9 * sp.bending_energy
     assert abs(more.sigma - sp.sigma) < 1e-9 * max(sp.sigma, 1.0)
-    s = np.linspace(0, sp.length, 301)
+    # Up to the shorter of the two lengths (they agree to 1e-9, asserted above).
+    s = np.linspace(0, min(sp.length, more.length), 301)
     assert np.max(np.abs(more.point(s) - sp.point(s))) < 1e-9
 
 

@@ -128,9 +128,11 @@ type ProblemArgs<'py> = (
 
 /// A spline from its pickled state: the problem, each segment as
 /// `(x0, y0, theta0, kappa0, dkappa0, length)`, σ, the verdict, status,
-/// iterations and residual.
+/// iterations, residual, whether it switched minimum and the alternative
+/// model it holds.
 #[pyfunction]
-#[pyo3(name = "_spline_from_state", signature = (args, segments, sigma, stable, status, iterations, residual))]
+#[pyo3(name = "_spline_from_state", signature = (args, segments, sigma, stable, status, iterations, residual, switched = false, alternative = None))]
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn spline_from_state(
     args: ProblemArgs<'_>,
     segments: Vec<[f64; 6]>,
@@ -139,6 +141,8 @@ pub(crate) fn spline_from_state(
     status: &str,
     iterations: usize,
     residual: f64,
+    switched: bool,
+    alternative: Option<&str>,
 ) -> PyResult<PySpline> {
     let (points, closed, tangents, corners, energy, sigma_given, total_length) = args;
     let problem = problem(
@@ -156,7 +160,24 @@ pub(crate) fn spline_from_state(
         .collect::<Result<Vec<_>, Error>>()
         .map_err(py_err)?;
     let status = Status::from_name(status).ok_or_else(|| argument_error(format!("unknown status {status:?}")))?;
-    Ok(Spline { problem, segments, sigma, stable, status, iterations, residual, warm: Default::default() }.into())
+    let alternative = match alternative {
+        None => None,
+        Some("scale_invariant") => Some(Model::ScaleInvariant),
+        Some(other) => return Err(argument_error(format!("unknown alternative model {other:?}"))),
+    };
+    Ok(Spline {
+        problem,
+        segments,
+        sigma,
+        stable,
+        status,
+        iterations,
+        residual,
+        switched,
+        alternative,
+        warm: Default::default(),
+    }
+    .into())
 }
 
 impl PySpline {
@@ -191,6 +212,19 @@ impl PySpline {
     #[getter]
     fn message(&self) -> String {
         self.inner.message()
+    }
+    /// Whether this spline, warm-started by :meth:`moved`, is another
+    /// minimum than its predecessor's (that one ceased to be a minimum).
+    #[getter]
+    fn switched(&self) -> bool {
+        self.inner.switched
+    }
+    /// The model whose spline is returned where the requested energy has
+    /// no minimiser through these knots (``"scale_invariant"`` for the free
+    /// length), else None.
+    #[getter]
+    fn alternative(&self) -> Option<&'static str> {
+        self.inner.alternative.map(|m| m.name())
     }
     /// The energy's name, one of ``truespline.MODELS``.
     #[getter]
@@ -452,6 +486,8 @@ impl PySpline {
             s.status.name(),
             s.iterations,
             s.residual,
+            s.switched,
+            s.alternative.map(|m| m.name()),
         )
             .into_pyobject(py)?;
         Ok((f, args))

@@ -25,18 +25,37 @@ pub(super) fn chord_angle(lay: &Layout, i: usize) -> f64 {
     (lay.pts[q][1] - lay.pts[p][1]).atan2(lay.pts[q][0] - lay.pts[p][0])
 }
 
+/// Tangent at `b` of the Catmull–Rom spline: along the chord from `a` to `c`.
+pub(super) fn catmull_rom_tangent(a: [f64; 2], _b: [f64; 2], c: [f64; 2]) -> f64 {
+    (c[1] - a[1]).atan2(c[0] - a[0])
+}
+
+/// Tangent at `b` along the outgoing chord `bc`.
+pub(super) fn chord_tangent(_a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
+    (c[1] - b[1]).atan2(c[0] - b[0])
+}
+
+/// The tangent rules of the starts of the minimum search, the first guess first.
+pub(super) const START_RULES: [fn([f64; 2], [f64; 2], [f64; 2]) -> f64; 3] =
+    [circle_tangent, catmull_rom_tangent, chord_tangent];
+
 /// The first guess of every slot angle (unwrapped along the spline) and
 /// of the closed spline's total turning.
 pub(super) fn guess_angles(lay: &Layout) -> (Vec<f64>, f64) {
+    angles_by(lay, circle_tangent)
+}
+
+/// Every slot angle by `rule` at slots with two segments (given tangents
+/// kept), the natural-cubic rule at natural ends, unwrapped along the
+/// spline, and the closed spline's total turning.
+pub(super) fn angles_by(lay: &Layout, rule: fn([f64; 2], [f64; 2], [f64; 2]) -> f64) -> (Vec<f64>, f64) {
     let ns = lay.slots.len();
     let mut theta = vec![f64::NAN; ns];
     // Given tangents and circle tangents at slots with two segments.
     for (k, s) in lay.slots.iter().enumerate() {
         theta[k] = match (s.fixed, s.inc, s.out) {
             (Some(t), _, _) => t,
-            (None, Some(i), Some(o)) => {
-                circle_tangent(lay.pts[lay.segs[i][0]], lay.pts[lay.segs[o][0]], lay.pts[lay.segs[o][1]])
-            }
+            (None, Some(i), Some(o)) => rule(lay.pts[lay.segs[i][0]], lay.pts[lay.segs[o][0]], lay.pts[lay.segs[o][1]]),
             _ => f64::NAN,
         };
     }

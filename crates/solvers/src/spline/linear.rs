@@ -271,6 +271,79 @@ impl Bordered {
         Some(self.solve_rhs(&minus, 0.0, false)?.0)
     }
 
+    /// The symmetric part of `A` (σ fixed, border dropped) with `λ` added
+    /// to the diagonal of every free slot: `sym(A) + λI` of the
+    /// trust-region subproblem (clamped rows stay `δθ_k = 0`).
+    pub(super) fn sym_shifted(&self, lambda: f64) -> Bordered {
+        let n = self.diag.len();
+        let mut m = Bordered::new(n, self.cyclic, false, self.fixed.clone());
+        for i in 0..n {
+            let shift = if self.fixed[i] { 0.0 } else { lambda };
+            if self.cyclic {
+                let v = 0.5 * (self.col0[i] + self.row0[i]);
+                m.col0[i] = if i == 0 { self.col0[0] + shift } else { v };
+                m.row0[i] = if i == 0 { self.col0[0] + shift } else { v };
+            }
+            if !(self.cyclic && i == 0) {
+                m.diag[i] = self.diag[i] + shift;
+            }
+            if i + 1 < n && !(self.cyclic && i == 0) {
+                let v = 0.5 * (self.lower[i + 1] + self.upper[i]);
+                (m.lower[i + 1], m.upper[i]) = (v, v);
+            }
+        }
+        m
+    }
+
+    /// Whether slot `k` is clamped.
+    pub(super) fn is_fixed(&self, k: usize) -> bool {
+        self.fixed[k]
+    }
+
+    /// `A x` (σ fixed).
+    pub(super) fn mul(&self, x: &[f64]) -> Vec<f64> {
+        let o = self.offset();
+        let n = self.diag.len();
+        let mut y = vec![0.0; n];
+        for r in o..n {
+            y[r] = self.diag[r] * x[r];
+            if r > o {
+                y[r] += self.lower[r] * x[r - 1];
+            }
+            if r + 1 < n {
+                y[r] += self.upper[r] * x[r + 1];
+            }
+        }
+        if self.cyclic {
+            for r in 0..n {
+                y[r] += self.col0[r] * x[0];
+            }
+            y[0] += (1..n).map(|c| self.row0[c] * x[c]).sum::<f64>();
+        }
+        y
+    }
+
+    /// Largest row sum of `|A|`: every eigenvalue of `sym(A)` lies in
+    /// `[−g, g]` (Gershgorin).
+    pub(super) fn gershgorin(&self) -> f64 {
+        let n = self.diag.len();
+        let ones = vec![1.0; n];
+        let abs = Bordered {
+            lower: self.lower.iter().map(|v| v.abs()).collect(),
+            diag: self.diag.iter().map(|v| v.abs()).collect(),
+            upper: self.upper.iter().map(|v| v.abs()).collect(),
+            col0: self.col0.iter().map(|v| v.abs()).collect(),
+            row0: self.row0.iter().map(|v| v.abs()).collect(),
+            ..self.clone()
+        };
+        abs.mul(&ones).into_iter().fold(0.0, f64::max)
+    }
+
+    /// `A⁻¹ b` with σ fixed.
+    pub(super) fn solve_for(&self, b: &[f64]) -> Option<Vec<f64>> {
+        Some(self.solve_rhs(b, 0.0, false)?.0)
+    }
+
     /// Inertia of the symmetric part of `A` (σ fixed): `LDLᵀ` of the
     /// tridiagonal core (Sylvester), plus the sign of the Schur complement
     /// of slot 0 when cyclic (Haynsworth). A pivot within `tol` of the

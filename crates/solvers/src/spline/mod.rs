@@ -55,6 +55,7 @@
 //! and `1 + (2σ/L) dL/dσ > 0` (the matrix determinant lemma).
 //! `dL/dσ` along the branch comes from the same tridiagonal system.
 
+mod descent;
 mod guess;
 mod layout;
 mod linear;
@@ -69,7 +70,8 @@ pub use problem::SplineProblem;
 pub use result::{Spline, WarmStart};
 
 use crate::problem::{Model, Status};
-use guess::{circle_sigma, guess_angles, guess_segments};
+use descent::{chord_segments, descend};
+use guess::{angles_by, circle_sigma, guess_angles, guess_segments, START_RULES};
 use layout::{Layout, Side, State};
 use memo::SegMemo;
 use newton::{continuation, max_abs, newton, residuals};
@@ -107,7 +109,7 @@ pub fn solve_spline(problem: &SplineProblem) -> Spline {
     for i in 0..lay.segs.len() {
         st.u[i] = chord_guess(st.start(&lay, i), st.target(&lay, i));
     }
-    run(problem, &lay, st, vec![SegMemo::default(); lay.segs.len()], None)
+    run(problem, &lay, st, vec![SegMemo::default(); lay.segs.len()], None, false)
 }
 
 /// Solve `problem` starting from `previous` (a solved spline through the
@@ -136,7 +138,7 @@ pub fn solve_spline_from(problem: &SplineProblem, previous: &Spline) -> Spline {
                 st.theta[k] = t;
             }
         }
-        let warm = run(problem, &lay, st, w.memo.clone(), Some((previous, w.as_ref())));
+        let warm = run(problem, &lay, st, w.memo.clone(), Some((previous, w.as_ref())), true);
         return if warm.status == Status::NoSolution { solve_spline(problem) } else { warm };
     }
     let lay = Layout::new(problem);
@@ -159,7 +161,7 @@ pub fn solve_spline_from(problem: &SplineProblem, previous: &Spline) -> Spline {
         wrap
     };
     let st = State { theta, u, sigma: previous.sigma * c * c, wrap };
-    let warm = run(problem, &lay, st, vec![SegMemo::default(); lay.segs.len()], None);
+    let warm = run(problem, &lay, st, vec![SegMemo::default(); lay.segs.len()], None, true);
     if warm.status == Status::NoSolution {
         solve_spline(problem)
     } else {
@@ -167,26 +169,43 @@ pub fn solve_spline_from(problem: &SplineProblem, previous: &Spline) -> Spline {
     }
 }
 
-/// The Newton stages of each energy from the first guess `st`: the direct
-/// Newton (from the chord guesses, then from polished segments); where it
-/// fails or ends on an unstable spline, a second start: a spline that
-/// converges (the scale-invariant one, else the tension spline at σ = 1 at
-/// unit mean chord) continued along σ (tension, free) or the length (fixed
-/// length), or for the scale-invariant energy the tension spline at σ = 1
-/// as Newton's start. Of the splines found, a stable one is preferred, then
-/// the one of least energy. `prev`: the spline warm-started from, whose
-/// segments and verified ends are kept where a segment did not change.
+/// Where the search ended: the spline's state and verdict, and whether it
+/// is another minimum than the one warm-started from, or another model's
+/// spline (no minimiser of the problem's own energy was found).
+struct Found {
+    state: State,
+    stable: Option<bool>,
+    switched: bool,
+    alternative: Option<Model>,
+}
+
+/// The search for the least-energy local minimum from the first guess `st`.
+///
+/// 1. The direct global Newton (from `st`, then from polished segments).
+///    Following a previous spline (`follow`), a stable result is the minimum the user is on
+///    and is returned at once.
+/// 2. Descents of the reduced energy ([`descent`]) from the direct result
+///    where it is not a minimum (along its negative mode), and, cold, from
+///    the circle, Catmull–Rom and chord tangents ([`guess::START_RULES`]).
+///    σ given (tension, free): directly. Scale-invariant: the tension
+///    minima along σ to `σ = B/L` (the minimum over σ of `T(σ)²/4σ`,
+///    `T(σ)` the tension minimum, equals the least `L·B`). Fixed length:
+///    along σ to `ΣL_i = L` (`L(σ)` falls with σ), continued along the
+///    length beyond σ's reach.
+/// 3. Of the minima found, the least energy; the free length without a
+///    minimum returns the scale-invariant spline, named.
 fn run(
     problem: &SplineProblem,
     lay: &Layout,
     st: State,
     mut memo: Vec<SegMemo>,
     prev: Option<(&Spline, &Warm)>,
+    follow: bool,
 ) -> Spline {
     let side = side_of(problem, lay);
     let (mut used, mut res) = (0, f64::INFINITY);
-    let mut found: Vec<(State, Option<bool>)> = Vec::new();
     let memo = &mut memo;
+    let model = problem.model;
     let attempt = |mut init: State, side: Side, used: &mut usize, res: &mut f64, memo: &mut Vec<SegMemo>| {
         let (it, good, r) = newton(lay, &mut init, side, MAX_NEWTON, memo);
         *used += it;
@@ -200,58 +219,160 @@ fn run(
             direct = attempt(polished, side, &mut used, &mut res, memo);
         }
     }
+    let mut found: Vec<Found> = Vec::new();
+    let mut from_saddle = None;
     if let Some(d) = direct {
-        let verdict = stability(lay, &d, problem.model, memo);
-        if verdict != Some(false) {
-            return finish(problem, lay, Some((d, verdict)), used, res, memo, prev);
+        let verdict = stability(lay, &d, model, memo);
+        if verdict == Some(true) && follow {
+            let f = Found { state: d, stable: verdict, switched: false, alternative: None };
+            return finish(problem, lay, Some(f), used, res, memo, prev);
         }
-        found.push((d, verdict));
-    }
-    // The second start.
-    let starts: &[(f64, Side)] = match side {
-        Side::ScaleInvariant => &[(1.0, Side::Given)],
-        _ => &[(circle_sigma(lay), Side::ScaleInvariant), (1.0, Side::Given)],
-    };
-    let mut base = None;
-    for &(sigma, side0) in starts {
-        let mut cand = State { sigma, ..st.clone() };
-        if guess_segments(lay, &mut cand) {
-            if let Some(c) = attempt(cand, side0, &mut used, &mut res, memo) {
-                base = Some(c);
-                break;
-            }
+        if verdict != Some(true) {
+            from_saddle = Some(d.clone());
         }
+        found.push(Found { state: d, stable: verdict, switched: false, alternative: None });
     }
-    if let Some(mut cont) = base {
-        let reached = match side {
-            Side::ScaleInvariant => attempt(cont, side, &mut used, &mut res, memo),
-            _ => {
-                let (from, to) = match side {
-                    Side::Length(total) => (cont.u.iter().map(|u| u[2]).sum(), total),
-                    _ => (cont.sigma, st.sigma),
-                };
-                let step = |trial: &mut State, p: f64| match side {
-                    Side::Length(_) => Side::Length(p),
-                    _ => {
-                        trial.sigma = p;
-                        Side::Given
-                    }
-                };
-                let (ok, r) = continuation(lay, &mut cont, from, to, step, &mut used, memo);
-                res = res.min(r);
-                ok.then_some(cont)
-            }
+    // The starts of the descents: the saddle (or the warm state), then the rules.
+    let mut starts: Vec<State> = from_saddle.into_iter().collect();
+    if follow {
+        starts.push(st.clone());
+    }
+    let have_min = found.iter().any(|f| f.stable == Some(true));
+    for (j, rule) in START_RULES.iter().enumerate() {
+        if j == 0 && have_min {
+            continue; // the direct Newton started there and found a minimum
+        }
+        let (theta, wrap) = angles_by(lay, *rule);
+        let mut s = State { theta, u: st.u.clone(), sigma: st.sigma, wrap };
+        chord_segments(lay, &mut s);
+        starts.push(s);
+    }
+    let switched = follow;
+    for start in starts {
+        let minimum = match side {
+            Side::Given => descend_given(lay, start, model, memo, &mut used),
+            Side::ScaleInvariant | Side::Length(_) => along_sigma(lay, start, side, model, memo, &mut used),
         };
-        if let Some(c) = reached {
-            let verdict = stability(lay, &c, problem.model, memo);
-            found.push((c, verdict));
+        if let Some(state) = minimum {
+            found.push(Found { state, stable: Some(true), switched, alternative: None });
+            if switched {
+                break; // the nearest minimum is the one the user moves to
+            }
         }
     }
-    let energy = |s: &State| objective(lay, s, problem.model);
-    let best = found
-        .into_iter()
-        .min_by(|a, b| (a.1 != Some(true)).cmp(&(b.1 != Some(true))).then(energy(&a.0).total_cmp(&energy(&b.0))));
+    if model == Model::Free && !found.iter().any(|f| f.stable == Some(true)) {
+        let mut s = st.clone();
+        s.sigma = circle_sigma(lay);
+        chord_segments(lay, &mut s);
+        if let Some(state) = along_sigma(lay, s, Side::ScaleInvariant, Model::ScaleInvariant, memo, &mut used) {
+            let f = Found { state, stable: Some(false), switched: false, alternative: Some(Model::ScaleInvariant) };
+            return finish(problem, lay, Some(f), used, res, memo, prev);
+        }
+    }
+    let energy = |s: &State| objective(lay, s, model);
+    let best = found.into_iter().min_by(|a, b| {
+        (a.stable != Some(true)).cmp(&(b.stable != Some(true))).then(energy(&a.state).total_cmp(&energy(&b.state)))
+    });
     finish(problem, lay, best, used, res, memo, prev)
+}
+
+/// A descent at the given σ of `start`: the minimum, converged, if one is reached.
+fn descend_given(
+    lay: &Layout,
+    mut start: State,
+    model: Model,
+    memo: &mut [SegMemo],
+    used: &mut usize,
+) -> Option<State> {
+    let verdict = |s: &State, m: &mut [SegMemo]| stability(lay, s, model, m);
+    descend(lay, &mut start, memo, used, verdict).then_some(start)
+}
+
+/// Most tension minima evaluated along σ by [`along_sigma`].
+const MAX_SIGMA_STEPS: usize = 60;
+
+/// The scale-invariant or fixed-length minimum from the tension minima
+/// along σ: `h(σ) = σ − B/L` (scale-invariant) or `L − L(σ)` (fixed
+/// length), both rising with σ, bracketed by factors of 4 from `start`'s σ
+/// and narrowed by the Illinois rule to `|h| ≤ 1e-7`, then converged by the
+/// global Newton with the side equation and checked by the model's own
+/// stability verdict. Fixed length beyond the σ ≥ 0 tension minima
+/// (longer than the least-σ one found) is continued along the length.
+fn along_sigma(
+    lay: &Layout,
+    start: State,
+    side: Side,
+    model: Model,
+    memo: &mut [SegMemo],
+    used: &mut usize,
+) -> Option<State> {
+    let tension = Model::Tension { sigma: 1.0 };
+    let h = |s: &State| -> f64 {
+        let len: f64 = s.u.iter().map(|u| u[2]).sum();
+        match side {
+            Side::Length(total) => total - len,
+            _ => s.sigma - s.ends(lay).map_or(f64::NAN, |e| e.iter().map(|e| e.energy).sum::<f64>()) / len,
+        }
+    };
+    let at = |sigma: f64, from: &State, memo: &mut [SegMemo], used: &mut usize| {
+        let s = descend_given(lay, State { sigma, ..from.clone() }, tension, memo, used)?;
+        let v = h(&s);
+        v.is_finite().then_some((s, v))
+    };
+    let sigma0 = if start.sigma > 0.0 { start.sigma } else { 1.0 };
+    let (mut a, mut ha) = at(sigma0, &start, memo, used)?;
+    let (mut b, mut hb) = (a.clone(), ha);
+    let mut steps = 0;
+    // Bracket: a with h ≤ 0, b with h ≥ 0.
+    while (ha > 0.0) == (hb > 0.0) && steps < MAX_SIGMA_STEPS {
+        steps += 1;
+        let (from, up) = if ha > 0.0 { (&a, false) } else { (&b, true) };
+        let sigma = if up { from.sigma * 4.0 } else { from.sigma / 4.0 };
+        let next = if (1e-8..=1e8).contains(&sigma) { at(sigma, from, memo, used) } else { None };
+        let Some((s, v)) = next else {
+            // Fixed length longer than σ's reach: continue along the length.
+            let Side::Length(total) = side else { return None };
+            let mut cont = if ha > 0.0 { a } else { b };
+            let from_len: f64 = cont.u.iter().map(|u| u[2]).sum();
+            let step = |_: &mut State, p: f64| Side::Length(p);
+            let (ok, _) = continuation(lay, &mut cont, from_len, total, step, used, memo);
+            return (ok && stability(lay, &cont, model, memo) == Some(true)).then_some(cont);
+        };
+        if up {
+            if v <= 0.0 {
+                (a, ha) = (s.clone(), v);
+            }
+            (b, hb) = (s, v);
+        } else {
+            if v > 0.0 {
+                (b, hb) = (s.clone(), v);
+            }
+            (a, ha) = (s, v);
+        }
+    }
+    // Illinois in log σ.
+    let (mut side_a, mut side_b) = (0u8, 0u8);
+    let mut best = if ha.abs() < hb.abs() { a.clone() } else { b.clone() };
+    while steps < MAX_SIGMA_STEPS && ha.abs().min(hb.abs()) > 1e-7 {
+        steps += 1;
+        let (la, lb) = (a.sigma.ln(), b.sigma.ln());
+        let (wa, wb) = (if side_a >= 2 { 0.5 } else { 1.0 }, if side_b >= 2 { 0.5 } else { 1.0 });
+        let t = (wb * hb * la - wa * ha * lb) / (wb * hb - wa * ha);
+        let sigma = if t.is_finite() && t > la.min(lb) && t < la.max(lb) { t.exp() } else { (0.5 * (la + lb)).exp() };
+        let from = if (sigma.ln() - la).abs() < (sigma.ln() - lb).abs() { a.clone() } else { b.clone() };
+        let Some((s, v)) = at(sigma, &from, memo, used) else { break };
+        if v <= 0.0 {
+            (a, ha, side_a, side_b) = (s.clone(), v, 0, side_b + 1);
+        } else {
+            (b, hb, side_b, side_a) = (s.clone(), v, 0, side_a + 1);
+        }
+        if v.abs() <= ha.abs().min(hb.abs()) {
+            best = s;
+        }
+    }
+    let (it, good, _) = newton(lay, &mut best, side, MAX_NEWTON, memo);
+    *used += it;
+    (good && stability(lay, &best, model, memo) == Some(true)).then_some(best)
 }
 
 /// The side equation of the problem's energy.
@@ -282,7 +403,7 @@ fn objective(lay: &Layout, st: &State, model: Model) -> f64 {
 fn finish(
     problem: &SplineProblem,
     lay: &Layout,
-    found: Option<(State, Option<bool>)>,
+    found: Option<Found>,
     iterations: usize,
     residual: f64,
     memo: &mut Vec<SegMemo>,
@@ -296,9 +417,11 @@ fn finish(
         status: Status::NoSolution,
         iterations,
         residual,
+        switched: false,
+        alternative: None,
         warm: WarmStart::default(),
     };
-    let Some((st, stable)) = found else {
+    let Some(Found { state: st, stable, switched, alternative }) = found else {
         return failed(iterations, residual);
     };
     let c = lay.scale;
@@ -332,14 +455,26 @@ fn finish(
     }
     let residual =
         st.memo_ends(lay, memo).map_or(f64::NAN, |e| max_abs(&residuals(lay, &st, &e, side_of(problem, lay))));
-    let status = match (problem.model.has_stability(), stable) {
-        (true, Some(true)) | (false, _) => Status::Ok,
-        (true, _) => Status::NoStableMinimizer,
+    let status = match (problem.model.has_stability(), stable, alternative) {
+        (_, _, Some(_)) => Status::NoStableMinimizer,
+        (true, Some(true), _) | (false, _, _) => Status::Ok,
+        (true, _, _) => Status::NoStableMinimizer,
     };
     let sigma = st.sigma / (c * c);
     let warm =
         WarmStart(Some(Arc::new(Warm { origin: lay.origin, scale: c, state: st, memo: std::mem::take(memo), ends })));
-    Spline { problem: problem.clone(), segments, sigma, stable, status, iterations, residual, warm }
+    Spline {
+        problem: problem.clone(),
+        segments,
+        sigma,
+        stable,
+        status,
+        iterations,
+        residual,
+        switched,
+        alternative,
+        warm,
+    }
 }
 
 /// Relative tolerance of the final check in the caller's frame: positions

@@ -29,6 +29,14 @@ pub struct Spline {
     pub iterations: usize,
     /// Largest residual at the end, in the unit-mean-chord frame.
     pub residual: f64,
+    /// Warm-started: the minimum followed from the previous spline ceased
+    /// to be one (or its Newton failed), and this is the minimum the
+    /// descent from there reached.
+    pub switched: bool,
+    /// `Some(model)`: no minimiser of the problem's energy was found (the
+    /// free length, where a segment lowers `∫κ²` by growing), and the
+    /// segments are `model`'s spline through the same knots instead.
+    pub alternative: Option<Model>,
     /// What [`solve_spline_from`](super::solve_spline_from) starts from (empty for a spline built
     /// from its parts; not part of its value: `==` ignores it).
     pub warm: WarmStart,
@@ -165,16 +173,33 @@ impl Spline {
         let n = self.problem.knots.len();
         let kind = if self.problem.closed { "closed" } else { "open" };
         let name = self.problem.model.name();
-        match self.status {
-            Status::Ok => {
+        let switched = if self.switched {
+            "; the minimum followed from the previous spline ceased to be one, so this is the minimum reached \
+             from there"
+        } else {
+            ""
+        };
+        match (self.status, self.alternative) {
+            (_, Some(alt)) => format!(
+                "no {kind} {name} spline through {n} knots is a local minimum: with the length free a segment \
+                 lowers its bending energy by growing a loop, so no curve of least energy exists (Horn; Levien's \
+                 MEC); returned instead: the {} spline through the same knots, a bounded minimum ({} Newton and \
+                 descent iteration(s))",
+                alt.name(),
+                self.iterations
+            ),
+            (Status::Ok, None) => {
                 let verdict = match self.stable {
                     Some(true) => "a strict local minimum of its energy",
                     Some(false) => "stationary but not a local minimum of its energy (a saddle)",
                     None => "stationary; whether it is a local minimum is undecided (degenerate second variation)",
                 };
-                format!("{kind} {name} spline through {n} knots in {} Newton iteration(s); {verdict}", self.iterations)
+                format!(
+                    "{kind} {name} spline through {n} knots in {} Newton and descent iteration(s); {verdict}{switched}",
+                    self.iterations
+                )
             }
-            Status::NoStableMinimizer => format!(
+            (Status::NoStableMinimizer, None) => format!(
                 "the {kind} {name} spline through {n} knots found is stationary but {}: {}",
                 if self.stable.is_none() { "its stability is undecided" } else { "not a strict local minimum" },
                 match self.problem.model {
@@ -185,10 +210,10 @@ impl Spline {
                     _ => "a curve of lower energy of the same length exists next to it",
                 }
             ),
-            Status::NoSolution => format!(
-                "no {kind} {name} spline was found through these {n} knots: Newton's method did not converge in \
-                 {} iterations from the circle-through-three-knots guess and its continuations (largest residual \
-                 {:.3e} at unit mean chord){}",
+            (Status::NoSolution, None) => format!(
+                "no {kind} {name} spline was found through these {n} knots: neither Newton's method nor the descent \
+                 of the energy from the circle, Catmull-Rom and chord tangents converged in {} iterations (largest \
+                 residual {:.3e} at unit mean chord){}",
                 self.iterations,
                 self.residual,
                 match self.problem.model {
