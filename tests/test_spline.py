@@ -284,3 +284,44 @@ def test_cli_json_contract_and_errors(tmp_path):
     ):
         r = cli("spline", *bad)
         assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1 and "Traceback" not in r.stderr, bad
+
+
+# The minimum, not a stationary point (the Rust suite checks it against
+# Brunnett–Wendt's reduced energy, crates/solvers/tests/spline_minimum.rs).
+SIX = [(0, 0), (1, 1), (2, 0.5), (3, 1.5), (4, 0), (5, 1)]
+
+
+def test_six_plain_knots_give_a_stable_spline_below_spiro():
+    sp = ts.spline(SIX)
+    assert sp.status == "ok" and sp.stable is True, sp.message
+    # libspiro's curve through the same knots has ∫κ² = 15.3 (issue 24's figure).
+    assert sp.bending_energy < 15.3
+    si = ts.spline(SIX, energy="scale_invariant")
+    assert si.status == "ok" and si.stable is True, si.message
+
+
+def test_free_length_without_a_minimum_returns_the_named_alternative():
+    free = ts.spline(SIX, energy="free")
+    si = ts.spline(SIX, energy="scale_invariant")
+    assert free.status == "no_stable_minimizer" and free.alternative == "scale_invariant"
+    assert "scale_invariant spline" in free.message
+    assert abs(free.bending_energy - si.bending_energy) < 1e-9 * si.bending_energy
+    # The curve still meets every knot (the final check of the solver).
+    ends = np.array([seg.point(seg.length) for seg in free.segments])
+    assert np.max(np.abs(ends - np.array(SIX[1:]))) < 1e-9
+    # Pickling keeps the alternative.
+    back = pickle.loads(pickle.dumps(free))
+    assert back.alternative == "scale_invariant" and back.status == free.status
+
+
+def test_a_drag_follows_the_minimum_continuously():
+    pts = np.array(SIX, dtype=float)
+    sp = ts.spline(pts)
+    for step in range(30):
+        pts[3, 1] += 0.01
+        nxt = sp.moved(3, pts[3, 0], pts[3, 1])
+        assert nxt.stable is True, nxt.message
+        # On the same minimum the energy moves by O(move): |ΔE| ≤ C·0.01.
+        if not nxt.switched:
+            assert abs(nxt.total_energy - sp.total_energy) < 2.0, (step, nxt.total_energy, sp.total_energy)
+        sp = nxt

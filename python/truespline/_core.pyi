@@ -254,6 +254,10 @@ def tension_objective(start: _Pose, end: _Pose, sigma: float, branch: str, t: li
 @final
 class Spline:
     @property
+    def switched(self) -> bool: ...
+    @property
+    def alternative(self) -> Optional[str]: ...
+    @property
     def status(self) -> str: ...
     @property
     def message(self) -> str: ...
@@ -330,4 +334,6 @@ def _spline_from_state(
     status: str,
     iterations: int,
     residual: float,
+    switched: bool = False,
+    alternative: Optional[str] = None,
 ) -> Spline: ...

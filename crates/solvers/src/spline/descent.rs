@@ -23,6 +23,7 @@ use super::segment::{chord_guess, polish, SegLin};
 use super::stability::segment_stability;
 use super::MAX_NEWTON;
 use crate::tension::solve_tension;
+use std::f64::consts::TAU;
 use truespline_core::{CurveState, Pose};
 
 /// Most trust-region iterations of one descent.
@@ -79,7 +80,11 @@ fn relax(lay: &Layout, st: &mut State) -> Option<Point> {
         let lin = match done {
             Some(l) => l,
             None => {
-                st.u[i] = segment_minimiser(start, target, st.sigma)?;
+                let (u, turns) = segment_minimiser(start, target, st.sigma)?;
+                if turns != 0.0 {
+                    rewind(lay, st, i, turns);
+                }
+                st.u[i] = u;
                 match segment_stability(lay, st, i, false)? {
                     (0, _, lin) => lin,
                     _ => return None,
@@ -92,17 +97,32 @@ fn relax(lay: &Layout, st: &mut State) -> Option<Point> {
     Some(point(lay, st, &ends, &lins))
 }
 
-/// The least-energy two-pose curve from `start` to `target` whose end angle
-/// is `target[2]` itself (not a whole turn away), polished to the
-/// segment's tolerance.
-fn segment_minimiser(start: Pose, target: [f64; 3], sigma: f64) -> Option<[f64; 3]> {
+/// The least-energy two-pose curve from `start` to the point and direction
+/// of `target` (Brunnett–Wendt, every winding), polished to the segment's
+/// tolerance: its `(κ0, κ0', L)` and the whole turns `2πk` by which its end
+/// angle differs from `target[2]`.
+fn segment_minimiser(start: Pose, target: [f64; 3], sigma: f64) -> Option<([f64; 3], f64)> {
     let end = Pose::new(target[0], target[1], target[2]);
     let found = solve_tension(start, end, sigma.max(0.0), SEGMENT_PERIODS).ok()?;
     found.solutions.iter().find_map(|s| {
         let c = s.curve;
-        let u = polish(start, target, sigma, [c.kappa0(), c.dkappa0(), c.length()])?;
-        Some(u)
+        let turns = ((c.end().theta - target[2]) / TAU).round() * TAU;
+        let aim = [target[0], target[1], target[2] + turns];
+        Some((polish(start, aim, sigma, [c.kappa0(), c.dkappa0(), c.length()])?, turns))
     })
+}
+
+/// Segment `i` ends `turns` (whole turns) further round: every slot angle
+/// from its end on moves by `turns`, and a closed spline's total turning
+/// with them, so that every other segment keeps its own turning.
+fn rewind(lay: &Layout, st: &mut State, i: usize, turns: f64) {
+    let b = lay.segs[i][3];
+    if !(lay.cyclic && b == 0) {
+        st.theta[b..].iter_mut().for_each(|t| *t += turns);
+    }
+    if lay.cyclic {
+        st.wrap += turns;
+    }
 }
 
 /// The reduced energy, moments and slot matrix at `st` (segments relaxed).

@@ -315,8 +315,8 @@ impl Bordered {
             }
         }
         if self.cyclic {
-            for r in 0..n {
-                y[r] += self.col0[r] * x[0];
+            for (yr, c) in y.iter_mut().zip(&self.col0) {
+                *yr += c * x[0];
             }
             y[0] += (1..n).map(|c| self.row0[c] * x[c]).sum::<f64>();
         }

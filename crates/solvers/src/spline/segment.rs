@@ -10,6 +10,11 @@ const POLISH_NEWTON: usize = 40;
 const POLISH_BACKTRACK: usize = 30;
 /// The polish has converged at this end error (unit mean chord).
 const POLISH_TOL: f64 = 1e-13;
+/// Where no step lowers the end error any more, it is accepted below this:
+/// the rounding floor of the closed form's end on segments of a few mean
+/// chords with turns of several radians (seen at 1.04e-13), far below the
+/// spline's [`SPLINE_TOL`](super::SPLINE_TOL) after the global Newton.
+const POLISH_FLOOR: f64 = 1e-11;
 
 /// Forward-difference step for `v`: `sqrt(ε)` relative (the closed form is
 /// accurate to a few ulp, so the derivative is good to ~1e-8, which keeps
@@ -320,7 +325,7 @@ pub(super) fn polish(start: Pose, target: [f64; 3], sigma: f64, mut u: [f64; 3])
             break;
         }
     }
-    (phi.sqrt() < POLISH_TOL).then_some(u)
+    (phi.sqrt() < POLISH_FLOOR).then_some(u)
 }
 
 #[cfg(test)]
