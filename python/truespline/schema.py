@@ -227,6 +227,11 @@ class SplineResponse(_Model):
     knots: list[KnotModel]
     segments: list[SegmentModel]
     path: Optional[str] = None
+    #: The model whose spline is returned where the requested energy has no
+    #: minimum (``"scale_invariant"`` for the free length), else null.
+    alternative: Optional[str] = None
+    #: A warm solve (the editor's drag) left the minimum it followed.
+    switched: bool = False
 
 
 class SplineRequest(SplineProblemModel):
@@ -280,6 +285,8 @@ def spline_json(sp, problem: SplineProblemModel, samples: int | None = None, pat
             stable=sp.stable,
             knots=knots,
             segments=segments,
+            alternative=sp.alternative,
+            switched=sp.switched,
             **extra,
         )
     )

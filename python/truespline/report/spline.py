@@ -74,7 +74,7 @@ def build(out_dir: str) -> str:
         sp = spline(base_pts, energy=energy)
         c = sp.segments[2]
         more = spline(np.insert(base_pts, 3, c.point(0.37 * c.length), axis=0), energy=energy)
-        s = np.linspace(0, sp.length, 301)
+        s = np.linspace(0, min(sp.length, more.length), 301)  # the lengths agree to rounding
         ext.append(
             [
                 energy,
