@@ -38,6 +38,12 @@
 //! continued from a spline that converges (the scale-invariant one, else
 //! the tension spline at σ = 1) along σ or the total length.
 //!
+//! **The minimum.** A stationary spline may be a saddle; the answer is the
+//! least-energy local minimum found by [`descent`] (a trust-region Newton
+//! on the energy reduced to the knot angles) from the direct result and
+//! from several first tangents, the scale-invariant and fixed-length
+//! energies along the tension minima in σ (see [`run`]).
+//!
 //! The problem is solved in the frame where the mean chord is 1 (σ scales
 //! as 1/c², κ as 1/c, κ' as 1/c²), so the solution scales with the data.
 //!
