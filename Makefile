@@ -13,7 +13,7 @@ STAMP  := $(VENV)/.deps-stamp
 BUILT  := $(VENV)/.built-stamp
 SOURCES := $(shell find crates python -name '*.rs' -o -name '*.py' -o -name 'Cargo.toml' 2>/dev/null) Cargo.toml pyproject.toml
 
-.PHONY: all build demo test test-rust test-python chromium bench lint docs clean libspiro fuzz
+.PHONY: all build demo test test-full test-rust test-python chromium bench lint docs clean libspiro fuzz
 
 all: build
 
@@ -52,6 +52,9 @@ test-python: build chromium libspiro
 	$(PY) -m pytest -q
 
 test: test-rust test-python
+
+# The long tier: every test, then the robustness campaigns at full size.
+test-full: test fuzz
 
 # The nightly-size robustness campaign: 10^5 examples per public Python
 # function (hypothesis) and per solver entry point (proptest). `make test`
