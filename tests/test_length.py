@@ -1,7 +1,7 @@
 """Kallay's fixed-length problem (solve_length): end conditions by the RK8
 reference, dE/dL = −σ, Horn's curve at its own length, agreement with a
-direct discretised minimisation (SciPy SLSQP on 400 links, second-order
-discretisation), bad input and the CLI."""
+direct discretised minimisation (400 links, second-order discretisation,
+by the tests' own Newton method), bad input and the CLI."""
 
 import json
 import math
@@ -9,9 +9,9 @@ import re
 
 import numpy as np
 import pytest
-from scipy.optimize import minimize
 
 import truespline as ts
+from constrained import local_minimum
 from reference import end_errors_by_ode
 from truespline.cli import main
 
@@ -66,52 +66,46 @@ def test_horns_curve_at_its_own_length_has_zero_tension():
 
 
 def discrete_minimum(s, e, length, n=400):
-    """SLSQP on angles Ψ_1…Ψ_{n−1} at nodes s_i = i·h (Ψ_0, Ψ_n the data):
-    energy Σ(Ψi − Ψi−1)²/h, end point by the trapezoid rule (both second
-    order), from the linear angles plus a detour that gives room for the
-    length."""
+    """The direct minimisation over angles Ψ_1…Ψ_{n−1} at nodes s_i = i·h
+    (Ψ_0, Ψ_n the data): energy Σ(Ψi − Ψi−1)²/h, end point by the
+    trapezoid rule (both second order), by the tests' Newton method
+    (tests/constrained.py) from the linear angles plus a detour either way
+    that gives room for the length; the cheaper strict local minimum."""
     h = length / n
     d = np.array(e[:2]) - np.array(s[:2])
     w = np.full(n + 1, h)
     w[0] = w[-1] = h / 2
+    diff = np.diff(np.eye(n + 1), axis=0)[:, 1:-1]  # ΔΨ as a function of the inner angles
 
     def full(x):
         return np.concatenate([[s[2]], x, [e[2]]])
 
-    def energy(x):
-        return float(np.sum(np.diff(full(x)) ** 2) / h)
+    def cons(x):
+        p, wi = full(x), w[1:-1]
+        c = np.array([w @ np.cos(p) - d[0], w @ np.sin(p) - d[1]])
+        return c, np.vstack([-wi * np.sin(x), wi * np.cos(x)]), [np.diag(-wi * np.cos(x)), np.diag(-wi * np.sin(x))]
 
-    def energy_grad(x):
-        p = full(x)
-        g = 2 * np.diff(p) / h
-        return g[:-1] - g[1:]
-
-    cons = [
-        {
-            "type": "eq",
-            "fun": lambda x: np.array([w @ np.cos(full(x)) - d[0], w @ np.sin(full(x)) - d[1]]),
-            "jac": lambda x: np.vstack([-w[1:-1] * np.sin(x), w[1:-1] * np.cos(x)]),
-        }
-    ]
     best = None
     e2 = s[2] + math.remainder(e[2] - s[2], 2 * math.pi)
     for amp in (1.5, -1.5):
         t = np.linspace(0, 1, n + 1)[1:-1]
-        x0 = s[2] + (e2 - s[2]) * t + amp * np.sin(2 * math.pi * t)
-        r = minimize(
-            energy, x0, jac=energy_grad, constraints=cons, method="SLSQP", options={"maxiter": 500, "ftol": 1e-14}
+        r = local_minimum(
+            lambda x: float(np.sum(np.diff(full(x)) ** 2) / h),
+            lambda x: 2 * diff.T @ np.diff(full(x)) / h,
+            lambda x: 2 * diff.T @ diff / h,
+            s[2] + (e2 - s[2]) * t + amp * np.sin(2 * math.pi * t),
+            cons,
+            scale=length,
         )
-        if r.success and np.abs(cons[0]["fun"](r.x)).max() < 1e-9 and (best is None or r.fun < best.fun):
+        if r is not None and r.strict and (best is None or r.fun < best.fun):
             best = r
     return best
 
 
 def test_agrees_with_direct_discretised_minimisation():
-    matched = 0
     for s, e, length in list(problems(12, seed=4))[:6]:
         r = discrete_minimum(s, e, length)
-        if r is None:
-            continue
+        assert r is not None, "the direct minimisation found no strict local minimum"
         ours = ts.solve_length(s, e, length)
         # The discrete local minimum is one of our stable stationary curves, to 1e-4 in energy.
         assert any(abs(x.bending_energy - r.fun) <= 1e-4 * x.bending_energy for x in ours if x.stable is not False), (
@@ -121,8 +115,6 @@ def test_agrees_with_direct_discretised_minimisation():
             r.fun,
             [(x.bending_energy, x.stable) for x in ours],
         )
-        matched += 1
-    assert matched >= 4
 
 
 def test_lengths_at_and_below_the_chord():

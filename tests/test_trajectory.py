@@ -1,6 +1,6 @@
 """Discrete trajectories (Bruckstein & Netravali sections 3–4) against a
-direct constrained minimisation over all angles (SciPy SLSQP, independent
-of our KKT/shooting code), plus the CLI contract and bad input."""
+direct constrained minimisation over all angles (Newton's method in
+tests/constrained.py, independent of our KKT/shooting code), plus the CLI contract and bad input."""
 
 import json
 import math
@@ -9,46 +9,79 @@ import sys
 
 import numpy as np
 import pytest
-from scipy.optimize import minimize
 
 import truespline as ts
+from constrained import local_minimum
 
 
 def cost_fn(kind, weights=None, barrier=None):
-    def f(psi):
+    """The discrete cost C(Ψ) over all angles Ψ0…ΨN, with its gradient and
+    Hessian (analytic; the link differences d = ΔΨ enter through D, the
+    difference matrix)."""
+
+    def terms(psi):
+        # Σ φ(d_i) with φ, φ', φ'' per link.
         d = np.diff(psi)
         if barrier is not None:
             k, m = barrier
-            return float(np.sum(np.abs(d / k) ** m))
-        if weights is not None:
-            return float(np.sum(np.asarray(weights) * d * d))
-        s = float(np.sum(d * d))
+            a = np.abs(d / k)
+            return np.sum(a**m), m * a ** (m - 1) * np.sign(d) / k, m * (m - 1) * a ** (m - 2) / k**2
+        w = np.ones_like(d) if weights is None else np.asarray(weights, dtype=float)
+        return np.sum(w * d * d), 2 * w * d, 2 * w
+
+    def diff_t(v):  # Dᵀv
+        return np.concatenate([[-v[0]], v[:-1] - v[1:], [v[-1]]])
+
+    def f(psi):
+        s = float(terms(psi)[0])
         return s * float(np.sum(np.cos(psi))) if kind == "length" else s
 
+    def grad(psi):
+        s, g1, _ = terms(psi)
+        gs = diff_t(g1)
+        if kind != "length":
+            return gs
+        return np.sum(np.cos(psi)) * gs - s * np.sin(psi)
+
+    def hess(psi):
+        s, g1, g2 = terms(psi)
+        n = len(psi)
+        dm = np.diff(np.eye(n), axis=0)
+        hs = dm.T @ (g2[:, None] * dm)
+        if kind != "length":
+            return hs
+        gs, gc = diff_t(g1), -np.sin(psi)
+        return np.sum(np.cos(psi)) * hs - s * np.diag(np.cos(psi)) + np.outer(gs, gc) + np.outer(gc, gs)
+
+    f.grad, f.hess = grad, hess
     return f
 
 
-def slsqp_minima(links, a, b, f, starts=12, seed=0):
-    """Local minima of f over Ψ1..ΨN−1 with Σ sin Ψ = 0, Σ cos Ψ > 0, from random starts."""
+def direct_minima(links, a, b, f, starts=12, seed=0):
+    """Strict local minima of f over Ψ1..ΨN−1 with Σ sin Ψ = 0, Σ cos Ψ > 0
+    (the tests' own Newton method, tests/constrained.py, which keeps
+    ΔX > 0), from the linear angles, from angles that leave the ends
+    quickly for the chord's direction (ΔX > 0 even where both ends turn
+    away from it), and from random smooth perturbations of both."""
     rng = np.random.default_rng(seed)
     n = links - 1
-    lin = np.linspace(a, b, n + 1)
+    t = np.linspace(0, 1, n + 1)[1:-1]
+    bases = [a + (b - a) * t, a * (1 - t) ** 6 + b * t**6]
     full = lambda x: np.concatenate([[a], x, [b]])
+    inner = lambda v: v[1:-1]
+    cons = lambda x: (np.array([np.sum(np.sin(full(x)))]), np.cos(x)[None, :], [np.diag(-np.sin(x))])
     out = []
     for k in range(starts):
-        x0 = lin[1:-1] + (0 if k == 0 else rng.normal(0, 0.6, n - 1) * np.sin(np.pi * np.arange(1, n) / n))
-        r = minimize(
+        x0 = bases[k % 2] + (0 if k < 2 else rng.normal(0, 0.6, n - 1) * np.sin(np.pi * t))
+        r = local_minimum(
             lambda x: f(full(x)),
+            lambda x: inner(f.grad(full(x))),
+            lambda x: f.hess(full(x))[1:-1, 1:-1],
             x0,
-            method="SLSQP",
-            tol=1e-14,
-            options={"maxiter": 2000, "ftol": 1e-15},
-            constraints=[
-                {"type": "eq", "fun": lambda x: np.sum(np.sin(full(x)))},
-                {"type": "ineq", "fun": lambda x: np.sum(np.cos(full(x)))},
-            ],
+            cons,
+            inside=lambda x: np.sum(np.cos(full(x))) > 0,
         )
-        if r.success and abs(np.sum(np.sin(full(r.x)))) < 1e-10 and np.sum(np.cos(full(r.x))) > 1e-6:
+        if r is not None and r.strict:
             out.append((r.fun, full(r.x)))
     return out
 
@@ -73,14 +106,16 @@ def test_minimiser_matches_direct_constrained_minimisation(kind, weights, barrie
             w = [10.0 if n / 3 <= i <= 2 * n / 3 else 1.0 for i in range(1, n + 1)]
         res = ts.trajectory(links, a, b, cost=kind, weights=w, barrier=barrier)
         f = cost_fn(kind, w, barrier)
-        direct = slsqp_minima(links, a, b, f)
-        assert direct, "SLSQP found nothing to compare with"
+        direct = direct_minima(links, a, b, f)
+        assert direct, "the direct minimisation found nothing to compare with"
         assert res.status == "ok"
         # Our cost is the value of the sequence we return (independently recomputed) ...
         assert abs(f(res.psi) - res.cost) <= 1e-12 * max(1.0, res.cost)
         # ... no direct local minimum is cheaper than our minimiser ...
         assert res.cost <= min(c for c, _ in direct) + 1e-9
-        # ... and each direct local minimum is one of our stable solutions (to SLSQP's accuracy).
+        # ... and each direct local minimum is one of our stable solutions (to
+        # 1e-5: both stop at the rounding level of the cost, √ε in the angles
+        # where the Hessian is small).
         for c, x in direct:
             assert any(s["stable"] and np.max(np.abs(s["psi"] - x)) < 1e-5 for s in res.solutions), (c, x)
 
@@ -253,7 +288,7 @@ def test_batch_fast_path_matches_single_calls():
 A30, B50 = math.radians(30), math.radians(-50)
 
 
-def test_fixed_length_matches_slsqp_with_both_constraints():
+def test_fixed_length_matches_direct_minimisation_with_both_constraints():
     rng = np.random.default_rng(3)
     for links in (6, 10):
         for _ in range(3):
@@ -271,21 +306,34 @@ def test_fixed_length_matches_slsqp_with_both_constraints():
                 assert abs(l * np.sum(np.cos(psi)) - 1) < 1e-10 * l and abs(l * np.sum(np.sin(psi))) < 1e-10 * l
                 assert abs(f(psi) - s["cost"]) <= 1e-12 * s["cost"]
                 np.testing.assert_allclose(s["points"][-1], [1.0, 0.0], atol=1e-10 * l)
+            # The direct minimisation over Ψ1…Ψn−1 with both end conditions.
+            g = cost_fn("scale_invariant")
+            cons = lambda x: (
+                l * np.array([np.sum(np.sin(full(x))), np.sum(np.cos(full(x))) - 1 / l]),
+                l * np.vstack([np.cos(x), -np.sin(x)]),
+                [l * np.diag(-np.sin(x)), l * np.diag(-np.cos(x))],
+            )
+            found = 0
             for k in range(8):
                 x0 = np.linspace(a, b, n)[1:-1] + (0 if k == 0 else rng.normal(0, 0.5, n - 2))
-                r = minimize(
+                r = local_minimum(
                     lambda x: f(full(x)),
+                    lambda x: g.grad(full(x))[1:-1] / l,
+                    lambda x: g.hess(full(x))[1:-1, 1:-1] / l,
                     x0,
-                    method="SLSQP",
-                    options={"maxiter": 2000, "ftol": 1e-15},
-                    constraints=[
-                        {"type": "eq", "fun": lambda x: l * np.sum(np.sin(full(x)))},
-                        {"type": "eq", "fun": lambda x: l * np.sum(np.cos(full(x))) - 1},
-                    ],
+                    cons,
                 )
-                if r.success:
+                if r is not None and r.strict:
+                    found += 1
+                    # No direct minimum is cheaper than the minimiser ...
                     assert res.cost <= r.fun + 1e-9
-                    assert any(np.max(np.abs(s["psi"] - full(r.x))) < 1e-5 for s in res.solutions), r.fun
+                    # ... and each that discretises a smooth curve is listed. The
+                    # solver's starts come from Kallay's continuous curves; random
+                    # starts also reach minima with a link doubling back (a turn of
+                    # 3 rad or more between two links), which are not claimed.
+                    if np.max(np.abs(np.diff(full(r.x)))) < 2.5:
+                        assert any(np.max(np.abs(s["psi"] - full(r.x))) < 1e-5 for s in res.solutions), r.fun
+            assert found, "the direct minimisation found nothing to compare with"
 
 
 def test_fixed_length_multipliers_are_the_cost_sensitivities():
@@ -366,11 +414,11 @@ def test_barrier_minimisers_at_large_turns_match_direct_minimisation(m):
         links = 12
         res = ts.trajectory(links, a, b, barrier=(k, m))
         f = cost_fn("scale_invariant", barrier=(k, m))
-        direct = slsqp_minima(links, a, b, lambda psi: f(psi) / f(np.linspace(a, b, links)), seed=int(m))
-        assert direct, "SLSQP found nothing to compare with"
+        direct = direct_minima(links, a, b, f, seed=int(m))
+        assert direct, "the direct minimisation found nothing to compare with"
         assert res.status == "ok", res.message
         assert abs(f(res.psi) - res.cost) <= 1e-12 * res.cost
-        best = min(c for c, _ in direct) * f(np.linspace(a, b, links))
+        best = min(c for c, _ in direct)
         assert res.cost <= best * (1 + 1e-9)
         for _, x in direct:
             assert any(s["stable"] and np.max(np.abs(s["psi"] - x)) < 1e-4 for s in res.solutions), x
