@@ -103,6 +103,46 @@ def random_segments(seed: int = 20261214) -> dict[str, np.ndarray]:
     return fam
 
 
+def degenerate_segments(n: int, seed: int = 20261219) -> dict[str, np.ndarray]:
+    """Rows (sigma, kappa0, dkappa0, length), ``n`` per degenerate limit of
+    the closed form, with the small quantity log-uniform down to the
+    subnormal range (1e-320): where it is squared it underflows.
+
+    near_circle   κ0² = σ (as rounded), κ0' tiny: R ≈ 2|κ0'|, k² ≈ 0.
+    near_line     σ = 0, κ0 and κ0' tiny (one of them may be 0).
+    tense_line    σ ≠ 0, κ0 and κ0' tiny: the line as a saddle (σ > 0,
+                  growth e^(L·sqrt(σ/2)) kept ≤ e^3) or a centre (σ < 0).
+    borderline    σ = κ0²/2 exactly, κ0' tiny: k² ≈ 1.
+    tiny_scale    whole shapes at scale 1e70..1e140 (σ, κ0' ~ 1e-280): the
+                  data, not the shape, are tiny.
+    """
+    rng = np.random.default_rng(seed)
+    sign = lambda: rng.choice([-1.0, 1.0], n)  # noqa: E731
+    tiny = lambda lo=-320, hi=-150: sign() * 10 ** rng.uniform(lo, hi, n)  # noqa: E731
+    fam: dict[str, np.ndarray] = {}
+
+    def rows(sig, k0, dk0, length):
+        return np.column_stack([sig, k0, dk0, length]).astype(float)
+
+    sig = rng.uniform(0.1, 4, n)
+    fam["near_circle"] = rows(sig, sign() * np.sqrt(sig), tiny(), rng.uniform(0.2, 1.5, n))
+    k0, dk0 = tiny(), tiny()
+    k0[: n // 4], dk0[n // 4 : n // 2] = 0.0, 0.0
+    fam["near_line"] = rows(np.zeros(n), k0, dk0, rng.uniform(0.1, 10, n))
+    sig = rng.uniform(0.1, 4, n) * sign()
+    fam["tense_line"] = rows(sig, tiny(), tiny(), rng.uniform(0.1, 1, n) * np.minimum(3, 3 / np.sqrt(np.abs(sig) / 2)))
+    k0 = rng.uniform(0.3, 2, n) * sign()
+    fam["borderline"] = rows(k0 * k0 / 2, k0, tiny(), rng.uniform(0.2, 1, n) * np.minimum(3, 3 / np.abs(k0)))
+    lam = 10 ** rng.uniform(70, 140, n)
+    fam["tiny_scale"] = rows(
+        rng.uniform(-4, 4, n) / lam**2,
+        rng.normal(0, 1, n) / lam,
+        rng.normal(0, 1.5, n) / lam**2,
+        lam * rng.uniform(0.2, 1.5, n),
+    )
+    return fam
+
+
 def frequency(rows: np.ndarray) -> np.ndarray:
     """A bound on how fast the normalised solution turns and oscillates:
     max(|κ0|L, sqrt(|σ|)L, sqrt(|κ0'|)L, 1) (κ_m ≤ |κ0| + sqrt(2|κ0'|) + sqrt(2|σ|))."""

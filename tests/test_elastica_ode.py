@@ -11,11 +11,13 @@ reference.py); its own error is checked by halving the step. The measured worst
 cases are printed (pytest -s) and recorded in docs/accuracy.md.
 """
 
+import os
+
 import numpy as np
 import pytest
 
 import truespline as ts
-from reference import frequency, integrate, random_segments
+from reference import degenerate_segments, frequency, integrate, random_segments
 
 FRACTIONS = (0.25, 0.5, 0.75, 1.0)
 TOL = 1e-10
@@ -101,3 +103,17 @@ def test_period_closes_the_curvature():
     assert np.max(np.abs(ref[:, 3] - k) * rows[:, 3] / scale) < TOL
     assert np.max(np.abs(ref[:, 4] - rows[:, 2]) * rows[:, 3] ** 2 / scale**2) < TOL
     assert np.max(np.abs(ref[:, 2] - rows[:, 4])) < TOL
+
+
+# The degenerate limits of the closed form, n curves each (10⁵ in
+# `make test-full`): positions, angles, curvature and energy to TOL.
+DEGENERATE = degenerate_segments(100_000 if os.environ.get("TRUESPLINE_FULL") else 1_000)
+
+
+@pytest.mark.parametrize("name", sorted(DEGENERATE))
+def test_degenerate_limits_match_ode(name):
+    rows = DEGENERATE[name]
+    err = errors(rows, closed_form(rows), reference(rows, refine=1))
+    for k, v in err.items():
+        i = int(np.argmax(v))
+        assert v[i] <= TOL, f"{name}: {k} error {v[i]:.2e} for (sigma, kappa0, dkappa0, L) = {tuple(rows[i])}"

@@ -191,9 +191,79 @@ struct Shape {
     sin_phi: f64,
 }
 
+/// `(sqrt(R − a), sqrt(R + a))` for `R = hypot(t, a)`, `t = 2|κ0'|`,
+/// without squaring `t`: `(R − a)(R + a) = t²`, so the smaller root is
+/// `t / sqrt` of the larger. Squaring would underflow for
+/// `|κ0'| ≲ 1e-154·R` and leave a sine and cosine that are not a pair (a
+/// curve rotated by 90°).
+#[inline(always)]
+fn half_angle_roots(a: f64, t: f64, r: f64) -> (f64, f64) {
+    if a >= 0.0 {
+        let big = (r + a).sqrt();
+        (t / big, big)
+    } else {
+        let big = (r - a).sqrt();
+        (big, t / big)
+    }
+}
+
+/// The binary exponent `j` that brings the larger of `|σ|`, `κ0²`, `|κ0'|`
+/// near 1 under the exact similarity `(σ, κ0, κ0') → (4ʲσ, 2ʲκ0, 4ʲκ0')`
+/// (the curve scaled by `2⁻ʲ`); 0 for data within `2^±200`, which need
+/// none, and at most 1000. Data of magnitude `1e-300` would otherwise be
+/// squared into the subnormal range.
+#[inline(always)]
+fn normalising_exponent(sigma: f64, kappa0: f64, dkappa0: f64) -> i32 {
+    let e = |v: f64| if v == 0.0 { f64::NEG_INFINITY } else { v.abs().log2() };
+    let top = e(sigma).max(2.0 * e(kappa0)).max(e(dkappa0));
+    if top.is_finite() && top.abs() > 200.0 {
+        // At most 2¹⁰⁰⁰ (finite): a subnormal κ0 then still scales to 1e-23.
+        (-(top / 2.0).round()).min(1000.0) as i32
+    } else {
+        0
+    }
+}
+
 impl Shape {
+    /// The shape of `(σ, κ0, κ0')`, computed for exactly rescaled data
+    /// where they are very small or very large (see
+    /// [`normalising_exponent`]): only `κ_m`, `R` and the rate carry a
+    /// dimension, and they are scaled back exactly.
     #[inline(always)]
     fn new(sigma: f64, kappa0: f64, dkappa0: f64) -> Result<Shape, Error> {
+        let j = normalising_exponent(sigma, kappa0, dkappa0);
+        if j == 0 {
+            return Self::unit(sigma, kappa0, dkappa0);
+        }
+        // 4ʲ as 2ʲ·2ʲ: for subnormal data 4ʲ itself would overflow.
+        let f = 2f64.powi(j);
+        Self::check_range(sigma, kappa0, dkappa0)?;
+        let mut shape = Self::unit(sigma * f * f, kappa0 * f, dkappa0 * f * f)?;
+        shape.kappa_m /= f;
+        shape.r = shape.r / f / f;
+        shape.rate /= f;
+        Ok(shape)
+    }
+
+    /// Refuses data whose `R` or `N` overflow (see [`Shape::unit`]).
+    fn check_range(sigma: f64, kappa0: f64, dkappa0: f64) -> Result<(), Error> {
+        let k2 = kappa0 * kappa0;
+        let r = (2.0 * dkappa0).hypot(k2 - sigma);
+        let n = 4.0 * dkappa0 * dkappa0 + k2 * (k2 - 2.0 * sigma);
+        if r.is_finite() && n.is_finite() && (sigma.abs() + r).is_finite() {
+            Ok(())
+        } else {
+            Err(Error::OutOfRange {
+                name: "kappa0",
+                value: kappa0,
+                expected: "curvature data with kappa0^2, dkappa0 and sigma below 1e150 in magnitude",
+            })
+        }
+    }
+
+    /// [`Shape::new`] for data of moderate size.
+    #[inline(always)]
+    fn unit(sigma: f64, kappa0: f64, dkappa0: f64) -> Result<Shape, Error> {
         let line = |jac| Shape {
             regime: Regime::Line,
             sign: 1.0,
@@ -217,15 +287,10 @@ impl Shape {
         // N = (R − σ)(R + σ) = 4κ0'² + κ0²(κ0² − 2σ): its sign decides Theorem 2 (iii)/(iv).
         let n = 4.0 * dkappa0 * dkappa0 + k2 * (k2 - 2.0 * sigma);
         if !(r.is_finite() && n.is_finite() && (sigma.abs() + r).is_finite()) {
-            return Err(Error::OutOfRange {
-                name: "kappa0",
-                value: kappa0,
-                expected: "curvature data with kappa0^2, dkappa0 and sigma below 1e150 in magnitude",
-            });
+            Self::check_range(sigma, kappa0, dkappa0)?;
         }
-        let four_dk2 = 4.0 * dkappa0 * dkappa0;
-        // R − a and R + a without cancellation: (R − a)(R + a) = 4κ0'².
-        let (r_minus_a, r_plus_a) = if a >= 0.0 { (four_dk2 / (r + a), r + a) } else { (r - a, four_dk2 / (r - a)) };
+        // sqrt(R − a) and sqrt(R + a) without cancellation or underflow.
+        let (root_minus, root_plus) = half_angle_roots(a, 2.0 * dkappa0.abs(), r);
         if sigma <= 0.0 || n > 0.0 {
             // Inflectional, BW eqs. 4–5.
             let r_minus_sigma = if sigma > 0.0 { n / (r + sigma) } else { r - sigma };
@@ -239,7 +304,7 @@ impl Shape {
             let mc = (r_minus_sigma / (2.0 * r)).clamp(0.0, 1.0);
             let jac = JacobiParam::new(m, mc)?;
             let c0 = (kappa0 / kappa_m).clamp(-1.0, 1.0);
-            let s0 = ((r_minus_a.sqrt() / kappa_m).min(1.0)).copysign(-dkappa0);
+            let s0 = ((root_minus / kappa_m).min(1.0)).copysign(-dkappa0);
             let d0 = (mc + m * c0 * c0).sqrt();
             Ok(Shape {
                 regime: Regime::Inflectional,
@@ -268,8 +333,9 @@ impl Shape {
             let m = (2.0 * r / km2).min(1.0);
             let mc = (-n / (km2 * km2)).clamp(0.0, 1.0);
             let jac = JacobiParam::new(m, mc)?;
-            let s0 = ((r_minus_a / (2.0 * r)).sqrt().min(1.0)).copysign(-dk);
-            let c0 = (r_plus_a / (2.0 * r)).sqrt().min(1.0);
+            let root_2r = (2.0 * r).sqrt();
+            let s0 = ((root_minus / root_2r).min(1.0)).copysign(-dk);
+            let c0 = (root_plus / root_2r).min(1.0);
             Ok(Shape {
                 regime: if mc == 0.0 { Regime::Borderline } else { Regime::NonInflectional },
                 sign,
@@ -328,9 +394,12 @@ impl Shape {
             psi = if angle { 2.0 * angle_difference(k * sn1, dn1, k * s0, d0) } else { f64::NAN };
             kappa = km * cn1;
             dkappa = -km * alpha * sn1 * dn1;
-            i_c = s - 2.0 * m / alpha * dd;
-            i_s = -km / (alpha * alpha) * dcn;
-            energy = km * km / alpha * (v - dd);
+            // (dd/α first: 1/α overflows for curvatures below 1e-308.)
+            i_c = s - 2.0 * m * (dd / alpha);
+            // κ_m/α is O(1); α² alone underflows for curvatures below 1e-154.
+            let km_alpha = km / alpha;
+            i_s = -km_alpha * (dcn / alpha);
+            energy = km_alpha * km * (v - dd);
         } else {
             // (dn(u0 + v) − dn(u0)) / m, each term O(v): (dn v − 1)/m = −sn²/(1 + dn).
             let ddn_m = (-d0 * sn * sn / (1.0 + dn) + d0 * s0 * s0 * sn * sn - s0 * c0 * sn * cn) / den;
@@ -344,8 +413,8 @@ impl Shape {
             };
             kappa = km * dn1;
             dkappa = -self.r * sn1 * cn1;
-            i_c = s - 4.0 / km * dd;
-            i_s = -4.0 / km * ddn_m;
+            i_c = s - 4.0 * (dd / km);
+            i_s = -4.0 * (ddn_m / km);
             energy = km * km * s - 2.0 * km * m * dd;
         }
         let (cp, sp) = (self.cos_phi, self.sin_phi);
@@ -379,13 +448,10 @@ impl Shape {
         } else {
             let (k, dk) = (self.sign * kappa, self.sign * dkappa);
             let a = k * k - (km * km - self.r);
-            let (r_minus_a, r_plus_a) = if a >= 0.0 {
-                (4.0 * dk * dk / (self.r + a), self.r + a)
-            } else {
-                (self.r - a, 4.0 * dk * dk / (self.r - a))
-            };
-            let s = (r_minus_a / (2.0 * self.r)).sqrt().min(1.0).copysign(-dk);
-            let c = (r_plus_a / (2.0 * self.r)).sqrt().min(1.0);
+            let (root_minus, root_plus) = half_angle_roots(a, 2.0 * dk.abs(), self.r);
+            let root_2r = (2.0 * self.r).sqrt();
+            let s = (root_minus / root_2r).min(1.0).copysign(-dk);
+            let c = (root_plus / root_2r).min(1.0);
             self.jac.arg_from(s, c)
         }
     }

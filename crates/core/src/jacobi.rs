@@ -284,9 +284,19 @@ impl JacobiParam {
     }
 }
 
-/// `R_F(x, y, 1)` (DLMF 19.16.1) for `x, y ≥ 0`, not both 0.
+/// Below this `max(x, y)`, `R_F(x, y, 1)` is its logarithmic limit to
+/// all digits (the next term is `O(max(x, y)·ln)`).
+const RF_LOG_LIMIT: f64 = 1e-40;
+
+/// `R_F(x, y, 1)` (DLMF 19.16.1) for `x, y ≥ 0`, not both 0; for tiny `x, y`
+/// the limit `ln(4/(√x + √y))` (DLMF 19.27.3), where `ellip`'s iteration
+/// does not converge (arguments near the subnormal range, as at the
+/// curvature zero of a nearly straight line with tension).
 #[inline]
 fn carlson_rf(x: f64, y: f64) -> f64 {
+    if x.max(y) < RF_LOG_LIMIT {
+        return (4.0 / (x.sqrt() + y.sqrt())).ln();
+    }
     ellip::elliprf(x, y, 1.0).unwrap_or(f64::NAN)
 }
 
