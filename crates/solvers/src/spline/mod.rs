@@ -73,7 +73,7 @@ mod segment;
 mod stability;
 
 pub use problem::SplineProblem;
-pub use result::{Spline, WarmStart};
+pub use result::{ArcIndex, Spline, WarmStart};
 
 use crate::problem::{Model, Status};
 use descent::{chord_segments, descend};
@@ -426,6 +426,7 @@ fn finish(
         switched: false,
         alternative: None,
         warm: WarmStart::default(),
+        index: Default::default(),
     };
     let Some(Found { state: st, stable, switched, alternative }) = found else {
         return failed(iterations, residual);
@@ -480,6 +481,7 @@ fn finish(
         switched,
         alternative,
         warm,
+        index: Default::default(),
     }
 }
 
@@ -488,6 +490,12 @@ fn finish(
 /// smooth knots to `1e-9` per mean chord (Newton stops at 1e-12; the rest
 /// is the rounding of the change of frame).
 const VERIFY_POS: f64 = 1e-10;
+
+/// Positions are also allowed the rounding of the coordinates themselves,
+/// `64ε·max(|x|, |y|)`: knots far from the origin relative to their spacing
+/// (10⁶ knots on a circle, or a drawing at x = 10⁷ in steps of 1) cannot be
+/// met closer than that in doubles.
+const VERIFY_ROUNDING: f64 = 64.0 * f64::EPSILON;
 
 const VERIFY_KAPPA: f64 = 1e-9;
 
@@ -502,7 +510,8 @@ fn verified(p: &SplineProblem, segs: &[Elastica], ends: &[CurveState]) -> bool {
         let q = p.knots[(i + 1) % n];
         let a = s.start();
         let k = p.knots[i];
-        if (e.x - q[0]).hypot(e.y - q[1]) > VERIFY_POS * scale || (a.x - k[0]).hypot(a.y - k[1]) > VERIFY_POS * scale {
+        let allowed = |p: [f64; 2]| VERIFY_POS * scale + VERIFY_ROUNDING * p[0].abs().max(p[1].abs());
+        if (e.x - q[0]).hypot(e.y - q[1]) > allowed(q) || (a.x - k[0]).hypot(a.y - k[1]) > allowed(k) {
             return false;
         }
         if let Some(t) = p.tangents[i] {

@@ -5,13 +5,13 @@ use super::layout::State;
 use super::memo::SegMemo;
 use super::problem::SplineProblem;
 use crate::problem::{Model, Status};
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 use truespline_core::{check_sample_count, ArcLengthCurve, CurveState, Elastica, Error};
 
 /// A solved spline: its segments (segment `i` from knot `i` to knot
 /// `i + 1`, the last of a closed spline back to knot 0), σ, the status and
 /// the stability verdict.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct Spline {
     /// The problem as given.
     pub problem: SplineProblem,
@@ -40,6 +40,63 @@ pub struct Spline {
     /// What [`solve_spline_from`](super::solve_spline_from) starts from (empty for a spline built
     /// from its parts; not part of its value: `==` ignores it).
     pub warm: WarmStart,
+    /// The cumulative lengths and energies at the knots, built on the first
+    /// evaluation (`Default` for a new spline; not part of its value).
+    pub index: ArcIndex,
+}
+
+impl PartialEq for Spline {
+    /// The same problem solved to the same curve; a float equals itself
+    /// even where it is NaN (σ of a spline not found), so `s == s` always.
+    fn eq(&self, o: &Self) -> bool {
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits() || a == b;
+        self.problem == o.problem
+            && self.segments == o.segments
+            && same(self.sigma, o.sigma)
+            && self.stable == o.stable
+            && self.status == o.status
+            && self.iterations == o.iterations
+            && same(self.residual, o.residual)
+            && self.switched == o.switched
+            && self.alternative == o.alternative
+    }
+}
+
+/// `ends[i] = (Σ_{j<i} L_j, Σ_{j<i} E_j)` for `i = 0..=m`: arc length and
+/// bending energy at knot `i`, so that a point is located by binary search,
+/// `O(log m)`, rather than by a walk over the segments. Kept for the
+/// segment list it was built from (its length and address); a clone starts
+/// empty.
+#[derive(Default)]
+pub struct ArcIndex(OnceLock<(usize, usize, Box<[(f64, f64)]>)>);
+
+impl ArcIndex {
+    fn ends<'a>(&'a self, segments: &[Elastica]) -> Option<&'a [(f64, f64)]> {
+        let key = (segments.len(), segments.as_ptr() as usize);
+        let (n, at, ends) = self.0.get_or_init(|| {
+            let mut acc = (0.0, 0.0);
+            let mut ends = Vec::with_capacity(segments.len() + 1);
+            ends.push(acc);
+            for c in segments {
+                acc = (acc.0 + c.length(), acc.1 + c.bending_energy());
+                ends.push(acc);
+            }
+            (key.0, key.1, ends.into_boxed_slice())
+        });
+        ((*n, *at) == key).then_some(&ends[..])
+    }
+}
+
+impl Clone for ArcIndex {
+    fn clone(&self) -> Self {
+        ArcIndex::default()
+    }
+}
+
+impl std::fmt::Debug for ArcIndex {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("ArcIndex(..)")
+    }
 }
 
 /// The solver's state behind a solved spline: its frame, unknowns and
@@ -72,11 +129,20 @@ impl std::fmt::Debug for WarmStart {
 impl Spline {
     /// Total arc length `Σ L_i`.
     pub fn length(&self) -> f64 {
-        self.segments.iter().map(|c| c.length()).sum()
+        self.ends()[self.segments.len()].0
     }
     /// Bending energy `Σ ∫κ²`.
     pub fn bending_energy(&self) -> f64 {
-        self.segments.iter().map(|c| c.bending_energy()).sum()
+        self.ends()[self.segments.len()].1
+    }
+
+    /// The arc length and energy at each knot (see [`ArcIndex`]).
+    fn ends(&self) -> std::borrow::Cow<'_, [(f64, f64)]> {
+        match self.index.ends(&self.segments) {
+            Some(e) => std::borrow::Cow::Borrowed(e),
+            // Segments replaced after the index was built: a fresh one.
+            None => std::borrow::Cow::Owned(ArcIndex::default().ends(&self.segments).unwrap_or_default().to_vec()),
+        }
     }
     /// The model's energy at the spline: `Σ∫(κ² + σ)` for tension, `∫κ²`
     /// for free and fixed length, `L·∫κ²` for scale-invariant.
@@ -122,23 +188,21 @@ impl Spline {
             .collect()
     }
 
-    /// The segment holding arc length `s` of the whole spline and `s` in it.
-    pub(super) fn locate(&self, s: f64) -> Result<(usize, f64), Error> {
+    /// The segment holding arc length `s` of the whole spline, `s` in it,
+    /// and the energy before it (binary search over [`ArcIndex`]).
+    pub(super) fn locate(&self, s: f64) -> Result<(usize, f64, f64), Error> {
         if !s.is_finite() {
             return Err(Error::NonFinite { name: "s" });
         }
-        let total = self.length();
-        if self.segments.is_empty() || s < 0.0 || s > total * (1.0 + 1e-15) {
+        let m = self.segments.len();
+        let ends = self.ends();
+        let total = ends[m].0;
+        if m == 0 || s < 0.0 || s > total * (1.0 + 1e-15) {
             return Err(Error::OutOfRange { name: "s", value: s, expected: "0 <= s <= the spline's length" });
         }
-        let mut acc = 0.0;
-        for (i, c) in self.segments.iter().enumerate() {
-            if s <= acc + c.length() || i + 1 == self.segments.len() {
-                return Ok((i, (s - acc).clamp(0.0, c.length())));
-            }
-            acc += c.length();
-        }
-        unreachable!("the loop returns at the last segment")
+        // The first segment whose end is at or past s (the last for s past the end by rounding).
+        let i = ends[1..].partition_point(|e| e.0 < s).min(m - 1);
+        Ok((i, (s - ends[i].0).clamp(0.0, self.segments[i].length()), ends[i].1))
     }
 
     /// The state at arc length `s` along the whole spline (`s` and the
@@ -147,10 +211,10 @@ impl Spline {
     /// # Errors
     /// [`Error::OutOfRange`] for `s` outside `[0, L]`, [`Error::NonFinite`].
     pub fn state(&self, s: f64) -> Result<CurveState, Error> {
-        let (i, local) = self.locate(s)?;
+        let (i, local, before) = self.locate(s)?;
         let mut st = self.segments[i].state(local)?;
         st.s = s;
-        st.energy += self.segments[..i].iter().map(|c| c.bending_energy()).sum::<f64>();
+        st.energy += before;
         Ok(st)
     }
 
