@@ -439,7 +439,8 @@ impl PyElastica {
         d: Real,
         tol: Real,
     ) -> PyResult<(Vec<Bound<'py, PyArrayDyn<f64>>>, crate::geometry::Hits1)> {
-        crate::geometry::offset_of(py, &self.inner, self.query().1, d.0, tol.0)
+        let (dk, c) = (self.query().1.dkappa, &self.inner);
+        crate::geometry::offset_of(py, c, d.0, || truespline_output::offset(c, d.0, dk, tol.0))
     }
     /// The points where the curve crosses itself: ``[(s, t, (x, y))]`` with ``s < t``.
     #[pyo3(signature = (tol = None))]

@@ -6,7 +6,7 @@ use crate::errors::{argument_error, py_err};
 use numpy::{PyArrayDyn, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use rayon::prelude::*;
-use truespline_core::ArcLengthCurve;
+use truespline_core::{ArcLengthCurve, Error};
 use truespline_geometry::{nearest, CurvatureBounds};
 
 /// The default tolerance of a query: `1e-12` of the size of the problem
@@ -143,16 +143,16 @@ pub(crate) fn comb<'py>(
     (shaped(py, base, &[n, 2]), shaped(py, tips, &[n, 2]))
 }
 
-/// The offset at signed distance `d` within `tol`: the Bézier pieces
-/// between cusps (`(m, 4, 2)` arrays) and the cusps `(s, (x, y))`.
+/// The offset of `curve` at signed distance `d` computed by `make` (GIL
+/// released): the Bézier pieces between cusps (`(m, 4, 2)` arrays) and
+/// the cusps `(s, (x, y))`.
 pub(crate) fn offset_of<'py, C: ArcLengthCurve + Sync>(
     py: Python<'py>,
     curve: &C,
-    b: CurvatureBounds,
     d: f64,
-    tol: f64,
+    make: impl FnOnce() -> Result<truespline_output::Offset, Error> + Send,
 ) -> PyResult<(Vec<Bound<'py, PyArrayDyn<f64>>>, Hits1)> {
-    let off = py.allow_threads(|| truespline_output::offset(curve, d, b.dkappa, tol)).map_err(py_err)?;
+    let off = py.allow_threads(make).map_err(py_err)?;
     let pieces = off
         .pieces
         .iter()

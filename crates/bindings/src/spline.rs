@@ -176,6 +176,7 @@ pub(crate) fn spline_from_state(
         switched,
         alternative,
         warm: Default::default(),
+        index: Default::default(),
     }
     .into())
 }
@@ -420,6 +421,9 @@ impl PySpline {
     /// of travel for ``d > 0``) within ``tol``: ``(pieces, cusps)``, the
     /// Bézier pieces between cusps (each an ``(m, 4, 2)`` array) and the
     /// cusps ``(s, (x, y))`` where the radius of curvature equals ``d``.
+    /// At a corner the side where the offsets of its two segments open is
+    /// joined by a circular arc of radius ``|d|`` about the knot; on the
+    /// side where they cross, a new piece begins.
     #[pyo3(signature = (d, tol = Real(1e-6)), text_signature = "($self, d, tol=1e-06)")]
     fn offset<'py>(
         &self,
@@ -427,7 +431,11 @@ impl PySpline {
         d: Real,
         tol: Real,
     ) -> PyResult<(Vec<Bound<'py, PyArrayDyn<f64>>>, crate::geometry::Hits1)> {
-        crate::geometry::offset_of(py, &self.inner, self.query()?.1, d.0, tol.0)
+        // Segment by segment: a corner's round join (see offset_chain).
+        let (dk, sp) = (self.query()?.1.dkappa, &self.inner);
+        crate::geometry::offset_of(py, sp, d.0, || {
+            truespline_output::offset_chain(&sp.segments, sp.problem.closed, d.0, dk, tol.0)
+        })
     }
     /// The points where the spline crosses itself: ``[(s, t, (x, y))]``, ``s < t``.
     #[pyo3(signature = (tol = None))]

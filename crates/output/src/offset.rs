@@ -229,6 +229,87 @@ pub fn offset<C: ArcLengthCurve>(curve: &C, d: f64, dkappa_max: f64, tol: f64) -
     Ok(out)
 }
 
+/// Tangent jumps up to this (radians) count as a smooth joint of a chain.
+const CORNER: f64 = 1e-9;
+
+/// The offset of a chain of curves that meet end to start (a spline's
+/// segments; `closed`: the last ends where the first starts), each by
+/// [`offset`]. At a smooth joint the pieces continue one another. At a
+/// corner, a tangent jump `Δθ`, the offsets of the two sides are `2|d
+/// sin(Δθ/2)|` apart: on the side where they open (`d·Δθ < 0`) the circular
+/// arc of radius `|d|` about the joint, the offset of the corner as the limit
+/// of a rounded one, closes the gap (a round join); on the other side the
+/// two offsets cross, and the next piece starts anew. Cusps are given in
+/// arc length along the chain.
+///
+/// # Errors
+/// As [`offset`] and [`fit_bezier`]; [`Error::OutOfRange`] for an empty chain.
+pub fn offset_chain<C: ArcLengthCurve>(
+    curves: &[C],
+    closed: bool,
+    d: f64,
+    dkappa_max: f64,
+    tol: f64,
+) -> Result<Offset, Error> {
+    if curves.is_empty() {
+        return Err(Error::OutOfRange { name: "curves", value: 0.0, expected: "at least one curve to offset" });
+    }
+    let mut out = Offset { pieces: Vec::new(), cusps: Vec::new() };
+    let mut s0 = 0.0;
+    // Whether the next curve's first piece continues the last piece of `out`.
+    let mut join = false;
+    for (i, c) in curves.iter().enumerate() {
+        let part = offset(c, d, dkappa_max, tol)?;
+        let len = c.length();
+        let cusp_at_start = part.cusps.first() == Some(&0.0);
+        for (k, piece) in part.pieces.into_iter().enumerate() {
+            append(&mut out.pieces, piece, k == 0 && join && !cusp_at_start);
+        }
+        for cusp in part.cusps {
+            if out.cusps.last() != Some(&(s0 + cusp)) {
+                out.cusps.push(s0 + cusp);
+            }
+        }
+        s0 += len;
+        let next = match curves.get(i + 1) {
+            Some(n) => n,
+            None if closed => &curves[0],
+            None => break,
+        };
+        let (e, b) = (c.state_at(len)?, next.state_at(0.0)?);
+        let turn =
+            (b.theta - e.theta + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI;
+        let cusp_at_end = out.cusps.last() == Some(&s0);
+        join = turn.abs() <= CORNER && !cusp_at_end;
+        if turn.abs() > CORNER && d * turn < 0.0 && d != 0.0 {
+            // The round join: a circle (an elastica with κ0² = σ, κ0' = 0).
+            let (sn, cs) = e.theta.sin_cos();
+            let start = truespline_core::Pose::new(e.x - d * sn, e.y + d * cs, e.theta);
+            let kappa = turn.signum() / d.abs();
+            let arc = truespline_core::Elastica::new(start, kappa * kappa, kappa, 0.0, d.abs() * turn.abs())?;
+            append(&mut out.pieces, fit_bezier(&arc, tol)?, true);
+            join = i + 1 < curves.len();
+        }
+    }
+    Ok(out)
+}
+
+/// `piece` added to `pieces`: continuing the last one (its first point set
+/// to the last one's end, so the path is exactly continuous) or as a new one.
+fn append(pieces: &mut Vec<BezierPath>, mut piece: BezierPath, continues: bool) {
+    match pieces.last_mut() {
+        Some(last) if continues => {
+            let end = last.segments.last().map_or(last.start, |b| b.p[3]);
+            if let Some(first) = piece.segments.first_mut() {
+                first.p[0] = end;
+            }
+            last.segments.extend(piece.segments);
+            last.max_error = last.max_error.max(piece.max_error);
+        }
+        _ => pieces.push(piece),
+    }
+}
+
 /// `path` moved by `shift`.
 fn moved_path(path: &BezierPath, shift: [f64; 2]) -> BezierPath {
     let mv = |p: [f64; 2]| [p[0] + shift[0], p[1] + shift[1]];
