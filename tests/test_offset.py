@@ -95,3 +95,29 @@ def test_offset_of_many_periods_repeats_one_period(d):
         assert all(np.array_equal(a[3], b[0]) for a, b in zip(p[:-1], p[1:]))
     pts = bezier_points(pieces, n=9)
     assert np.max(distance_to_offset(c, d, pts)) <= tol * (1 + 1e-6)
+
+
+@pytest.mark.parametrize("d", [0.1, -0.1])
+def test_spline_offset_at_a_corner(d):
+    # The knot (2, 0) is a corner turning left by Δθ: on the left (d > 0)
+    # the two segments' offsets cross and a second piece begins; on the
+    # right they open by 2|d sin(Δθ/2)| and an arc of radius |d| about the
+    # knot joins them. (It once failed with a bogus tolerance error.)
+    sp = ts.spline([(0, 0), (1, 0.5), (2, 0), (3, 0.7), (4, 0)], corners=[2])
+    tol = 1e-6
+    pieces, cusps = sp.offset(d, tol)
+    assert not cusps and len(pieces) == (2 if d > 0 else 1)
+    segs = sp.segments
+    for p in pieces:
+        assert np.all(p[1:, 0] == p[:-1, 3])  # continuous within a piece
+    pts = bezier_points(pieces)
+    # Every point is at distance |d| from one of the segments (the round
+    # join's from the knot, the end of the segment before it), within tol.
+    near = np.min([np.abs(s.distance(pts) - abs(d)) for s in segs], axis=0)
+    assert np.max(near) <= tol
+    # The offset starts and ends at the offsets of the spline's ends.
+    assert np.allclose(pieces[0][0, 0], true_offset(segs[0], d, 0.0)[0], atol=1e-12)
+    assert np.allclose(pieces[-1][-1, 3], true_offset(segs[-1], d, segs[-1].length)[0], atol=1e-12)
+    if d < 0:
+        # On the opening side no point comes nearer the spline than |d|.
+        assert np.min(sp.distance(pts)) >= abs(d) - tol

@@ -325,3 +325,35 @@ def test_a_drag_follows_the_minimum_continuously():
         if not nxt.switched:
             assert abs(nxt.total_energy - sp.total_energy) < 2.0, (step, nxt.total_energy, sp.total_energy)
         sp = nxt
+
+
+def test_a_spline_not_found_equals_itself_and_its_pickle():
+    # σ is NaN when no spline is found; equality still holds (it once did not).
+    pts = [[0.04, -0.292], [-0.742, -0.55], [-0.734, -0.825], [0.56, 0.181]]
+    pts += [[-2.151, -1.708], [-2.326, -2.13], [-2.112, -1.912], [0.006, -3.024]]
+    sp = ts.spline(pts, closed=True, sigma=40.0)
+    assert sp.status == "no_solution" and math.isnan(sp.sigma)
+    assert sp == sp and pickle.loads(pickle.dumps(sp)) == sp
+
+
+def test_evaluation_locates_segments_by_arc_length():
+    # Many segments: each sample is its segment's state at the local arc
+    # length (segments found by binary search over cumulative lengths), and
+    # the energy adds up the segments before it.
+    x = np.arange(2001, dtype=float)
+    sp = ts.spline(np.c_[x, 0.3 * np.sin(x)])
+    assert sp.status == "ok"
+    segs = sp.segments
+    ends = np.concatenate([[0.0], np.cumsum([c.length for c in segs])])
+    energy = np.concatenate([[0.0], np.cumsum([c.bending_energy for c in segs])])
+    rng = np.random.default_rng(3)
+    s = np.concatenate([rng.uniform(0, ends[-1], 500), ends[:-1], [ends[-1]]])
+    got = sp.evaluate(s)
+    for j, v in enumerate(s):
+        i = min(np.searchsorted(ends, v, side="left") - 1, len(segs) - 1)
+        i = max(i, 0)
+        want = segs[i].evaluate([v - ends[i]])[0]
+        # (Rounding of v − ends[i], a few ulp of the knot's arc length.)
+        assert np.allclose(got[j, :5], want[:5], rtol=0, atol=1e-12), (v, i)
+        assert got[j, 5] == pytest.approx(energy[i] + want[5], rel=1e-14, abs=1e-14)
+    assert sp.length == ends[-1]

@@ -21,6 +21,7 @@ from typing import Any, Optional
 import numpy as np
 
 from truespline import _core
+from truespline.files import output_path
 
 #: The input columns, in order: start and end poses (radians).
 INPUT_COLUMNS = ("x0", "y0", "theta0", "x1", "y1", "theta1")
@@ -169,12 +170,13 @@ class TableWriter:
     and renamed into place by :meth:`close`: an interrupted run leaves no
     file at ``path`` that looks complete (and removes its partial one)."""
 
-    def __init__(self, path: str):
+    def __init__(self, path: str, inputs: tuple[str, ...] = ()):
         import pyarrow.parquet as pq
 
         _, self._pa = _imports()
-        self.path = path
-        self.partial = f"{path}.partial-{os.getpid()}"
+        # A new name or a regular file, never one of the inputs (see truespline.files).
+        self.path = output_path(path, inputs)
+        self.partial = f"{self.path}.partial-{os.getpid()}"
         self._schema = arrow_schema()
         self._writer = pq.ParquetWriter(self.partial, self._schema)
 
@@ -221,10 +223,11 @@ def run_batch(
     problems. ``dst`` appears only when complete."""
     from tqdm import tqdm
 
-    bar = tqdm(total=count_rows(src), unit=" rows", disable=not progress, file=None, smoothing=0.1)
-    writer = TableWriter(dst)
+    writer = TableWriter(dst, inputs=(src,))
+    bar = tqdm(total=None, unit=" rows", disable=not progress, file=None, smoothing=0.1)
     first = 0
     try:
+        bar.total = count_rows(src)
         if scheduler is None and client is None:
             for part in read_partitions(src, partition_rows):
                 writer.write(solve_frame(part, model, sigma, length, periods, first))

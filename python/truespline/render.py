@@ -7,6 +7,7 @@ import math
 from typing import Any, Iterable, Sequence
 
 from truespline._core import Elastica
+from truespline.files import replacing
 
 # Colours for several curves in one drawing (colour-blind safe, Okabe–Ito).
 PALETTE = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442", "#000000")
@@ -117,5 +118,10 @@ def plot_png(curves: Iterable[Any], path: str, title: str = "", samples: int = 1
     axk.set_ylabel("κ(s)")
     axk.set_title("curvature")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    try:
+        # Written through replacing: savefig itself would append ".png" to
+        # a name without it and write into whatever the path is.
+        with replacing(path) as tmp, open(tmp, "wb") as f:
+            fig.savefig(f, format="png", dpi=110)
+    finally:
+        plt.close(fig)

@@ -11,7 +11,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
 import re
 import sys
 
@@ -46,12 +45,14 @@ def finite_float(text: str) -> float:
 
 
 def output_file(text: str) -> str:
-    """An output path: not a directory, in a directory that exists."""
-    if not text or os.path.isdir(text):
-        raise argparse.ArgumentTypeError(f"expected a file name to write, got the directory {text!r}")
-    folder = os.path.dirname(os.path.abspath(text))
-    if not os.path.isdir(folder):
-        raise argparse.ArgumentTypeError(f"cannot write {text!r}: the directory {folder!r} does not exist")
+    """An output path: a new name in a folder that exists, or a regular
+    file (see :func:`truespline.files.output_path`)."""
+    from truespline.files import output_path
+
+    try:
+        output_path(text)
+    except ValueError as e:
+        raise argparse.ArgumentTypeError(str(e)) from None
     return text
 
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from truespline.files import write_text
+
 
 def register(sub) -> None:
     from truespline.cli import output_file, parse_pose
@@ -29,8 +31,7 @@ def run(args) -> int:
         write_json(compare_json(args.start, args.end))
     rows = compare(args.start, args.end)
     if args.svg:
-        with open(args.svg, "w", encoding="utf-8") as f:
-            f.write(polyline_svg([r.points for r in rows if r.points is not None]))
+        write_text(args.svg, polyline_svg([r.points for r in rows if r.points is not None]))
     if not args.json:
         print(f"{'family':<50} {'energy':>12} {'length':>12} {'L*energy':>12}")
         for r in rows:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import sys
 
 from truespline._core import Elastica
+from truespline.files import write_text
 from truespline.render import curve_json, plot_png, svg_document
 
 
@@ -50,8 +51,7 @@ def run(args) -> int:
     c = Elastica(args.sigma, args.kappa0, args.dkappa0, args.length, x0, y0, t0)
     data = curve_json(c, tol=args.tol, samples=args.samples)
     if args.svg:
-        with open(args.svg, "w", encoding="utf-8") as f:
-            f.write(svg_document([c], tol=args.tol))
+        write_text(args.svg, svg_document([c], tol=args.tol))
     if args.png:
         plot_png([c], args.png, title=f"sigma={c.sigma:g}, {c.regime}")
     write_dxf(args, [c])

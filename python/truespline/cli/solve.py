@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from truespline.files import write_text
+
 
 def register(sub) -> None:
     from truespline import LIMITS
@@ -67,8 +69,7 @@ def run(args) -> int:
         title = f"tension {args.tension:g}"
     curves = [s.curve for s in res]
     if args.svg and curves:
-        with open(args.svg, "w", encoding="utf-8") as f:
-            f.write(svg_document(curves, tol=args.tol))
+        write_text(args.svg, svg_document(curves, tol=args.tol))
     if args.png and curves:
         plot_png(curves, args.png, title=f"{title}: {len(curves)} solution(s)")
     write_dxf(args, curves)

@@ -6,6 +6,8 @@ import argparse
 import json
 import math
 
+from truespline.files import write_text
+
 
 def parse_points(text: str) -> list[tuple[float, float]]:
     """``"x,y x,y ..."`` → a list of (x, y)."""
@@ -41,7 +43,8 @@ def read_points_file(path: str) -> list[tuple[float, float]]:
         try:
             data = json.loads(text)
             return [(float(p["x"]), float(p["y"])) if isinstance(p, dict) else (float(p[0]), float(p[1])) for p in data]
-        except (ValueError, KeyError, TypeError, IndexError):
+        except (ValueError, KeyError, TypeError, IndexError, RecursionError):
+            # (RecursionError: nesting deeper than the JSON parser's stack.)
             raise ValueError(f'{path}: expected a JSON list of [x, y] pairs or {{"x", "y"}} objects') from None
     pts: list[tuple[float, float]] = []
     for n, line in enumerate(text.splitlines(), 1):
@@ -121,8 +124,7 @@ def run(args) -> int:
     )
     sp = problem.to_spline()
     if args.svg and sp.segments:
-        with open(args.svg, "w", encoding="utf-8") as f:
-            f.write(svg_document(sp.segments, tol=args.tol))
+        write_text(args.svg, svg_document(sp.segments, tol=args.tol))
     if args.png and sp.segments:
         plot_png([sp], args.png, title=f"{energy} spline, {n} knots")
     write_dxf(args, [sp] if sp.segments else [])

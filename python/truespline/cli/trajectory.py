@@ -6,6 +6,8 @@ from __future__ import annotations
 import argparse
 import math
 
+from truespline.files import write_text
+
 
 def _weights(text: str):
     import os
@@ -81,8 +83,7 @@ def run(args) -> int:
         total_length=args.total_length,
     )
     if args.svg and res.solutions:
-        with open(args.svg, "w", encoding="utf-8") as f:
-            f.write(polyline_svg([s["points"] for s in res.solutions], res.best))
+        write_text(args.svg, polyline_svg([s["points"] for s in res.solutions], res.best))
     if args.json:
         write_json(res.to_json())
         return 0

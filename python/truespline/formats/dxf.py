@@ -15,6 +15,9 @@ import math
 
 import numpy as np
 
+from truespline._core import ArgumentError
+from truespline.files import replacing
+
 #: Most LWPOLYLINE vertices one curve may get (the file stays usable).
 MAX_POLYLINE_VERTICES = 1_000_000
 
@@ -58,6 +61,9 @@ def write(curves, path: str, tol: float = 1e-6, polyline: bool = False) -> None:
     ezdxf = _ezdxf()
     if not isinstance(curves, (list, tuple)):
         curves = [curves]
+    for i, c in enumerate(curves):
+        if not c.length > 0:
+            raise ArgumentError(f"curve {i} has length {c.length}: a DXF entity needs a curve of positive length")
     doc = ezdxf.new("R2010")
     msp = doc.modelspace()
     for c in curves:
@@ -67,4 +73,5 @@ def write(curves, path: str, tol: float = 1e-6, polyline: bool = False) -> None:
         else:
             pts, knots = bspline_data(c, tol)
             msp.add_open_spline([tuple(p) for p in pts], degree=3, knots=knots)
-    doc.saveas(path)
+    with replacing(path) as tmp:
+        doc.saveas(tmp)
