@@ -117,3 +117,14 @@ def test_degenerate_limits_match_ode(name):
     for k, v in err.items():
         i = int(np.argmax(v))
         assert v[i] <= TOL, f"{name}: {k} error {v[i]:.2e} for (sigma, kappa0, dkappa0, L) = {tuple(rows[i])}"
+
+
+def test_the_reported_rotated_curves():
+    # Once rotated by 90°: the line with κ0' = 1e-300 and the unit circle
+    # with κ0' = 1e-170 (their shapes are the line and the circle to all digits).
+    import math
+
+    np.testing.assert_allclose(ts.Elastica(0.0, 0.0, 1e-300, 10.0).end, (10.0, 0.0, 0.0), rtol=0, atol=1e-14)
+    np.testing.assert_allclose(
+        ts.Elastica(1.0, 1.0, 1e-170, 3.0).end, (math.sin(3.0), 1 - math.cos(3.0), 3.0), rtol=0, atol=1e-14
+    )
