@@ -81,8 +81,11 @@ def test_model_parameters():
         ts.Problem(A, B, "spline")
     with pytest.raises(TypeError, match="sigma"):
         ts.Problem(A, B, "tension", sigma=True)
-    # A parameter the model does not take is ignored (a request may carry both).
-    assert ts.Problem(A, B, "free", sigma=1.0, length=2.0) == ts.Problem(A, B, "free")
+    # A parameter the model cannot use is refused, not dropped.
+    with pytest.raises(ts.ArgumentError, match="only model 'tension' takes sigma"):
+        ts.Problem(A, B, "free", sigma=1.0)
+    with pytest.raises(ts.ArgumentError, match="only model 'length' takes a length"):
+        ts.Problem(A, B, "tension", sigma=1.0, length=2.0)
 
 
 @pytest.mark.parametrize("model", ts.MODELS)
@@ -212,8 +215,9 @@ def test_arc_counts_are_integers_in_range():
 
 
 def test_curves_that_overflow_are_refused():
+    # (σ = 1.54e234 over 1e9 is also 1e126 periods: refused for that first.)
     for args in [(1.54e234, 4.43, 4.85, 1e9), (1e300, 0.51, -4.67, 1e300)]:
-        with pytest.raises(ts.OutOfRangeError, match="finite in double precision"):
+        with pytest.raises(ts.OutOfRangeError, match="finite in double precision|half periods"):
             ts.Elastica(*args)
 
 

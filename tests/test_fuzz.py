@@ -224,7 +224,7 @@ points = st.one_of(
     pts=points,
     closed=st.booleans(),
     energy=st.sampled_from(["tension", "free", "scale_invariant", "length", "bending"]),
-    sigma=st.one_of(st.floats(0, 10), hard),
+    sigma=st.one_of(st.none(), st.floats(0, 10), hard),
     total=st.one_of(st.none(), st.floats(0, 200), hard),
 )
 def test_spline(pts, closed, energy, sigma, total):

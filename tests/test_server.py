@@ -21,6 +21,9 @@ GOOD = {
     "sigma": 2.0,
 }
 
+# The fixed-length model's request without the tension's sigma.
+LENGTH = {"start": GOOD["start"], "end": GOOD["end"], "model": "length"}
+
 
 @pytest.fixture(scope="module")
 def client():
@@ -38,7 +41,8 @@ def test_health_and_page(client):
 
 @pytest.mark.parametrize("model", ["tension", "free", "length", "scale_invariant"])
 def test_solve_matches_the_library_and_the_cli_schema(client, model):
-    req = dict(GOOD, model=model, bezier_tol=1e-6, length=3.0)
+    params = {"tension": {"sigma": 2.0}, "length": {"length": 3.0}}.get(model, {})
+    req = dict({k: GOOD[k] for k in ("start", "end")}, model=model, bezier_tol=1e-6, **params)
     r = client.post("/api/solve", json=req)
     assert r.status_code == 200
     out = r.json()
@@ -99,8 +103,11 @@ def test_no_solution_is_a_200_with_status(client):
         ),
         (json.dumps(dict(GOOD, start=[0, 0, 0])).encode(), 400, "start must be an object"),
         (json.dumps(dict(GOOD, bezier_tol=0)).encode(), 400, "bezier_tol"),
-        (json.dumps(dict(GOOD, model="length", length=1.0)).encode(), 400, "at least the chord"),
-        (json.dumps(dict(GOOD, model="length")).encode(), 400, "length must be a number"),
+        (json.dumps(dict(LENGTH, length=1.0)).encode(), 400, "at least the chord"),
+        (json.dumps(LENGTH).encode(), 400, "length must be a number"),
+        # A parameter the model cannot use is refused, not dropped.
+        (json.dumps(dict(GOOD, model="free")).encode(), 400, "only model 'tension' takes sigma"),
+        (json.dumps(dict(GOOD, length=2.0)).encode(), 400, "only model 'length' takes a length"),
         (json.dumps(dict(GOOD, pad="x" * (MAX_BODY + 1))).encode(), 413, "over"),
     ],
 )
@@ -121,16 +128,14 @@ def _fuzz(rng):
             p.pop(rng.choice(["x", "y", "theta"]))
         return p
 
-    req = {
-        "start": pose(),
-        "end": pose(),
-        "model": rng.choice(
-            ["tension"] * 5 + ["scale_invariant"] * 3 + ["free"] * 2 + ["length"] * 2 + ["fixed", 3, None]
-        ),
-        "sigma": number() if rng.random() < 0.1 else rng.uniform(0, 200),
-        "length": number() if rng.random() < 0.1 else rng.uniform(0.5, 8),
-        "periods": rng.choice([1] * 8 + [2, 0, 65, 1.5, "1", None]),
-    }
+    model = rng.choice(["tension"] * 5 + ["scale_invariant"] * 3 + ["free"] * 2 + ["length"] * 2 + ["fixed", 3, None])
+    req = {"start": pose(), "end": pose(), "model": model}
+    # Each model's own parameter; now and then one it cannot use.
+    if model in ("tension", "fixed", 3, None) or rng.random() < 0.05:
+        req["sigma"] = number() if rng.random() < 0.1 else rng.uniform(0, 200)
+    if model in ("length", "fixed", 3, None) or rng.random() < 0.05:
+        req["length"] = number() if rng.random() < 0.1 else rng.uniform(0.5, 8)
+    req["periods"] = rng.choice([1] * 8 + [2, 0, 65, 1.5, "1", None])
     for k in list(req):
         if rng.random() < 0.03:
             del req[k]

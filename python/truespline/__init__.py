@@ -15,6 +15,7 @@ computed by the Rust core in ``truespline._core``.
 """
 
 from truespline._core import (
+    DEFAULTS,
     LIMITS,
     MODELS,
     ArgumentError,
@@ -60,6 +61,7 @@ __all__ = [
     "SolveResult",
     "MODELS",
     "LIMITS",
+    "DEFAULTS",
     "solve_tension",
     "solve_tension_many",
     "solve_scale_invariant",

@@ -32,6 +32,7 @@ __all__ = [
     "MODELS",
     "COSTS",
     "LIMITS",
+    "DEFAULTS",
     "TruesplineError",
     "NonFiniteError",
     "OutOfRangeError",
@@ -42,6 +43,7 @@ __all__ = [
 MODELS: list[str]
 COSTS: list[str]
 LIMITS: dict[str, float]
+DEFAULTS: dict[str, float]
 
 class TruesplineError(ValueError): ...
 class NonFiniteError(TruesplineError): ...

@@ -183,7 +183,7 @@ class SplineProblemModel(_Model):
             tangents=tangents,
             corners=self.corners,
             energy=self.energy,
-            sigma=1.0 if self.sigma is None else self.sigma,
+            sigma=self.sigma,
             total_length=self.total_length,
         )
 

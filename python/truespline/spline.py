@@ -30,7 +30,7 @@ def spline(
     tangents: ArrayLike | None = None,
     corners: Sequence[int] = (),
     energy: str = "tension",
-    sigma: float = 1.0,
+    sigma: float | None = None,
     total_length: float | None = None,
 ) -> Spline:
     """The elastic spline through ``points`` (an (n, 2) array).
@@ -39,8 +39,10 @@ def spline(
     tangent makes the knot G1: κ may jump there). ``corners``: knot indices
     where the spline breaks into independent pieces (each end natural).
     ``energy`` one of ``truespline.MODELS``; ``sigma`` is the tension of
-    ``"tension"``; ``total_length`` the length of ``"length"`` (given with
-    the default energy it selects ``"length"``).
+    ``"tension"`` (``DEFAULTS["spline_sigma"]``, 1, if not given);
+    ``total_length`` the length of ``"length"`` (given with the default
+    energy it selects ``"length"``). A ``sigma`` or ``total_length`` the
+    energy does not use raises :class:`truespline.ArgumentError`.
 
     The result's ``status`` is ``"ok"``, ``"no_solution"`` (with no
     segments: Newton did not converge; ``message`` says so) or, for the free

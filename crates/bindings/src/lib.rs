@@ -33,6 +33,13 @@ fn limits(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     Ok(d)
 }
 
+/// The defaults a caller may leave out, by name (Python `DEFAULTS`).
+fn defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("spline_sigma", truespline_solvers::SPLINE_SIGMA)?;
+    Ok(d)
+}
+
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
@@ -59,6 +66,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("MODELS", Model::NAMES.to_vec())?;
     m.add("COSTS", Cost::NAMES.to_vec())?;
     m.add("LIMITS", limits(py)?)?;
+    m.add("DEFAULTS", defaults(py)?)?;
     errors::register(m)?;
     Ok(())
 }

@@ -93,6 +93,7 @@ fn problem(
         .filter(|v| !v.is_none())
         .map(|v| real(v, "total_length", "a number above the polygon's length"))
         .transpose()?;
+    let sigma = if energy == Model::TENSION { sigma.or(Some(truespline_solvers::SPLINE_SIGMA)) } else { sigma };
     let model = Model::new(energy, sigma, length).map_err(py_err)?;
     SplineProblem::new(knot_array(points)?, closed, tangent_array(tangents)?, &corner_list(corners)?, model)
         .map_err(py_err)
@@ -503,7 +504,7 @@ impl PySpline {
     fn __repr__(&self) -> String {
         let s = &self.inner;
         format!(
-            "Spline({} knots, {}, model={:?}, status={:?}, sigma={}, length={}, bending_energy={}, stable={})",
+            "Spline({} knots, {}, model={:?}, status={:?}, sigma={:?}, length={:?}, bending_energy={:?}, stable={})",
             s.problem.knots.len(),
             if s.problem.closed { "closed" } else { "open" },
             s.problem.model.name(),

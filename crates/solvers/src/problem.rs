@@ -75,8 +75,24 @@ impl Model {
     ///
     /// # Errors
     /// [`Error::UnknownName`] for another name; [`Error::Argument`] for a
-    /// missing parameter.
+    /// missing parameter, or one the model cannot use (σ is the tension
+    /// model's, the length the fixed-length model's: given elsewhere it
+    /// would be silently dropped).
     pub fn new(name: &str, sigma: Option<f64>, length: Option<f64>) -> Result<Model, Error> {
+        if sigma.is_some() && name != Self::TENSION && Model::NAMES.contains(&name) {
+            return Err(Error::Argument {
+                name: "sigma",
+                why: "only model 'tension' takes sigma (the free and fixed-length models find their own, the \
+                      scale-invariant has none): leave sigma out or choose 'tension'",
+            });
+        }
+        if length.is_some() && name != Self::LENGTH && Model::NAMES.contains(&name) {
+            return Err(Error::Argument {
+                name: "length",
+                why: "only model 'length' takes a length (the others find their own): leave the length out or \
+                      choose 'length'",
+            });
+        }
         Ok(match name {
             Self::TENSION => Model::Tension {
                 sigma: sigma.ok_or(Error::Argument {

@@ -15,7 +15,9 @@ fn solve_reaches_every_solver() {
     let (a, b) = poses();
     let kappa0 = |v: Vec<f64>| v;
     for name in Model::NAMES {
-        let model = Model::new(name, Some(2.0), Some(1.6)).unwrap();
+        let sigma = (name == Model::TENSION).then_some(2.0);
+        let length = (name == Model::LENGTH).then_some(1.6);
+        let model = Model::new(name, sigma, length).unwrap();
         assert_eq!(model.name(), name);
         let solved = solve(&Problem::new(a, b, model, 1).unwrap()).unwrap();
         let direct: Vec<f64> = match model {
@@ -85,5 +87,10 @@ fn one_validation_with_typed_errors() {
     ));
     assert!(matches!(Model::new("spline", None, None), Err(Error::UnknownName { name: "model", .. })));
     assert!(matches!(Model::new("tension", None, None), Err(Error::Argument { name: "sigma", .. })));
-    assert!(matches!(Model::new("length", Some(1.0), None), Err(Error::Argument { name: "length", .. })));
+    assert!(matches!(Model::new("length", None, None), Err(Error::Argument { name: "length", .. })));
+    // A parameter the model cannot use is refused, not dropped.
+    assert!(matches!(Model::new("length", Some(1.0), Some(2.0)), Err(Error::Argument { name: "sigma", .. })));
+    assert!(matches!(Model::new("free", Some(2.0), None), Err(Error::Argument { name: "sigma", .. })));
+    assert!(matches!(Model::new("scale_invariant", None, Some(2.0)), Err(Error::Argument { name: "length", .. })));
+    assert!(matches!(Model::new("tension", Some(1.0), Some(2.0)), Err(Error::Argument { name: "length", .. })));
 }

@@ -113,7 +113,7 @@ def run(args) -> int:
     elif args.total_length is not None:
         energy, extra = "length", {"total_length": args.total_length}
     else:
-        energy, extra = "tension", {"sigma": 1.0 if args.tension is None else args.tension}
+        energy, extra = "tension", {} if args.tension is None else {"sigma": args.tension}
     problem = SplineProblemModel(
         points=[Point(x=x, y=y) for x, y in pts],
         closed=args.closed,

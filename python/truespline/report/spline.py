@@ -56,7 +56,7 @@ def build(out_dir: str) -> str:
         ("tension", "tension σ = κ²", "#009E73"),
         ("free", "free (MEC)", "#D55E00"),
     ]:
-        sp = spline(pts, closed=True, energy=energy, sigma=0.25)
+        sp = spline(pts, closed=True, energy=energy, sigma=0.25 if energy == "tension" else None)
         smp = sp.sample(1401)
         dev = np.max(np.abs(np.hypot(smp.x, smp.y) - 2.0))
         ax.plot(smp.x, smp.y, color=col, lw=1.4, label=f"{label}: max |r − 2| = {dev:.2e}")

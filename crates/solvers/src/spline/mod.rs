@@ -90,6 +90,10 @@ use truespline_core::{wrap_angle, CurveState, Elastica, Pose};
 /// Most knots one spline may have (the memory is linear in it).
 pub const MAX_KNOTS: usize = 1_000_000;
 
+/// The tension σ of a spline whose energy is `tension` and whose σ is not
+/// given (Python `spline()`, the CLI, the JSON API).
+pub const SPLINE_SIGMA: f64 = 1.0;
+
 /// Most Newton iterations of one solve.
 pub const MAX_NEWTON: usize = 60;
 
