@@ -17,10 +17,13 @@ SOURCES := $(shell find crates python -name '*.rs' -o -name '*.py' -o -name 'Car
 
 all: build
 
-$(STAMP): pyproject.toml
+# The dependencies and every extra of pyproject.toml (the one list of versions).
+$(STAMP): pyproject.toml tools/requirements.py
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install --quiet --upgrade pip
-	$(PIP) install --quiet "maturin>=1.5,<2" numpy matplotlib "pydantic>=2.5,<3" pebble pytest hypothesis scipy mpmath starlette uvicorn httpx httpx2 playwright ruff mypy sphinx "dask[dataframe]" distributed pandas pyarrow tqdm fonttools ezdxf svgpathtools
+	$(PY) -c "import tomllib" 2>/dev/null || $(PIP) install --quiet tomli
+	$(PY) tools/requirements.py > $(VENV)/requirements.txt
+	$(PIP) install --quiet "maturin>=1.5,<2" -r $(VENV)/requirements.txt
 	touch $@
 
 $(BUILT): $(STAMP) $(SOURCES)
@@ -53,12 +56,16 @@ test-python: build chromium libspiro
 
 test: test-rust test-python
 
-# The long tier: every test, then the robustness campaigns at full size.
-test-full: test fuzz
+# The long tier: every test, then the campaigns again at full size
+# (TRUESPLINE_FULL=1: the tests marked campaign, and the Rust campaigns).
+test-full: test
+	TRUESPLINE_FULL=1 cargo test --release -p truespline-solvers --test completeness --test fixed_length
+	TRUESPLINE_FULL=1 cargo test --release -p truespline-output --test offset_campaign
+	TRUESPLINE_FULL=1 $(PY) -m pytest -q -m campaign
 
-# The nightly-size robustness campaign: 10^5 examples per public Python
-# function (hypothesis) and per solver entry point (proptest). `make test`
-# runs the same properties at a short size.
+# The nightly robustness campaign: 10^5 examples per public
+# Python function (hypothesis) and per solver entry point (proptest).
+# `make test` runs the same properties at a short size.
 fuzz: build
 	TRUESPLINE_FUZZ=nightly $(PY) -m pytest -q tests/test_fuzz.py
 	PROPTEST_CASES=100000 cargo test --release -p truespline-solvers --test no_panic

@@ -2,7 +2,8 @@
 extended-precision ODE reference (tests/reference.py) per regime family, in
 units of the double-precision epsilon ε = 2.2e-16 (mean, median, p99, max).
 
-Run: .venv/bin/python bench/accuracy_report.py   (about 3 minutes)
+Run: .venv/bin/python bench/accuracy_report.py   (about 6 minutes: the
+campaigns at full size, 10,000 segments and 10⁵ per degenerate limit)
 """
 
 import os
@@ -12,8 +13,9 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "tests"))
+os.environ["TRUESPLINE_FULL"] = "1"  # the campaigns at full size (tests/sizes.py)
 
-from test_elastica_ode import FAMILIES, family_errors  # noqa: E402
+from test_elastica_ode import DEGENERATE, FAMILIES, closed_form, errors, family_errors, reference  # noqa: E402
 
 EPS = np.finfo(float).eps
 
@@ -36,8 +38,12 @@ def main(path=DEFAULT_OUT):
         "| family | n | quantity | mean | median | p99 | max |",
         "|---|---:|---|---:|---:|---:|---:|",
     ]
-    for name in sorted(FAMILIES):
-        rows, err = family_errors(name)
+    tables = [family_errors(name) for name in sorted(FAMILIES)]
+    # The degenerate limits (tests/reference.py, degenerate_segments).
+    for name in sorted(DEGENERATE):
+        rows = DEGENERATE[name]
+        tables.append((rows, errors(rows, closed_form(rows), reference(rows, refine=1))))
+    for name, (rows, err) in zip(sorted(FAMILIES) + [f"{n} (degenerate)" for n in sorted(DEGENERATE)], tables):
         for q, v in err.items():
             v = v / EPS
             lines.append(
@@ -49,6 +55,11 @@ def main(path=DEFAULT_OUT):
         "Near the borderline κ_m² = 2σ the problem itself is ill-conditioned: the",
         "rounding of the data (κ0, κ0') grows like exp(L·sqrt(σ/2)) in any double-precision",
         "method, so the family is drawn with L·sqrt(σ/2) ≤ 10.",
+        "",
+        "The degenerate families sit at the limits of the closed form with the small",
+        "quantity log-uniform down to the subnormal range: κ0' next to the circle",
+        "(κ0² = σ), κ0 and κ0' next to the line (σ = 0, or σ ≠ 0), κ0' next to the",
+        "borderline (σ = κ0²/2), and whole curves at scales 1e70–1e140.",
         "",
     ]
     with open(path, "w", encoding="utf-8") as f:

@@ -1,4 +1,5 @@
-"""Closed form against an independent ODE integration, 10,000 random segments.
+"""Closed form against an independent ODE integration, 10,000 random segments
+(2,500 in `make test`) and 10⁵ per degenerate limit (10³).
 
 Error measures (all dimensionless, "relative to the segment's length"):
   point     |Δx| / L
@@ -11,17 +12,17 @@ reference.py); its own error is checked by halving the step. The measured worst
 cases are printed (pytest -s) and recorded in docs/accuracy.md.
 """
 
-import os
-
 import numpy as np
 import pytest
 
 import truespline as ts
 from reference import degenerate_segments, frequency, integrate, random_segments
+from sizes import size
 
 FRACTIONS = (0.25, 0.5, 0.75, 1.0)
 TOL = 1e-10
-FAMILIES = random_segments()
+# 10,000 segments under `make test-full`, every fourth of them in `make test`.
+FAMILIES = {k: v[:: size(4, 1)] for k, v in random_segments().items()}
 
 
 def closed_form(rows):
@@ -57,10 +58,12 @@ def family_errors(name):
     return rows, errors(rows, closed_form(rows), reference(rows))
 
 
-def test_ten_thousand_segments():
-    assert sum(len(r) for r in FAMILIES.values()) >= 10_000
+@pytest.mark.campaign
+def test_segment_count():
+    assert sum(len(r) for r in FAMILIES.values()) >= size(2_500, 10_000)
 
 
+@pytest.mark.campaign
 @pytest.mark.parametrize("name", sorted(FAMILIES))
 def test_closed_form_matches_ode(name):
     rows, err = family_errors(name)
@@ -71,6 +74,7 @@ def test_closed_form_matches_ode(name):
         assert v[i] <= TOL, f"{name}: {k} error {v[i]:.2e} for (sigma, kappa0, dkappa0, L) = {tuple(rows[i])}"
 
 
+@pytest.mark.campaign
 def test_regimes_are_covered():
     seen = set()
     for rows in FAMILIES.values():
@@ -79,6 +83,7 @@ def test_regimes_are_covered():
     assert seen == {"line", "circle", "non_inflectional", "borderline", "inflectional"}
 
 
+@pytest.mark.campaign
 @pytest.mark.parametrize("name", sorted(FAMILIES))
 def test_reference_self_consistency(name):
     """The reference's own error: halving its step changes it by far less
@@ -107,9 +112,10 @@ def test_period_closes_the_curvature():
 
 # The degenerate limits of the closed form, n curves each (10⁵ in
 # `make test-full`): positions, angles, curvature and energy to TOL.
-DEGENERATE = degenerate_segments(100_000 if os.environ.get("TRUESPLINE_FULL") else 1_000)
+DEGENERATE = degenerate_segments(size(1_000, 100_000))
 
 
+@pytest.mark.campaign
 @pytest.mark.parametrize("name", sorted(DEGENERATE))
 def test_degenerate_limits_match_ode(name):
     rows = DEGENERATE[name]

@@ -38,7 +38,7 @@ def test_dxf_bspline_read_back_by_ezdxf_is_within_tol(tmp_path, tol):
         path = tmp_path / "c.dxf"
         dxf.write(c, str(path), tol=tol)
         (e,) = list(ezdxf.readfile(str(path)).modelspace())
-        assert e.dxftype() == "SPLINE" and e.dxf.degree == 3
+        assert e.dxftype() == "SPLINE" and e.dxf.degree == 3 and e.closed == bool(getattr(c, "closed", False))
         assert len(e.fit_points) == 0  # control points, not fit points
         pts = np.array(list(e.construction_tool().approximate(3000)))[:, :2]
         assert np.max(c.distance(pts)) <= tol

@@ -15,6 +15,7 @@ import pytest
 from scipy.optimize import fsolve
 
 import truespline as ts
+from sizes import size
 
 
 def random_curve(rng, scale=1.0):
@@ -51,10 +52,11 @@ def reference(c1, c2, n=1500):
     return sorted(out, key=lambda v: v[0])
 
 
+@pytest.mark.campaign
 def test_curve_curve_against_dense_polylines():
     rng = np.random.default_rng(8)
     total = 0
-    for _ in range(150):
+    for _ in range(size(50, 150)):
         c1, c2 = random_curve(rng), random_curve(rng)
         got = c1.intersections(c2)
         want = reference(c1, c2)
@@ -68,7 +70,7 @@ def test_curve_curve_against_dense_polylines():
         assert (
             c1.intersections(c2) == got == pickle.loads(pickle.dumps(c1)).intersections(pickle.loads(pickle.dumps(c2)))
         )
-    assert total > 50  # the random pairs do cross
+    assert total > size(15, 50)  # the random pairs do cross
 
 
 def test_curve_line_against_sampled_sign_changes():

@@ -12,6 +12,7 @@ import pytest
 
 import truespline as ts
 from reference import end_errors_by_ode
+from sizes import size
 from truespline.cli import main
 
 TOL = 1e-10
@@ -118,9 +119,10 @@ def brute_force(psi0, psi1, chord):
     return out
 
 
+@pytest.mark.campaign
 def test_no_solution_of_brute_force_shooting_is_missed():
     found = 0
-    for start, end in random_problems(12, seed=17):
+    for start, end in random_problems(size(4, 12), seed=17):
         psi0, psi1 = chord_angles(start, end)
         chord = math.hypot(end[0] - start[0], end[1] - start[1])
         ours = [(s.kappa0, s.length) for s in ts.solve_scale_invariant(start, end)]
@@ -130,7 +132,7 @@ def test_no_solution_of_brute_force_shooting_is_missed():
             assert any(
                 abs(k0 - k) <= 1e-5 * (1 + abs(k)) / min(chord, 1) and abs(length - l) <= 1e-5 * l for k, l in ours
             ), (start, end, k0, length, ours)
-    assert found >= 12
+    assert found >= size(4, 12)
 
 
 def test_discrete_optimum_converges_to_the_continuous_one_at_first_order():

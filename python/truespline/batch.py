@@ -9,7 +9,7 @@ Input columns: ``x0, y0, theta0, x1, y1, theta1`` (radians), optionally
 plus ``problem`` (the input row's number), ``status`` and ``message`` of
 its problem (``status`` ``"error"`` for a row the core refuses; the
 message says why). Needs pandas and pyarrow (``pip install
-truespline[dask]``).
+'.[dask]'`` from a clone).
 """
 
 from __future__ import annotations
@@ -57,7 +57,7 @@ def _imports():
         import pyarrow as pa
     except ImportError as e:  # pragma: no cover - the test environment has them
         raise ImportError(
-            f"truespline batches need pandas and pyarrow ({e.name} is missing): pip install 'truespline[dask]'"
+            f"truespline batches need pandas and pyarrow ({e.name} is missing): pip install '.[dask]' (from a clone)"
         ) from None
     return pd, pa
 
@@ -202,6 +202,31 @@ def count_rows(path: str) -> Optional[int]:
     return pq.ParquetFile(path).metadata.num_rows
 
 
+class _NoBar:
+    """The progress bar's interface, doing nothing (no progress asked)."""
+
+    total: Optional[int] = None
+
+    def update(self, n: int) -> None:
+        pass
+
+    def close(self) -> None:
+        pass
+
+
+def _progress_bar(progress: bool) -> Any:
+    """A tqdm bar where progress is asked for (tqdm comes with the
+    ``[dask]`` extra), else one that does nothing, so that a quiet batch
+    does not need tqdm."""
+    if not progress:
+        return _NoBar()
+    try:
+        from tqdm import tqdm
+    except ImportError:
+        raise ImportError("the progress bar needs tqdm: pip install '.[dask]' (or pass --quiet)") from None
+    return tqdm(total=None, unit=" rows", file=None, smoothing=0.1)
+
+
 def run_batch(
     src: str,
     dst: str,
@@ -221,10 +246,8 @@ def run_batch(
     client holds only those). Partitions are written in input order; a
     worker lost mid-run has its tasks rerun by Dask. Returns the number of
     problems. ``dst`` appears only when complete."""
-    from tqdm import tqdm
-
     writer = TableWriter(dst, inputs=(src,))
-    bar = tqdm(total=None, unit=" rows", disable=not progress, file=None, smoothing=0.1)
+    bar = _progress_bar(progress)
     first = 0
     try:
         bar.total = count_rows(src)

@@ -31,7 +31,8 @@ class CompareRow:
     length: float | None = None
     scale_invariant_energy: float | None = None
     params: dict = field(default_factory=dict)
-    points: np.ndarray | None = None
+    # Left out of the repr: hundreds of points would bury the rest.
+    points: np.ndarray | None = field(default=None, repr=False)
     curve: object = None
 
 

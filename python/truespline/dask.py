@@ -1,4 +1,4 @@
-"""Batches beyond one machine on Dask (``pip install truespline[dask]``).
+"""Batches beyond one machine on Dask (``pip install '.[dask]'``).
 
 :func:`solve` takes a ``dask.dataframe.DataFrame`` with the columns of
 :data:`truespline.batch.INPUT_COLUMNS` (one problem per row, radians) and
@@ -30,7 +30,9 @@ def _dask():
         import dask.array as da
         import dask.dataframe as dd
     except ImportError as e:  # pragma: no cover - the test environment has it
-        raise ImportError(f"truespline.dask needs Dask ({e.name} is missing): pip install 'truespline[dask]'") from None
+        raise ImportError(
+            f"truespline.dask needs Dask ({e.name} is missing): pip install '.[dask]' (from a clone)"
+        ) from None
     return da, dd
 
 

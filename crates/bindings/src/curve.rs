@@ -482,7 +482,8 @@ impl PyElastica {
         let c = self.inner;
         let p = c.start();
         format!(
-            "Elastica(sigma={}, kappa0={}, dkappa0={}, length={}, x0={}, y0={}, theta0={})",
+            // `{:?}`: the shortest round-trip form, exponent for tiny and huge values.
+            "Elastica(sigma={:?}, kappa0={:?}, dkappa0={:?}, length={:?}, x0={:?}, y0={:?}, theta0={:?})",
             c.sigma(),
             c.kappa0(),
             c.dkappa0(),

@@ -102,8 +102,8 @@ impl PyProblem {
     }
     fn __repr__(&self) -> String {
         let param = match self.inner.model {
-            Model::Tension { sigma } => format!(", sigma={sigma}"),
-            Model::FixedLength { length } => format!(", length={length}"),
+            Model::Tension { sigma } => format!(", sigma={sigma:?}"),
+            Model::FixedLength { length } => format!(", length={length:?}"),
             _ => String::new(),
         };
         format!(

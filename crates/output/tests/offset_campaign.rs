@@ -16,8 +16,11 @@ use truespline_geometry::CurvatureBounds;
 use truespline_output::offset;
 
 /// Curves: the offset fit costs 0.05–0.5 s per curve here (10 to 35
-/// cubics at TOL), so the campaign is smaller than the queries' 10,000.
-const CURVES: usize = 300;
+/// cubics at TOL), so the campaign is smaller than the queries' 10,000:
+/// 300 (100 in `make test`).
+fn curves() -> usize {
+    support::size(100, 300)
+}
 /// Samples of o per curve, and of 1 − dκ for the cusps.
 const SAMPLES: usize = 4_000;
 const TOL: f64 = 1e-4;
@@ -62,7 +65,7 @@ fn project(c: &Elastica, d: f64, q: [f64; 2], (lo, hi): (f64, f64), s0: f64) -> 
 fn offsets_of_random_curves_lie_on_the_parallel_curve() {
     let mut rng = Rng(0x0ff5e7);
     let (mut with_cusps, mut samples) = (0usize, 0usize);
-    for k in 0..CURVES {
+    for k in 0..curves() {
         let c = curve(&mut rng);
         let d = rng.range(0.05, 2.0) * if rng.next() < 0.5 { -1.0 } else { 1.0 };
         let b = CurvatureBounds::of_elastica([&c]);
@@ -135,6 +138,6 @@ fn offsets_of_random_curves_lie_on_the_parallel_curve() {
         }
     }
     // The campaign reaches cusps and many samples.
-    assert!(with_cusps >= CURVES / 10, "{with_cusps} curves with cusps");
-    assert!(samples >= 10 * CURVES, "{samples} samples");
+    assert!(with_cusps >= curves() / 10, "{with_cusps} curves with cusps");
+    assert!(samples >= 10 * curves(), "{samples} samples");
 }

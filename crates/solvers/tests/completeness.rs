@@ -1,7 +1,7 @@
 //! Completeness of the tension solver against an independent brute force:
 //! multi-start Newton shooting on (κ0, κ0', L) with a fixed-step RK4
 //! integration of the elastica ODE and its variational equations. On 200
-//! random problems (σ from 0 to 100, all end directions, end points all
+//! random problems (50 in `make test`) (σ from 0 to 100, all end directions, end points all
 //! around the start) every shooting solution of length ≤ one period must be
 //! among the solver's solutions.
 
@@ -10,7 +10,7 @@ use truespline_core::{Elastica, Pose};
 use truespline_solvers::{kappa_m_bound, solve_tension, solve_tension_sampled, CELLS};
 
 mod common;
-use common::{shoot, solve3, Rng};
+use common::{shoot, size, solve3, Rng};
 
 /// Newton on F(κ0, κ0', L) = (x − P¹, y − P², θ − θ1 mod 2π) from one
 /// start, then again with 16 times the integration steps: near-singular
@@ -128,7 +128,8 @@ fn check_problem(sigma: f64, p: [f64; 2], theta1: f64, label: &str) -> (Vec<Stri
 #[test]
 fn no_solution_of_at_most_one_period_is_missed() {
     use rayon::prelude::*;
-    let results: Vec<(Vec<String>, usize)> = (0..200u64).into_par_iter().map(check).collect();
+    let n = size(50, 200);
+    let results: Vec<(Vec<String>, usize)> = (0..n).into_par_iter().map(check).collect();
     let missed: Vec<&String> = results.iter().flat_map(|r| &r.0).collect();
     let checked: usize = results.iter().map(|r| r.1).sum();
     assert!(
@@ -137,8 +138,8 @@ fn no_solution_of_at_most_one_period_is_missed() {
         missed.len(),
         missed.iter().map(|s| s.as_str()).collect::<Vec<_>>().join("\n")
     );
-    assert!(checked > 200, "shooting found only {checked} solutions of at most one period");
-    println!("{checked} shooting solutions on 200 problems, all found by the solver");
+    assert!(checked as u64 > n, "shooting found only {checked} solutions of at most one period");
+    println!("{checked} shooting solutions on {n} problems, all found by the solver");
 }
 
 #[test]

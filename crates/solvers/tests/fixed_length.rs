@@ -138,12 +138,13 @@ fn assert_none_missed(results: &[(Vec<String>, usize)], at_least: usize) {
     println!("{checked} shooting solutions on {} problems, all found by solve_length", results.len());
 }
 
-/// Completeness against the brute force on 24 random problems (all end
-/// directions, L/chord in [1.1, 3]). (Natural continuation in L, used
+/// Completeness against the brute force on 24 random problems (8 in `make
+/// test`; all end directions, L/chord in [1.1, 3]). (Natural continuation in L, used
 /// before, missed 2 of these 50 curves.)
 #[test]
 fn no_stationary_curve_found_by_multistart_shooting_is_missed() {
-    assert_none_missed(&random_problems(0x5EED_F1ED, 24, 1), 40);
+    let n = common::size(8, 24);
+    assert_none_missed(&random_problems(0x5EED_F1ED, n, 1), (40 * n / 24) as usize);
 }
 
 /// The brute force on `n` random problems (end directions uniform, L/chord
@@ -185,10 +186,11 @@ fn large_tension_curves_are_not_missed() {
     assert_none_missed(&results, 12);
 }
 
-/// Up to two periods, 16 random problems. Problem 6 has two curves on a
+/// Up to two periods, 16 random problems (8 in `make test`). Problem 6 has two curves on a
 /// branch that is a closed loop between σ = 3.5 and 5.7: seeds 3 and 10
 /// apart lost them, seeds a factor 1.5 apart do not.
 #[test]
 fn two_periods_lose_no_curve() {
-    assert_none_missed(&random_problems(0x77, 16, 2), 60);
+    let n = common::size(8, 16);
+    assert_none_missed(&random_problems(0x77, n, 2), (60 * n / 16) as usize);
 }

@@ -73,7 +73,7 @@ def bounded_int(lo: int, hi: int):
 
 def add_dxf_options(p) -> None:
     """``--dxf FILE`` (a control-point B-spline per curve, within ``--tol``)
-    and ``--dxf-polyline`` (LWPOLYLINEs instead); needs truespline[cad]."""
+    and ``--dxf-polyline`` (LWPOLYLINEs instead); needs the [cad] extra."""
     p.add_argument("--dxf", type=output_file, metavar="FILE", help="write a DXF (B-splines within --tol; needs ezdxf)")
     p.add_argument("--dxf-polyline", action="store_true", help="with --dxf: LWPOLYLINEs instead of B-splines")
 

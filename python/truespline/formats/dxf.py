@@ -1,4 +1,4 @@
-"""DXF output through ezdxf (``pip install truespline[cad]``).
+"""DXF output through ezdxf (``pip install '.[cad]'``).
 
 A curve (an :class:`truespline.Elastica` or a :class:`truespline.Spline`)
 is written as one control-point B-spline of degree 3: the Bézier fit within
@@ -26,7 +26,7 @@ def _ezdxf():
     try:
         import ezdxf
     except ImportError:
-        raise ImportError("DXF output needs ezdxf: pip install truespline[cad]") from None
+        raise ImportError("DXF output needs ezdxf: pip install '.[cad]'") from None
     return ezdxf
 
 
@@ -72,6 +72,9 @@ def write(curves, path: str, tol: float = 1e-6, polyline: bool = False) -> None:
             msp.add_lwpolyline([tuple(p) for p in polyline_points(c, tol)], close=closed)
         else:
             pts, knots = bspline_data(c, tol)
-            msp.add_open_spline([tuple(p) for p in pts], degree=3, knots=knots)
+            entity = msp.add_open_spline([tuple(p) for p in pts], degree=3, knots=knots)
+            # Clamped, its last control point the first: the curve closes; the
+            # flag tells a CAD program so (a closed profile, a region).
+            entity.closed = closed
     with replacing(path) as tmp:
         doc.saveas(tmp)

@@ -3,6 +3,18 @@
 
 use truespline_core::{Elastica, Pose};
 
+/// A campaign's size: `full` under `make test-full` (`TRUESPLINE_FULL`
+/// set), else `quick` (the rule of tests/sizes.py and of the solvers'
+/// tests/common).
+#[allow(dead_code)] // the geometry campaigns keep one size
+pub fn size(quick: usize, full: usize) -> usize {
+    if std::env::var_os("TRUESPLINE_FULL").is_some() {
+        full
+    } else {
+        quick
+    }
+}
+
 /// A small deterministic generator (SplitMix64), so that every run and
 /// machine draws the same curves.
 pub struct Rng(pub u64);

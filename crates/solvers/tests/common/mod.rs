@@ -80,3 +80,13 @@ pub fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
     }
     Some(x)
 }
+
+/// A campaign's size: `full` under `make test-full` (`TRUESPLINE_FULL`
+/// set), else `quick` (tests/sizes.py is the same rule for Python).
+pub fn size(quick: u64, full: u64) -> u64 {
+    if std::env::var_os("TRUESPLINE_FULL").is_some() {
+        full
+    } else {
+        quick
+    }
+}
