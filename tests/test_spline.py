@@ -16,6 +16,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 import truespline as ts
+from sizes import size
 
 ENERGIES = ["tension", "free", "length", "scale_invariant"]
 
@@ -357,3 +358,19 @@ def test_evaluation_locates_segments_by_arc_length():
         assert np.allclose(got[j, :5], want[:5], rtol=0, atol=1e-12), (v, i)
         assert got[j, 5] == pytest.approx(energy[i] + want[5], rel=1e-14, abs=1e-14)
     assert sp.length == ends[-1]
+
+
+@pytest.mark.campaign
+def test_the_largest_splines_are_found():
+    # LIMITS["max_knots"] knots under make test-full (10⁵ in make test): an
+    # open wave and a closed circle of knots (10⁶ once ended no_solution).
+    n = size(100_000, int(ts.LIMITS["max_knots"]))
+    x = np.arange(n, dtype=float)
+    th = 2 * np.pi * np.arange(n) / n
+    for pts, closed in ((np.c_[x, 0.3 * np.sin(x)], False), (np.c_[np.cos(th), np.sin(th)] * n / 6.28, True)):
+        sp = ts.spline(pts, closed=closed)
+        assert sp.status == "ok" and sp.stable and sp.residual < 1e-12, sp.message
+        ends = np.array([s.end[:2] for s in sp.segments[:: n // 100]])
+        want = pts[(np.arange(0, n, n // 100) + 1) % n]
+        # Each segment ends on its knot (to the rounding of coordinates of size n).
+        assert np.max(np.abs(ends - want)) <= 1e-10 + 64 * np.finfo(float).eps * n

@@ -94,6 +94,12 @@ pub const MAX_KNOTS: usize = 1_000_000;
 /// given (Python `spline()`, the CLI, the JSON API).
 pub const SPLINE_SIGMA: f64 = 1.0;
 
+/// Above this many knots a fresh solve whose direct Newton ends at a strict
+/// local minimum returns it without the descents from the other starts
+/// (each costs as much as the whole solve: at 10⁶ knots minutes instead of
+/// seconds).
+pub const MANY_KNOTS: usize = 20_000;
+
 /// Most Newton iterations of one solve.
 pub const MAX_NEWTON: usize = 60;
 
@@ -193,7 +199,8 @@ struct Found {
 ///
 /// 1. The direct global Newton (from `st`, then from polished segments).
 ///    Following a previous spline (`follow`), a stable result is the minimum the user is on
-///    and is returned at once.
+///    and is returned at once; so is a stable result for more than
+///    [`MANY_KNOTS`] knots (the other starts would multiply the work).
 /// 2. Descents of the reduced energy ([`descent`]) from the direct result
 ///    where it is not a minimum (along its negative mode), and, cold, from
 ///    the circle, Catmull–Rom and chord tangents ([`guess::START_RULES`]).
@@ -233,7 +240,7 @@ fn run(
     let mut from_saddle = None;
     if let Some(d) = direct {
         let verdict = stability(lay, &d, model, memo);
-        if verdict == Some(true) && follow {
+        if verdict == Some(true) && (follow || problem.knots.len() > MANY_KNOTS) {
             let f = Found { state: d, stable: verdict, switched: false, alternative: None };
             return finish(problem, lay, Some(f), used, res, memo, prev);
         }
