@@ -93,3 +93,14 @@ def test_to_dxf_methods(tmp_path):
         (e,) = list(ezdxf.readfile(str(path)).modelspace())
         pts = np.array(list(e.construction_tool().approximate(500)))[:, :2]
         assert np.max(c.distance(pts)) <= 1e-6
+
+
+def test_dxf_polyline_beyond_its_vertex_budget_is_refused_at_once(tmp_path):
+    # It once ran past 60 s (ezdxf builds a polyline of 10⁶ vertices slowly).
+    path = tmp_path / "x.dxf"
+    for c, tol in ((ts.Elastica(1.0, 0.5, 0.8, 4.0), 1e-12), (ts.Elastica(1e12, 0.0, 1e6, 1000.0), 1e-6)):
+        with pytest.raises(ts.ArgumentError, match="vertices"):
+            c.to_dxf(str(path), tol=tol, polyline=True)
+    with pytest.raises(ts.OutOfRangeError, match="tol"):
+        CURVES[0].to_dxf(str(path), tol=0.0, polyline=True)
+    assert not path.exists()

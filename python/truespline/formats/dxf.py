@@ -15,11 +15,14 @@ import math
 
 import numpy as np
 
-from truespline._core import ArgumentError
+from truespline._core import ArgumentError, OutOfRangeError
 from truespline.files import replacing
 
-#: Most LWPOLYLINE vertices one curve may get (the file stays usable).
-MAX_POLYLINE_VERTICES = 1_000_000
+#: Most LWPOLYLINE vertices one curve may get: ezdxf builds the entity in
+#: time growing faster than the count (20,000 vertices in 0.4 s, 40,000 in
+#: 2.5 s, 100,000 in 20 s), so beyond this the polyline is refused at once
+#: (the B-spline, within the same tol, has a piece budget of its own).
+MAX_POLYLINE_VERTICES = 20_000
 
 
 def _ezdxf():
@@ -42,16 +45,18 @@ def bspline_data(curve, tol: float) -> tuple[np.ndarray, list[float]]:
 
 def polyline_points(curve, tol: float) -> np.ndarray:
     """Vertices along ``curve`` with every chord's sagitta below ``tol``."""
+    if not (math.isfinite(tol) and tol > 0):
+        raise OutOfRangeError(f"tol = {tol} is out of range: expected a finite tol > 0")
     segs = curve.segments if hasattr(curve, "segments") else [curve]
     kmax = max(max(abs(s.kappa_m), 1e-300) for s in segs)
     h = math.sqrt(8 * tol / kmax)
-    n = int(min(max(2, math.ceil(curve.length / h) + 1), MAX_POLYLINE_VERTICES))
-    if n == MAX_POLYLINE_VERTICES:
-        raise ValueError(
+    need = max(2.0, math.ceil(curve.length / h) + 1)
+    if not need <= MAX_POLYLINE_VERTICES:
+        raise ArgumentError(
             f"a polyline within tol = {tol} would need more than {MAX_POLYLINE_VERTICES} vertices: "
             "give a larger tol or write the B-spline"
         )
-    return curve.sample(n).points
+    return curve.sample(int(need)).points
 
 
 def write(curves, path: str, tol: float = 1e-6, polyline: bool = False) -> None:
@@ -69,7 +74,7 @@ def write(curves, path: str, tol: float = 1e-6, polyline: bool = False) -> None:
     for c in curves:
         closed = bool(getattr(c, "closed", False))
         if polyline:
-            msp.add_lwpolyline([tuple(p) for p in polyline_points(c, tol)], close=closed)
+            msp.add_lwpolyline(polyline_points(c, tol).tolist(), format="xy", close=closed)
         else:
             pts, knots = bspline_data(c, tol)
             entity = msp.add_open_spline([tuple(p) for p in pts], degree=3, knots=knots)
