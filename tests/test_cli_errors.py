@@ -87,3 +87,18 @@ def test_deeply_nested_knots_file_is_a_plain_error(tmp_path):
     run = cli("spline", "--points-file", str(f), cwd=tmp_path)
     assert run.returncode == 2 and "Traceback" not in run.stderr, run.stderr
     assert len(run.stderr.strip().splitlines()) == 1
+
+
+def test_svg_to_standard_output(tmp_path):
+    run = cli(*CURVE, "--svg", "-", cwd=tmp_path)
+    assert run.returncode == 0 and run.stdout.startswith("<svg") and run.stdout.rstrip().endswith("</svg>")
+    import xml.etree.ElementTree as ET
+
+    assert ET.fromstring(run.stdout).tag.endswith("svg")
+    run = cli("spline", "--points", "0,0 1,1 2,0", "--svg", "-", cwd=tmp_path)
+    assert run.returncode == 0 and run.stdout.startswith("<svg")
+    # Beside --json, or for a binary output, "-" is refused in one line.
+    for args in (CURVE + ["--svg", "-", "--json"], CURVE + ["--png", "-"], CURVE + ["--dxf", "-"]):
+        run = cli(*args, cwd=tmp_path)
+        assert run.returncode == 2 and len(run.stderr.strip().splitlines()) == 1, run.stderr
+    assert os.listdir(tmp_path) == []

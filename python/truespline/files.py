@@ -11,6 +11,7 @@ directory is never replaced.
 from __future__ import annotations
 
 import os
+import sys
 import tempfile
 from contextlib import contextmanager
 from typing import Iterable, Iterator
@@ -24,6 +25,8 @@ def output_path(path: str, inputs: Iterable[str] = ()) -> str:
     and none of ``inputs``. Raises :class:`truespline.ArgumentError`."""
     if not isinstance(path, (str, os.PathLike)) or not os.fspath(path):
         raise ArgumentError(f"expected a file name to write, got {path!r}")
+    if path == STDOUT:
+        raise ArgumentError("standard output ('-') takes the SVG only (--svg -): give this output a file name")
     real = os.path.realpath(path)
     if os.path.exists(real) and not os.path.isfile(real):
         kind = "a directory" if os.path.isdir(real) else "not a regular file (a device, pipe or socket)"
@@ -62,8 +65,16 @@ def replacing(path: str, inputs: Iterable[str] = (), suffix: str = "") -> Iterat
         raise
 
 
+#: The path that names standard output (``--svg -``).
+STDOUT = "-"
+
+
 def write_text(path: str, text: str, inputs: Iterable[str] = ()) -> None:
-    """``text`` (UTF-8) as the file ``path``, through :func:`replacing`."""
+    """``text`` (UTF-8) as the file ``path``, through :func:`replacing`;
+    ``"-"`` writes it to standard output."""
+    if path == STDOUT:
+        sys.stdout.write(text)
+        return
     with replacing(path, inputs) as tmp, open(tmp, "w", encoding="utf-8") as f:
         f.write(text)
 

@@ -56,6 +56,15 @@ def output_file(text: str) -> str:
     return text
 
 
+def svg_file(text: str) -> str:
+    """``--svg``'s path: an :func:`output_file`, or ``-`` for standard
+    output (which then holds the SVG alone: the text summary is left out,
+    and ``--json`` is refused beside it)."""
+    from truespline.files import STDOUT
+
+    return text if text == STDOUT else output_file(text)
+
+
 def bounded_int(lo: int, hi: int):
     """An argparse type: an integer from ``lo`` to ``hi``."""
 
@@ -137,6 +146,8 @@ def main(argv: list[str] | None = None) -> int:
     if not args.command:
         parser.print_help()
         return 2
+    if getattr(args, "svg", None) == "-" and getattr(args, "json", False):
+        parser.error("--svg - and --json both write to standard output: give --svg a file name")
     try:
         return int(args.run(args) or 0)
     except (ValueError, OverflowError) as e:

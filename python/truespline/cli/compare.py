@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-from truespline.files import write_text
+from truespline.files import STDOUT, write_text
 
 
 def register(sub) -> None:
-    from truespline.cli import output_file, parse_pose
+    from truespline.cli import parse_pose, svg_file
 
     p = sub.add_parser(
         "compare",
@@ -18,7 +18,9 @@ def register(sub) -> None:
     p.add_argument("--start", type=parse_pose, required=True, metavar="X,Y,DEG")
     p.add_argument("--end", type=parse_pose, required=True, metavar="X,Y,DEG")
     p.add_argument("--json", action="store_true", help="print JSON (radians)")
-    p.add_argument("--svg", type=output_file, metavar="FILE", help="write an SVG with every family")
+    p.add_argument(
+        "--svg", type=svg_file, metavar="FILE", help="write an SVG with every family (- for standard output)"
+    )
     p.set_defaults(run=run)
 
 
@@ -32,7 +34,7 @@ def run(args) -> int:
     rows = compare(args.start, args.end)
     if args.svg:
         write_text(args.svg, polyline_svg([r.points for r in rows if r.points is not None]))
-    if not args.json:
+    if not args.json and args.svg != STDOUT:  # (standard output holds the SVG alone)
         print(f"{'family':<50} {'energy':>12} {'length':>12} {'L*energy':>12}")
         for r in rows:
             if r.status == "ok":

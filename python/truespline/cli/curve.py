@@ -5,13 +5,13 @@ from __future__ import annotations
 import sys
 
 from truespline._core import Elastica
-from truespline.files import write_text
+from truespline.files import STDOUT, write_text
 from truespline.render import curve_json, plot_png, svg_document
 
 
 def register(sub) -> None:
     from truespline import LIMITS
-    from truespline.cli import add_dxf_options, bounded_int, finite_float, output_file, parse_pose
+    from truespline.cli import add_dxf_options, bounded_int, finite_float, output_file, parse_pose, svg_file
 
     p = sub.add_parser(
         "curve",
@@ -27,7 +27,9 @@ def register(sub) -> None:
         "--start", type=parse_pose, default=(0.0, 0.0, 0.0), metavar="X,Y,DEG", help="start pose (default 0,0,0)"
     )
     p.add_argument("--json", action="store_true", help="print JSON (radians) instead of text")
-    p.add_argument("--svg", type=output_file, metavar="FILE", help="write an SVG drawing (exact Bezier path)")
+    p.add_argument(
+        "--svg", type=svg_file, metavar="FILE", help="write an SVG drawing (exact Bezier path) (- for standard output)"
+    )
     p.add_argument("--png", type=output_file, metavar="FILE", help="write a PNG of the curve and its curvature")
     add_dxf_options(p)
     p.add_argument(
@@ -55,6 +57,8 @@ def run(args) -> int:
     if args.png:
         plot_png([c], args.png, title=f"sigma={c.sigma:g}, {c.regime}")
     write_dxf(args, [c])
+    if args.svg == STDOUT:
+        return 0  # standard output holds the SVG alone
     if args.json:
         write_json(data)
         return 0

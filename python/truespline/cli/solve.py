@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-from truespline.files import write_text
+from truespline.files import STDOUT, write_text
 
 
 def register(sub) -> None:
     from truespline import LIMITS
-    from truespline.cli import add_dxf_options, finite_float, output_file, parse_pose
+    from truespline.cli import add_dxf_options, finite_float, output_file, parse_pose, svg_file
 
     p = sub.add_parser(
         "solve",
@@ -43,7 +43,7 @@ def register(sub) -> None:
         help=f"longest solution in periods of kappa (1..{LIMITS['max_periods']}, default 1)",
     )
     p.add_argument("--json", action="store_true", help="print JSON (radians)")
-    p.add_argument("--svg", type=output_file, metavar="FILE", help="write an SVG of all solutions")
+    p.add_argument("--svg", type=svg_file, metavar="FILE", help="write an SVG of all solutions (- for standard output)")
     p.add_argument("--png", type=output_file, metavar="FILE", help="write a PNG of all solutions and their curvature")
     add_dxf_options(p)
     p.add_argument("--tol", type=finite_float, default=1e-6, help="Bezier tolerance for SVG output")
@@ -73,6 +73,8 @@ def run(args) -> int:
     if args.png and curves:
         plot_png(curves, args.png, title=f"{title}: {len(curves)} solution(s)")
     write_dxf(args, curves)
+    if args.svg == STDOUT:
+        return 0  # standard output holds the SVG alone
     if args.json:
         write_json(res.to_json())
         return 0

@@ -6,7 +6,7 @@ import argparse
 import json
 import math
 
-from truespline.files import write_text
+from truespline.files import STDOUT, write_text
 
 
 def parse_points(text: str) -> list[tuple[float, float]]:
@@ -62,7 +62,7 @@ def read_points_file(path: str) -> list[tuple[float, float]]:
 
 
 def register(sub) -> None:
-    from truespline.cli import add_dxf_options, finite_float, output_file
+    from truespline.cli import add_dxf_options, finite_float, output_file, svg_file
 
     p = sub.add_parser(
         "spline",
@@ -84,7 +84,7 @@ def register(sub) -> None:
     energy.add_argument("--scale-invariant", action="store_true", help="L*int(kappa^2), sigma = int(kappa^2)/L")
     energy.add_argument("--total-length", type=finite_float, metavar="L", help="fixed total length L (Kallay)")
     p.add_argument("--json", action="store_true", help="print JSON (radians)")
-    p.add_argument("--svg", type=output_file, metavar="FILE", help="write an SVG of the spline")
+    p.add_argument("--svg", type=svg_file, metavar="FILE", help="write an SVG of the spline (- for standard output)")
     p.add_argument("--png", type=output_file, metavar="FILE", help="write a PNG of the spline and its curvature")
     add_dxf_options(p)
     p.add_argument("--tol", type=finite_float, default=1e-6, help="Bezier tolerance for SVG output")
@@ -128,6 +128,8 @@ def run(args) -> int:
     if args.png and sp.segments:
         plot_png([sp], args.png, title=f"{energy} spline, {n} knots")
     write_dxf(args, [sp] if sp.segments else [])
+    if args.svg == STDOUT:
+        return 0  # standard output holds the SVG alone
     if args.json:
         write_json(spline_json(sp, problem))
         return 0

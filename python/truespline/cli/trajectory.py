@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 import math
 
-from truespline.files import write_text
+from truespline.files import STDOUT, write_text
 
 
 def _weights(text: str):
@@ -35,7 +35,7 @@ def _barrier(text: str):
 
 
 def register(sub) -> None:
-    from truespline.cli import finite_float, output_file
+    from truespline.cli import finite_float, svg_file
 
     p = sub.add_parser(
         "trajectory",
@@ -64,7 +64,9 @@ def register(sub) -> None:
         "the JSON adds lambda_x and lambda_y",
     )
     p.add_argument("--json", action="store_true", help="print JSON (radians)")
-    p.add_argument("--svg", type=output_file, metavar="FILE", help="write an SVG of the trajectories")
+    p.add_argument(
+        "--svg", type=svg_file, metavar="FILE", help="write an SVG of the trajectories (- for standard output)"
+    )
     p.set_defaults(run=run)
 
 
@@ -84,6 +86,8 @@ def run(args) -> int:
     )
     if args.svg and res.solutions:
         write_text(args.svg, polyline_svg([s["points"] for s in res.solutions], res.best))
+    if args.svg == STDOUT:
+        return 0  # standard output holds the SVG alone
     if args.json:
         write_json(res.to_json())
         return 0
