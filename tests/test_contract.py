@@ -291,3 +291,42 @@ def test_campaign_regressions_from_the_fuzzer():
     # Offsets of curves of 4e11 periods are refused at once.
     with pytest.raises(ts.OutOfRangeError, match="periods"):
         ts.Elastica(0.0, 1e12, 0.0, 4.0).offset(1.0, 1.0)
+
+
+_C = ts.Elastica(1.0, 0.5, 0.8, 4.0)
+_SP = ts.spline([(0, 0), (1, 1), (2, 0)])
+
+
+@pytest.mark.parametrize(
+    "call, err, match",
+    [
+        (lambda: _C.intersect_line((0.5, 0.0), (1.0,)), TypeError, "direction.*two numbers"),
+        (lambda: _SP.nearest((1, 2, 3)), TypeError, "point.*two numbers"),
+        (lambda: _C.rotated(0.3, (1.0,)), TypeError, "center.*two numbers"),
+        (lambda: _C.nearest((True, 0.0)), TypeError, "two numbers"),
+        (lambda: _C.distance([[True, False]]), TypeError, "booleans"),
+        (lambda: _C.s_at_point((0, 0), tol=math.inf), ts.OutOfRangeError, "tol"),
+        (lambda: _SP.s_at_point((0, 0), tol=math.nan), ts.OutOfRangeError, "tol"),
+        (lambda: _C.nearest((0, 0), tol=-0.0), ts.OutOfRangeError, "tol"),
+        (lambda: _C.split_at_points([(0, 0)], tol=math.inf), ts.OutOfRangeError, "tol"),
+        (lambda: _SP.intersections(_C, tol=0.0), ts.OutOfRangeError, "tol"),
+        (lambda: _C.curvature_comb(scale=math.inf), ts.OutOfRangeError, "scale"),
+        (lambda: _SP.curvature_comb(scale=math.nan), ts.OutOfRangeError, "scale"),
+        (lambda: _C.to_dxf(1.5), ts.ArgumentError, "file name"),
+    ],
+)
+def test_geometry_arguments_that_mean_nothing_are_refused(call, err, match):
+    # Each was a plain ValueError or accepted (the list).
+    with pytest.raises(err, match=match):
+        call()
+
+
+def test_batch_columns_and_scalars_must_be_numbers():
+    pd = pytest.importorskip("pandas")
+    from truespline.batch import solve_frame
+
+    good = dict(x0=[0.0], y0=[0.0], theta0=[0.0], x1=[1.0], y1=[0.0], theta1=[0.2])
+    with pytest.raises(ts.ArgumentError, match="column 'y1'"):
+        solve_frame(pd.DataFrame(dict(good, y1=["a"])), "scale_invariant")
+    with pytest.raises(TypeError, match="sigma must be a number"):
+        solve_frame(pd.DataFrame(good), "tension", sigma="x")

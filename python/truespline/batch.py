@@ -62,8 +62,19 @@ def _imports():
     return pd, pa
 
 
+def _numbers(frame, names) -> np.ndarray:
+    """The columns ``names`` as floats, or ArgumentError naming the column
+    that holds something else (a string cell, say)."""
+    for name in names:
+        try:
+            frame[name].to_numpy(dtype=float)
+        except (TypeError, ValueError):
+            raise _core.ArgumentError(f"column {name!r} must hold numbers only (one per row)") from None
+    return frame[list(names)].to_numpy(dtype=float)
+
+
 def _column(frame, name: str) -> Optional[np.ndarray]:
-    return np.ascontiguousarray(frame[name].to_numpy(dtype=float)) if name in frame.columns else None
+    return np.ascontiguousarray(_numbers(frame, [name])[:, 0]) if name in frame.columns else None
 
 
 def solve_frame(
@@ -87,12 +98,14 @@ def solve_frame(
             f"the input lacks the columns {', '.join(missing)} (needs {', '.join(INPUT_COLUMNS)}, radians)"
         )
     n = len(frame)
-    poses = frame[list(INPUT_COLUMNS)].to_numpy(dtype=float)
+    poses = _numbers(frame, INPUT_COLUMNS)
     starts, ends = np.ascontiguousarray(poses[:, :3]), np.ascontiguousarray(poses[:, 3:])
     per_row = {}
     for name, value in (("sigma", sigma), ("length", length)):
         col = _column(frame, name)
         if col is None and value is not None:
+            if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
+                raise TypeError(f"{name} must be a number, got {value!r}")
             col = np.full(n, float(value))
         per_row[name] = col
     out = _core.solve_many_raw(model, starts, ends, sigma=per_row["sigma"], length=per_row["length"], periods=periods)

@@ -2,7 +2,7 @@
 //! the Jacobi elliptic functions and complete integrals it is built on.
 
 use crate::arrays::{map_values, points, shaped, PARALLEL_MIN};
-use crate::errors::{py_err, size, Real};
+use crate::errors::{py_err, size, Real, Tol, Xy};
 use numpy::PyArrayDyn;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
@@ -298,9 +298,9 @@ impl PyElastica {
         wrap(self.inner.translated(dx.0, dy.0))
     }
     /// Rotated by ``angle`` radians about ``center``.
-    #[pyo3(signature = (angle, center = (Real(0.0), Real(0.0))), text_signature = "($self, angle, center=(0.0, 0.0))")]
-    fn rotated(&self, angle: Real, center: (Real, Real)) -> PyResult<Self> {
-        wrap(self.inner.rotated(angle.0, center.0 .0, center.1 .0))
+    #[pyo3(signature = (angle, center = Xy((0.0, 0.0))), text_signature = "($self, angle, center=(0.0, 0.0))")]
+    fn rotated(&self, angle: Real, center: Xy) -> PyResult<Self> {
+        wrap(self.inner.rotated(angle.0, center.0 .0, center.0 .1))
     }
     /// Scaled by ``factor > 0`` about the origin (σ → σ/factor²).
     fn scaled(&self, factor: Real) -> PyResult<Self> {
@@ -344,9 +344,9 @@ impl PyElastica {
     /// (x, y))``, within ``tol`` (default 1e-12 of the size of the problem)
     /// of the least distance (branch and bound on the 1-Lipschitz distance).
     #[pyo3(signature = (point, tol = None))]
-    fn nearest(&self, py: Python<'_>, point: (Real, Real), tol: Option<Real>) -> PyResult<(f64, f64, (f64, f64))> {
+    fn nearest(&self, py: Python<'_>, point: Xy, tol: Option<Tol>) -> PyResult<(f64, f64, (f64, f64))> {
         let (c, b) = self.query();
-        crate::geometry::nearest_point(py, &c, b, (point.0 .0, point.1 .0), tol.map(|t| t.0))
+        crate::geometry::nearest_point(py, &c, b, point.0, tol.map(|t| t.0))
     }
     /// Distance of each point of an ``(n, 2)`` array to the curve: ``(n,)``.
     #[pyo3(signature = (points, tol = None))]
@@ -354,7 +354,7 @@ impl PyElastica {
         &self,
         py: Python<'py>,
         points: &Bound<'py, PyAny>,
-        tol: Option<Real>,
+        tol: Option<Tol>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let (c, b) = self.query();
         crate::geometry::distances(py, &c, b, points, tol.map(|t| t.0))
@@ -366,12 +366,12 @@ impl PyElastica {
     fn intersect_line(
         &self,
         py: Python<'_>,
-        point: (Real, Real),
-        direction: (Real, Real),
-        tol: Option<Real>,
+        point: Xy,
+        direction: Xy,
+        tol: Option<Tol>,
     ) -> PyResult<crate::geometry::Hits> {
         let (c, b) = self.query();
-        let (p, d) = ((point.0 .0, point.1 .0), (direction.0 .0, direction.1 .0));
+        let (p, d) = (point.0, direction.0);
         crate::geometry::line_hits(py, &c, b, p, d, tol.map(|t| t.0))
     }
     /// Every intersection with ``other`` (an ``Elastica`` or a ``Spline``):
@@ -381,7 +381,7 @@ impl PyElastica {
         &self,
         py: Python<'_>,
         other: &Bound<'_, PyAny>,
-        tol: Option<Real>,
+        tol: Option<Tol>,
     ) -> PyResult<crate::geometry::Hits> {
         let (c, b) = self.query();
         crate::geometry::intersections_with(py, &c, b, other, tol.map(|t| t.0))
@@ -389,18 +389,18 @@ impl PyElastica {
     /// The arc length of ``point``, a point on the curve (within ``tol``,
     /// default 1e-9 of its length; else :class:`OutOfRangeError`).
     #[pyo3(signature = (point, tol = None))]
-    fn s_at_point(&self, py: Python<'_>, point: (Real, Real), tol: Option<Real>) -> PyResult<f64> {
+    fn s_at_point(&self, py: Python<'_>, point: Xy, tol: Option<Tol>) -> PyResult<f64> {
         let (c, b) = self.query();
-        crate::geometry::s_at(py, &c, b, (point.0 .0, point.1 .0), tol.map(|t| t.0))
+        crate::geometry::s_at(py, &c, b, point.0, tol.map(|t| t.0))
     }
     /// The curve split at ``points`` on it: the pieces between them, in order.
     #[pyo3(signature = (points, tol = None))]
-    fn split_at_points(&self, py: Python<'_>, points: Vec<(Real, Real)>, tol: Option<Real>) -> PyResult<Vec<Self>> {
+    fn split_at_points(&self, py: Python<'_>, points: Vec<Xy>, tol: Option<Tol>) -> PyResult<Vec<Self>> {
         let (q, b) = self.query();
         let c = self.inner;
         let mut cuts = vec![0.0, c.length()];
         for p in points {
-            cuts.push(crate::geometry::s_at(py, &q, b, (p.0 .0, p.1 .0), tol.map(|t| t.0))?);
+            cuts.push(crate::geometry::s_at(py, &q, b, p.0, tol.map(|t| t.0))?);
         }
         cuts.sort_by(f64::total_cmp);
         cuts.dedup_by(|x, y| (*x - *y).abs() <= 1e-12 * c.length().max(1.0));
@@ -417,7 +417,7 @@ impl PyElastica {
     ) -> PyResult<(Bound<'py, PyArrayDyn<f64>>, Bound<'py, PyArrayDyn<f64>>)> {
         let n = n.map_or(Ok(200), |n| size(n, "n"))?;
         let states = self.inner.sample(n).map_err(py_err)?;
-        Ok(crate::geometry::comb(py, &states, scale.0))
+        crate::geometry::comb(py, &states, scale.0)
     }
     /// Write a DXF file (``truespline[cad]``): a control-point B-spline equal
     /// to the Bézier fit within ``tol``, or an LWPOLYLINE (``polyline``);
@@ -444,7 +444,7 @@ impl PyElastica {
     }
     /// The points where the curve crosses itself: ``[(s, t, (x, y))]`` with ``s < t``.
     #[pyo3(signature = (tol = None))]
-    fn self_intersections(&self, py: Python<'_>, tol: Option<Real>) -> PyResult<crate::geometry::Hits> {
+    fn self_intersections(&self, py: Python<'_>, tol: Option<Tol>) -> PyResult<crate::geometry::Hits> {
         let (c, b) = self.query();
         crate::geometry::curve_hits(py, &c, b, &c, b, Some(false), tol.map(|t| t.0))
     }

@@ -86,6 +86,44 @@ impl<'py> FromPyObject<'py> for Real {
     }
 }
 
+/// A point `(x, y)` from any sequence of two real numbers (not a string,
+/// and not booleans): a `TypeError` naming the shape otherwise (pyo3 adds
+/// the argument's name).
+#[derive(Clone, Copy)]
+pub(crate) struct Xy(pub (f64, f64));
+
+impl<'py> FromPyObject<'py> for Xy {
+    fn extract_bound(obj: &Bound<'py, PyAny>) -> PyResult<Self> {
+        let wrong = || PyTypeError::new_err(format!("expected a point (x, y): a sequence of two numbers, got {obj}"));
+        if obj.is_instance_of::<pyo3::types::PyString>() {
+            return Err(wrong());
+        }
+        let items: Vec<Bound<'_, PyAny>> =
+            obj.try_iter().map_err(|_| wrong())?.collect::<PyResult<_>>().map_err(|_| wrong())?;
+        let [x, y] = items.as_slice() else { return Err(wrong()) };
+        if x.is_instance_of::<PyBool>() || y.is_instance_of::<PyBool>() {
+            return Err(wrong());
+        }
+        Ok(Xy((x.extract::<Real>()?.0, y.extract::<Real>()?.0)))
+    }
+}
+
+/// A query tolerance: a finite number > 0 (`inf`, NaN and `-0.0` would
+/// accept anything or nothing), else `OutOfRangeError`.
+#[derive(Clone, Copy)]
+pub(crate) struct Tol(pub f64);
+
+impl<'py> FromPyObject<'py> for Tol {
+    fn extract_bound(obj: &Bound<'py, PyAny>) -> PyResult<Self> {
+        let v = obj.extract::<Real>()?.0;
+        if v.is_finite() && v > 0.0 {
+            Ok(Tol(v))
+        } else {
+            Err(out_of_range(format!("tol = {v} is out of range: expected a finite tol > 0")))
+        }
+    }
+}
+
 /// A pose `(x, y, theta)` from any sequence of three real numbers (radians);
 /// finiteness is checked by the core.
 pub(crate) fn pose(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Pose> {

@@ -38,6 +38,10 @@ pub(crate) fn distances<'py, C: ArcLengthCurve + Sync>(
     tol: Option<f64>,
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     let np = py.import("numpy")?;
+    let raw = np.call_method1("asarray", (points,));
+    if raw.and_then(|a| a.getattr("dtype")?.getattr("kind")?.extract::<String>()).is_ok_and(|k| k == "b") {
+        return Err(pyo3::exceptions::PyTypeError::new_err("points must be numbers, got booleans"));
+    }
     let arr = np
         .call_method1("asarray", (points, "float64"))
         .map_err(|_| pyo3::exceptions::PyTypeError::new_err("points must be an (n, 2) array of numbers"))?;
@@ -125,12 +129,17 @@ pub(crate) fn s_at<C: ArcLengthCurve + Sync>(
 }
 
 /// The curvature comb of `n` samples: base points and tips `x − scale·κ·n`
-/// (the teeth stand on the convex side), both `(n, 2)`.
+/// (the teeth stand on the convex side), both `(n, 2)`; `scale` finite.
 pub(crate) fn comb<'py>(
     py: Python<'py>,
     states: &[truespline_core::CurveState],
     scale: f64,
-) -> (Bound<'py, PyArrayDyn<f64>>, Bound<'py, PyArrayDyn<f64>>) {
+) -> PyResult<(Bound<'py, PyArrayDyn<f64>>, Bound<'py, PyArrayDyn<f64>>)> {
+    if !scale.is_finite() {
+        return Err(crate::errors::out_of_range(format!(
+            "scale = {scale} is out of range: expected a finite scale of the teeth"
+        )));
+    }
     let n = states.len();
     let base: Vec<f64> = states.iter().flat_map(|st| [st.x, st.y]).collect();
     let tips: Vec<f64> = states
@@ -140,7 +149,7 @@ pub(crate) fn comb<'py>(
             [st.x + scale * st.kappa * sn, st.y - scale * st.kappa * cs]
         })
         .collect();
-    (shaped(py, base, &[n, 2]), shaped(py, tips, &[n, 2]))
+    Ok((shaped(py, base, &[n, 2]), shaped(py, tips, &[n, 2])))
 }
 
 /// The offset of `curve` at signed distance `d` computed by `make` (GIL

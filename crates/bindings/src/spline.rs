@@ -2,7 +2,7 @@
 
 use crate::arrays::{map_values, points, shaped};
 use crate::curve::{PyElastica, PySamples};
-use crate::errors::{argument_error, count, py_err, real, size, Real};
+use crate::errors::{argument_error, count, py_err, real, size, Real, Tol, Xy};
 use numpy::{PyArrayDyn, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
@@ -349,9 +349,9 @@ impl PySpline {
     /// The globally nearest point of the whole spline to ``point``: ``(s,
     /// distance, (x, y))`` with ``s`` along the whole spline.
     #[pyo3(signature = (point, tol = None))]
-    fn nearest(&self, py: Python<'_>, point: (Real, Real), tol: Option<Real>) -> PyResult<(f64, f64, (f64, f64))> {
+    fn nearest(&self, py: Python<'_>, point: Xy, tol: Option<Tol>) -> PyResult<(f64, f64, (f64, f64))> {
         let (c, b) = self.query()?;
-        crate::geometry::nearest_point(py, &c, b, (point.0 .0, point.1 .0), tol.map(|t| t.0))
+        crate::geometry::nearest_point(py, &c, b, point.0, tol.map(|t| t.0))
     }
     /// Distance of each point of an ``(n, 2)`` array to the spline: ``(n,)``.
     #[pyo3(signature = (points, tol = None))]
@@ -359,7 +359,7 @@ impl PySpline {
         &self,
         py: Python<'py>,
         points: &Bound<'py, PyAny>,
-        tol: Option<Real>,
+        tol: Option<Tol>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let (c, b) = self.query()?;
         crate::geometry::distances(py, &c, b, points, tol.map(|t| t.0))
@@ -370,11 +370,11 @@ impl PySpline {
     fn intersect_line(
         &self,
         py: Python<'_>,
-        point: (Real, Real),
-        direction: (Real, Real),
-        tol: Option<Real>,
+        point: Xy,
+        direction: Xy,
+        tol: Option<Tol>,
     ) -> PyResult<crate::geometry::Hits> {
-        let (p, d) = ((point.0 .0, point.1 .0), (direction.0 .0, direction.1 .0));
+        let (p, d) = (point.0, direction.0);
         let (c, b) = self.query()?;
         crate::geometry::line_hits(py, &c, b, p, d, tol.map(|t| t.0))
     }
@@ -384,7 +384,7 @@ impl PySpline {
         &self,
         py: Python<'_>,
         other: &Bound<'_, PyAny>,
-        tol: Option<Real>,
+        tol: Option<Tol>,
     ) -> PyResult<crate::geometry::Hits> {
         let (c, b) = self.query()?;
         crate::geometry::intersections_with(py, &c, b, other, tol.map(|t| t.0))
@@ -392,9 +392,9 @@ impl PySpline {
     /// The arc length (along the whole spline) of ``point``, a point on it
     /// (within ``tol``, default 1e-9 of its length).
     #[pyo3(signature = (point, tol = None))]
-    fn s_at_point(&self, py: Python<'_>, point: (Real, Real), tol: Option<Real>) -> PyResult<f64> {
+    fn s_at_point(&self, py: Python<'_>, point: Xy, tol: Option<Tol>) -> PyResult<f64> {
         let (c, b) = self.query()?;
-        crate::geometry::s_at(py, &c, b, (point.0 .0, point.1 .0), tol.map(|t| t.0))
+        crate::geometry::s_at(py, &c, b, point.0, tol.map(|t| t.0))
     }
     /// The curvature comb at ``n`` samples over the whole spline: ``(base,
     /// tips)``, each ``(n, 2)``, tips at ``x − scale·κ·n``.
@@ -407,7 +407,7 @@ impl PySpline {
     ) -> PyResult<(Bound<'py, PyArrayDyn<f64>>, Bound<'py, PyArrayDyn<f64>>)> {
         let n = n.map_or(Ok(200), |n| size(n, "n"))?;
         let states = self.inner.sample(n).map_err(py_err)?;
-        Ok(crate::geometry::comb(py, &states, scale.0))
+        crate::geometry::comb(py, &states, scale.0)
     }
     /// Write a DXF file (``truespline[cad]``): a control-point B-spline equal
     /// to the Bézier fit within ``tol``, or an LWPOLYLINE (``polyline``);
@@ -440,7 +440,7 @@ impl PySpline {
     }
     /// The points where the spline crosses itself: ``[(s, t, (x, y))]``, ``s < t``.
     #[pyo3(signature = (tol = None))]
-    fn self_intersections(&self, py: Python<'_>, tol: Option<Real>) -> PyResult<crate::geometry::Hits> {
+    fn self_intersections(&self, py: Python<'_>, tol: Option<Tol>) -> PyResult<crate::geometry::Hits> {
         let (c, b) = self.query()?;
         crate::geometry::curve_hits(py, &c, b, &c, b, Some(self.inner.problem.closed), tol.map(|t| t.0))
     }
