@@ -374,3 +374,29 @@ def test_the_largest_splines_are_found():
         want = pts[(np.arange(0, n, n // 100) + 1) % n]
         # Each segment ends on its knot (to the rounding of coordinates of size n).
         assert np.max(np.abs(ends - want)) <= 1e-10 + 64 * np.finfo(float).eps * n
+
+
+def test_corners_split_the_spline_into_independent_pieces():
+    # Under tension the pieces between corners share nothing: the spline is
+    # each piece's own open spline (natural ends at the corners), and every
+    # piece is a strict local minimum, so the whole is one.
+    rng = np.random.default_rng(12)
+    pts = np.cumsum(rng.normal(0, 1, (40, 2)), axis=0)
+    corners = [9, 17, 30]
+    sp = ts.spline(pts, corners=corners, sigma=0.5)
+    assert sp.status == "ok" and sp.stable
+    bounds = [0, *corners, len(pts) - 1]
+    segs = sp.segments
+    for a, b in zip(bounds, bounds[1:]):
+        piece = ts.spline(pts[a : b + 1], sigma=0.5)
+        assert piece.status == "ok"
+        for got, want in zip(segs[a:b], piece.segments):
+            assert got == want
+        last = segs[b - 1]
+        assert abs(segs[a].kappa0) < 1e-9 and abs(last.kappa(last.length)) < 1e-9  # natural at the corners
+    assert sp.bending_energy == pytest.approx(sum(s.bending_energy for s in segs), rel=1e-14)
+    # A closed spline with one corner is the open spline around the loop from it.
+    loop = ts.spline(pts[:12], closed=True, corners=[5], sigma=0.5)
+    around = ts.spline(np.r_[pts[5:12], pts[:6]], sigma=0.5)
+    assert loop.status == around.status == "ok"
+    assert [s.start for s in loop.segments[5:] + loop.segments[:5]] == [s.start for s in around.segments]

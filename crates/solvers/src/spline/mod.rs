@@ -67,6 +67,7 @@ mod layout;
 mod linear;
 mod memo;
 mod newton;
+mod pieces;
 mod problem;
 mod result;
 mod segment;
@@ -107,12 +108,16 @@ pub const MAX_NEWTON: usize = 60;
 /// this (positions, angles and curvatures are all of order 1 there).
 pub const SPLINE_TOL: f64 = 1e-12;
 
-/// Solve `problem` from scratch.
+/// Solve `problem` from scratch (with corners, under tension or the free
+/// length, piece by piece: [`pieces`]).
 ///
 /// # Errors
 /// None beyond those of [`SplineProblem::new`]; a spline that cannot be
 /// found is a result with [`Status::NoSolution`].
 pub fn solve_spline(problem: &SplineProblem) -> Spline {
+    if let Some(sp) = pieces::solve_by_pieces(problem) {
+        return sp;
+    }
     let lay = Layout::new(problem);
     let (theta, wrap) = guess_angles(&lay);
     let sigma0 = match problem.model {
