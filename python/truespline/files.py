@@ -11,12 +11,15 @@ directory is never replaced.
 from __future__ import annotations
 
 import os
+import secrets
 import sys
-import tempfile
 from contextlib import contextmanager
 from typing import Iterable, Iterator
 
 from truespline._core import ArgumentError
+
+#: The path that names standard output (``--svg -``).
+STDOUT = "-"
 
 
 def output_path(path: str, inputs: Iterable[str] = ()) -> str:
@@ -40,33 +43,36 @@ def output_path(path: str, inputs: Iterable[str] = ()) -> str:
     return real
 
 
+def _temporary(real: str) -> str:
+    """A new empty file beside ``real``, created with mode 0666 less the
+    umask (what the file itself would get)."""
+    for _ in range(100):
+        tmp = os.path.join(os.path.dirname(real), f".{os.path.basename(real)}.{secrets.token_hex(4)}.partial")
+        try:
+            os.close(os.open(tmp, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o666))
+            return tmp
+        except FileExistsError:
+            continue
+    raise ArgumentError(f"cannot create a temporary file beside {real!r}")
+
+
 @contextmanager
-def replacing(path: str, inputs: Iterable[str] = (), suffix: str = "") -> Iterator[str]:
+def replacing(path: str, inputs: Iterable[str] = ()) -> Iterator[str]:
     """A temporary path to write the content of ``path`` to (see
     :func:`output_path`); on leaving the block without an error it is
-    renamed over ``path``, otherwise removed. ``suffix`` ends the temporary
-    name (for writers that choose a format by it)."""
+    renamed over ``path``, otherwise removed."""
     real = output_path(path, inputs)
-    fd, tmp = tempfile.mkstemp(
-        prefix=f".{os.path.basename(real)}.", suffix=f".partial{suffix}", dir=os.path.dirname(real)
-    )
-    os.close(fd)
+    tmp = _temporary(real)
     try:
         yield tmp
         if os.path.exists(real):
             # Keep the permissions of the file being replaced.
             os.chmod(tmp, os.stat(real).st_mode & 0o7777)
-        else:
-            os.chmod(tmp, 0o666 & ~_umask())
         os.replace(tmp, real)
     except BaseException:
         if os.path.exists(tmp):
             os.remove(tmp)
         raise
-
-
-#: The path that names standard output (``--svg -``).
-STDOUT = "-"
 
 
 def write_text(path: str, text: str, inputs: Iterable[str] = ()) -> None:
@@ -77,9 +83,3 @@ def write_text(path: str, text: str, inputs: Iterable[str] = ()) -> None:
         return
     with replacing(path, inputs) as tmp, open(tmp, "w", encoding="utf-8") as f:
         f.write(text)
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask

@@ -71,20 +71,23 @@ impl PartialEq for Spline {
 pub struct ArcIndex(OnceLock<(usize, usize, Box<[(f64, f64)]>)>);
 
 impl ArcIndex {
+    /// The index of `segments`, built on first use; `None` if it was built
+    /// for another list.
     fn ends<'a>(&'a self, segments: &[Elastica]) -> Option<&'a [(f64, f64)]> {
         let key = (segments.len(), segments.as_ptr() as usize);
-        let (n, at, ends) = self.0.get_or_init(|| {
-            let mut acc = (0.0, 0.0);
-            let mut ends = Vec::with_capacity(segments.len() + 1);
-            ends.push(acc);
-            for c in segments {
-                acc = (acc.0 + c.length(), acc.1 + c.bending_energy());
-                ends.push(acc);
-            }
-            (key.0, key.1, ends.into_boxed_slice())
-        });
+        let (n, at, ends) = self.0.get_or_init(|| (key.0, key.1, cumulative(segments)));
         ((*n, *at) == key).then_some(&ends[..])
     }
+}
+
+/// `(Σ_{j<i} L_j, Σ_{j<i} E_j)` for `i = 0..=m`, summed in order.
+fn cumulative(segments: &[Elastica]) -> Box<[(f64, f64)]> {
+    std::iter::once((0.0, 0.0))
+        .chain(segments.iter().scan((0.0, 0.0), |acc, c| {
+            *acc = (acc.0 + c.length(), acc.1 + c.bending_energy());
+            Some(*acc)
+        }))
+        .collect()
 }
 
 impl Clone for ArcIndex {
@@ -140,8 +143,8 @@ impl Spline {
     fn ends(&self) -> std::borrow::Cow<'_, [(f64, f64)]> {
         match self.index.ends(&self.segments) {
             Some(e) => std::borrow::Cow::Borrowed(e),
-            // Segments replaced after the index was built: a fresh one.
-            None => std::borrow::Cow::Owned(ArcIndex::default().ends(&self.segments).unwrap_or_default().to_vec()),
+            // Segments replaced after the index was built: summed afresh.
+            None => std::borrow::Cow::Owned(cumulative(&self.segments).into_vec()),
         }
     }
     /// The model's energy at the spline: `Σ∫(κ² + σ)` for tension, `∫κ²`
