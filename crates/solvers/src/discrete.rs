@@ -32,7 +32,7 @@
 //!
 //! Two solvers: [`shoot`] runs the recursion from `(Ψ1, λ)` as the paper
 //! does (its sweeps, figures 3–8), and Newton's method on the KKT system
-//! (tridiagonal Hessian with a border, O(N) per step, N up to 10,000) finds
+//! (tridiagonal Hessian with a border, O(N) per step, N up to [`MAX_LINKS`]) finds
 //! the stationary trajectories from several starts, including every
 //! shooting solution; each is classified as a local minimum or not by the
 //! inertia of the KKT matrix.

@@ -11,11 +11,12 @@ def register(sub) -> None:
 
     p = sub.add_parser(
         "solve",
-        help="all minimal-energy curves between two poses (tension or scale-invariant model)",
+        help="all minimal-energy curves between two poses (tension, free length, fixed length or scale-invariant)",
         description="Every elastic curve from --start to --end (positions and tangent directions, angles in "
         "degrees) of length at most --periods periods of its curvature: with tension S (Brunnett-Wendt), sorted "
-        "by total energy, or stationary for the scale-invariant energy L*int(kappa^2) with free length "
-        "(Bruckstein-Netravali), sorted by it. The first is the minimiser. JSON angles are radians.",
+        "by total energy; stationary with the length free (Horn) or fixed (Kallay), with their stability; or "
+        "stationary for the scale-invariant energy L*int(kappa^2) (Bruckstein-Netravali). Sorted by energy; the "
+        "minimiser is named. JSON angles are radians.",
     )
     p.add_argument("--start", type=parse_pose, required=True, metavar="X,Y,DEG")
     p.add_argument("--end", type=parse_pose, required=True, metavar="X,Y,DEG")
