@@ -109,7 +109,7 @@ pub const MAX_NEWTON: usize = 60;
 pub const SPLINE_TOL: f64 = 1e-12;
 
 /// Solve `problem` from scratch (with corners, under tension or the free
-/// length, piece by piece: [`pieces`]).
+/// length, piece by piece: the pieces between corners are independent).
 ///
 /// # Errors
 /// None beyond those of [`SplineProblem::new`]; a spline that cannot be
