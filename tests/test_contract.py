@@ -330,3 +330,12 @@ def test_batch_columns_and_scalars_must_be_numbers():
         solve_frame(pd.DataFrame(dict(good, y1=["a"])), "scale_invariant")
     with pytest.raises(TypeError, match="sigma must be a number"):
         solve_frame(pd.DataFrame(good), "tension", sigma="x")
+
+
+def test_an_intersection_tol_of_the_curves_own_size_is_refused_at_once():
+    # With tol = 1 every cell was a candidate: 2 s to a cell-budget refusal.
+    with pytest.raises(ts.OutOfRangeError, match="1e-3 of the shorter curve"):
+        _C.self_intersections(tol=1.0)
+    with pytest.raises(ts.OutOfRangeError, match="1e-3 of the shorter curve"):
+        _SP.intersections(_C, tol=10.0)
+    assert _C.self_intersections(tol=1e-4) == _C.self_intersections()

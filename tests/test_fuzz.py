@@ -329,3 +329,41 @@ def test_spline_methods(i, x, y, n, tol):
             _check_curve(seg)
     for method, args in [("sample", (n,)), ("nearest", ((x, y),)), ("offset", (x, tol)), ("to_bezier", (tol,))]:
         _call(getattr(sp, method), *args)
+
+
+#: Point arguments: ordinary, hard, and of the wrong shape or kind.
+point = st.one_of(
+    st.tuples(st.floats(-5, 5), st.floats(-5, 5)),
+    st.tuples(maybe_number, maybe_number),
+    st.sampled_from([(1.0,), (1.0, 2.0, 3.0), "ab", (True, False), [[1.0, 2.0]], None, 3.0]),
+)
+_QUERIED = (ts.Elastica(1.0, 0.5, 0.8, 4.0), ts.spline([(0, 0), (1, 1), (2, 0), (3, 1)], sigma=0.5))
+
+
+@given(which=st.sampled_from([0, 1]), p=point, q=point, tol=maybe_number, scale=maybe_number)
+def test_geometry_queries(which, p, q, tol, scale):
+    # Every geometry query of Elastica and Spline with hard arguments: an
+    # answer with finite numbers, or one of the package's errors.
+    c = _QUERIED[which]
+    near = _call(c.nearest, p, tol=tol)
+    if near is not None:
+        _finite(near[0], near[1], near[2])
+    for method, args, kwargs in [
+        ("distance", ([p],), {"tol": tol}),
+        ("intersect_line", (p, q), {"tol": tol}),
+        ("s_at_point", (p,), {"tol": tol}),
+        ("intersections", (_QUERIED[1 - which],), {"tol": tol}),
+        ("self_intersections", (), {"tol": tol}),
+    ]:
+        _call(getattr(c, method), *args, **kwargs)
+    comb = _call(c.curvature_comb, 20, scale)
+    if comb is not None:
+        _finite(*comb)
+    if which == 0:
+        moved = _call(c.rotated, 0.3, p)
+        if moved is not None:
+            _check_curve(moved)
+        parts = _call(c.split_at_points, [p], tol=tol)
+        if parts is not None:
+            for part in parts:
+                _check_curve(part)

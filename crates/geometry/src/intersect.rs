@@ -59,14 +59,20 @@ pub struct Hit {
     pub point: [f64; 2],
 }
 
-fn too_many() -> Error {
+fn too_many(tol: f64) -> Error {
     Error::OutOfRange {
         name: "tol",
-        value: MAX_CELLS as f64,
+        value: tol,
         expected: "an intersection query that ends within 2e6 cells (curves that overlap along an arc have \
                    infinitely many intersections)",
     }
 }
+
+/// The largest intersection tolerance, as a fraction of the shorter
+/// curve's length: `tol` is the accuracy of a meeting point, and one of the
+/// curves' own size makes every cell a candidate (the search then runs to
+/// its cell budget).
+pub const MAX_TOL_FRACTION: f64 = 1e-3;
 
 /// `(f, f')` of the signed distance to the line at state `st`.
 fn line_f(st: &CurveState, q: [f64; 2], u: [f64; 2]) -> (f64, f64) {
@@ -107,7 +113,7 @@ pub fn intersect_line<C: ArcLengthCurve>(
     while let Some((a, b)) = stack.pop() {
         visited += 1;
         if visited > MAX_CELLS {
-            return Err(too_many());
+            return Err(too_many(tol));
         }
         let (m, w) = (0.5 * (a + b), 0.5 * (b - a));
         let st = curve.state_at(m)?;
@@ -211,10 +217,15 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
     closed: bool,
     tol: f64,
 ) -> Result<Vec<Hit>, Error> {
-    if !(tol > 0.0) || !tol.is_finite() {
-        return Err(Error::OutOfRange { name: "tol", value: tol, expected: "tol > 0" });
-    }
     let (l1, l2) = (c1.length(), c2.length());
+    let shorter = l1.min(l2);
+    if !(tol > 0.0) || !tol.is_finite() || (shorter > 0.0 && tol > MAX_TOL_FRACTION * shorter) {
+        return Err(Error::OutOfRange {
+            name: "tol",
+            value: tol,
+            expected: "tol > 0 and at most 1e-3 of the shorter curve's length (the accuracy of a meeting point)",
+        });
+    }
     let gap = if same { std::f64::consts::PI / b1.kappa.max(1e-300) } else { 0.0 };
     let mut found: Vec<Hit> = Vec::new();
     // Each cell carries the states at its ends (and at its midpoint, once
@@ -227,7 +238,7 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
         let ((a1, e1), (a2, e2)) = ((arc1.a, arc1.e), (arc2.a, arc2.e));
         visited += 1;
         if visited > MAX_CELLS {
-            return Err(too_many());
+            return Err(too_many(tol));
         }
         if same {
             // Each unordered pair once, and none wholly within π/κ_max of

@@ -13,6 +13,6 @@ mod intersect;
 mod nearest;
 
 pub use cache::{Cached, StateCache, MAX_LEVELS, SEGMENT_LEVELS};
-pub use intersect::{intersect_curves, intersect_line, Hit, MAX_CELLS, MIN_CELL};
+pub use intersect::{intersect_curves, intersect_line, Hit, MAX_CELLS, MAX_TOL_FRACTION, MIN_CELL};
 pub use nearest::{nearest, CurvatureBounds, Nearest, MAX_EVALUATIONS};
 pub use truespline_core::{ArcLengthCurve, Error};
