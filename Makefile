@@ -32,7 +32,7 @@ $(BUILT): $(STAMP) $(SOURCES)
 
 build: $(BUILT)
 
-demo: build
+demo: build libspiro
 	mkdir -p build
 	$(VENV)/bin/truespline curve --sigma 0 --kappa0 0 --dkappa0 1 --length 4 --svg build/demo-curve.svg
 	$(VENV)/bin/truespline spline --points "0,0 1,1 2,0 3,1 4,0" --scale-invariant --svg build/demo-spline.svg
