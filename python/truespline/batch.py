@@ -65,12 +65,15 @@ def _imports():
 def _numbers(frame, names) -> np.ndarray:
     """The columns ``names`` as floats, or ArgumentError naming the column
     that holds something else (a string cell, say)."""
-    for name in names:
-        try:
-            frame[name].to_numpy(dtype=float)
-        except (TypeError, ValueError):
-            raise _core.ArgumentError(f"column {name!r} must hold numbers only (one per row)") from None
-    return frame[list(names)].to_numpy(dtype=float)
+    try:
+        return frame[list(names)].to_numpy(dtype=float)
+    except (TypeError, ValueError):
+        for name in names:  # which one
+            try:
+                frame[name].to_numpy(dtype=float)
+            except (TypeError, ValueError):
+                raise _core.ArgumentError(f"column {name!r} must hold numbers only (one per row)") from None
+        raise
 
 
 def _column(frame, name: str) -> Optional[np.ndarray]:

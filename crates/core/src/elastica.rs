@@ -214,6 +214,11 @@ fn half_angle_roots(a: f64, t: f64, r: f64) -> (f64, f64) {
 /// squared into the subnormal range.
 #[inline(always)]
 fn normalising_exponent(sigma: f64, kappa0: f64, dkappa0: f64) -> i32 {
+    // Every construction comes here: ordinary data by comparisons alone.
+    let top = sigma.abs().max(kappa0 * kappa0).max(dkappa0.abs());
+    if (f64::powi(2.0, -200)..=f64::powi(2.0, 200)).contains(&top) {
+        return 0;
+    }
     let e = |v: f64| if v == 0.0 { f64::NEG_INFINITY } else { v.abs().log2() };
     let top = e(sigma).max(2.0 * e(kappa0)).max(e(dkappa0));
     if top.is_finite() && top.abs() > 200.0 {
