@@ -96,6 +96,33 @@ def polyline_svg(polys, best: int | None = None, width_px: int = 640) -> str:
     return "\n".join(parts)
 
 
+def plot(curve: Any, ax: Any = None, knots: bool = True, comb: float = 0.0, **style: Any) -> Any:
+    """Draw ``curve`` (an :class:`Elastica` or a :class:`Spline`) into the
+    matplotlib axes ``ax`` (a new figure's if None) and return the axes: the
+    polyline within 1e-4 of its bounding box's size of the curve (its
+    ``sample(tol=...)``; a segment by its count), the knots of a spline as
+    dots (``knots``), and the curvature comb at ``comb`` (tips at
+    ``x − comb·κ·n``; 0: none). ``style`` goes to ``ax.plot``."""
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        ax = plt.figure().add_subplot()
+    x0, y0, x1, y1 = curve.bounding_box()
+    size = max(x1 - x0, y1 - y0, 1e-300)
+    pts = curve.sample(tol=1e-4 * size).points if hasattr(curve, "knots") else curve.to_polyline(1000)
+    (line,) = ax.plot(pts[:, 0], pts[:, 1], **({"lw": 1.6} | style))
+    if knots and hasattr(curve, "knots"):
+        k = curve.knots
+        ax.plot(k[:, 0], k[:, 1], "o", color=line.get_color(), ms=4)
+    if comb:
+        base, tips = curve.curvature_comb(200, comb)
+        for b, t in zip(base, tips):
+            ax.plot([b[0], t[0]], [b[1], t[1]], color="0.6", lw=0.6)
+        ax.plot(tips[:, 0], tips[:, 1], color="0.4", lw=0.8)
+    ax.set_aspect("equal", adjustable="datalim")
+    return ax
+
+
 def plot_png(curves: Iterable[Any], path: str, title: str = "", samples: int = 1000) -> None:
     """A PNG of the curves (left) and their curvature κ(s) (right):
     :class:`truespline.Elastica` segments or whole splines (:class:`truespline.Spline`)."""

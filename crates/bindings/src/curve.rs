@@ -47,6 +47,16 @@ impl PyElastica {
     }
 }
 
+/// `truespline.render.plot(curve, ax, **style)`: matplotlib lives in Python.
+pub(crate) fn plot<'py>(
+    curve: &Bound<'py, PyAny>,
+    ax: Option<&Bound<'py, PyAny>>,
+    style: Option<&Bound<'py, pyo3::types::PyDict>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let f = curve.py().import("truespline.render")?.getattr("plot")?;
+    f.call((curve, ax), style)
+}
+
 fn wrap(r: Result<Elastica, Error>) -> PyResult<PyElastica> {
     r.map(PyElastica::from).map_err(py_err)
 }
@@ -322,6 +332,17 @@ impl PyElastica {
     fn split(&self, s: Real) -> PyResult<(Self, Self)> {
         let (a, b) = self.inner.split(s.0).map_err(py_err)?;
         Ok((a.into(), b.into()))
+    }
+
+    /// Draw into matplotlib axes and return them: see
+    /// :func:`truespline.render.plot`.
+    #[pyo3(signature = (ax = None, **style))]
+    fn plot<'py>(
+        slf: &Bound<'py, Self>,
+        ax: Option<&Bound<'py, PyAny>>,
+        style: Option<&Bound<'py, pyo3::types::PyDict>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        plot(slf.as_any(), ax, style)
     }
 
     /// Cubic Bézier control points, shape (n, 4, 2), within distance ``tol``.

@@ -3,7 +3,7 @@
 //! Conversion only, split by concern: `errors` (exception classes and
 //! argument conversion), `arrays` (numpy in and out), `curve` (the
 //! `Elastica` segment), `pen` (fontTools pens), `geometry` (nearest point, distances), `solve` (the two-pose contract), `batch` (its batch),
-//! `spline` (the spline through N knots), `trajectory` (discrete trajectories), `report` (entry points for the
+//! `spline` (the spline through N knots), `spline_problem` (its problem from arguments and from a pickle), `trajectory` (discrete trajectories), `report` (entry points for the
 //! report and the comparison table). Validation, dispatch on names, limits
 //! and status messages live in the Rust crates.
 
@@ -16,6 +16,7 @@ mod pen;
 mod report;
 mod solve;
 mod spline;
+mod spline_problem;
 mod trajectory;
 
 use pyo3::prelude::*;
@@ -53,8 +54,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(solve::solve, m)?)?;
     m.add_function(wrap_pyfunction!(batch::solve_many_raw, m)?)?;
     m.add_class::<spline::PySpline>()?;
-    m.add_function(wrap_pyfunction!(spline::spline_raw, m)?)?;
-    m.add_function(wrap_pyfunction!(spline::spline_from_state, m)?)?;
+    m.add_function(wrap_pyfunction!(spline_problem::spline_raw, m)?)?;
+    m.add_function(wrap_pyfunction!(spline_problem::spline_from_state, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory::trajectory_raw, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory::trajectory_many_raw, m)?)?;
     m.add_function(wrap_pyfunction!(report::kappa_m_bound, m)?)?;

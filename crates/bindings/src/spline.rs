@@ -2,19 +2,20 @@
 
 use crate::arrays::{map_values, points, shaped};
 use crate::curve::{PyElastica, PySamples};
-use crate::errors::{argument_error, count, py_err, real, size, Real, Tol, Xy};
-use numpy::{PyArrayDyn, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use crate::errors::{argument_error, count, py_err, size, Real, Tol, Xy};
+use numpy::PyArrayDyn;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
-use truespline_core::{Elastica, Error, Pose};
+use truespline_core::CurveState;
+use truespline_core::Error;
 use truespline_geometry::{Cached, CurvatureBounds, StateCache};
-use truespline_solvers::{solve_spline, solve_spline_from, Model, Spline, SplineProblem, Status, MAX_KNOTS};
+use truespline_solvers::{solve_spline_from, Model, Spline, SplineProblem};
 
 /// An elastic spline through knots (see :func:`truespline.spline`).
 #[pyclass(frozen, eq, name = "Spline", module = "truespline")]
 #[derive(Clone)]
 pub(crate) struct PySpline {
-    inner: Spline,
+    pub(crate) inner: Spline,
     /// States kept across this spline's geometry queries.
     states: StateCache,
     /// Bounds of |κ| and |κ'| over the segments.
@@ -36,152 +37,6 @@ impl PartialEq for PySpline {
     }
 }
 
-/// `obj` as an (n, 2) float array.
-fn knot_array(obj: &Bound<'_, PyAny>) -> PyResult<Vec<[f64; 2]>> {
-    let np = obj.py().import("numpy")?;
-    let arr = np.call_method1("asarray", (obj, "float64")).map_err(|_| {
-        pyo3::exceptions::PyTypeError::new_err("points must be an (n, 2) array of numbers (x, y per knot)")
-    })?;
-    let arr: PyReadonlyArrayDyn<f64> = arr.extract()?;
-    let shape = arr.shape().to_vec();
-    if shape.len() != 2 || shape[1] != 2 {
-        return Err(argument_error(format!("points must have shape (n, 2), got shape {shape:?}")));
-    }
-    Ok(arr
-        .as_array()
-        .as_slice()
-        .map_or_else(|| arr.as_array().iter().copied().collect::<Vec<f64>>(), |s| s.to_vec())
-        .chunks(2)
-        .map(|c| [c[0], c[1]])
-        .collect())
-}
-
-/// Given tangents: NaN is free (`None`); any other value is kept for the
-/// core to check.
-fn tangent_array(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<Option<f64>>> {
-    let Some(obj) = obj.filter(|o| !o.is_none()) else { return Ok(Vec::new()) };
-    let np = obj.py().import("numpy")?;
-    let arr = np.call_method1("asarray", (obj, "float64")).map_err(|_| {
-        pyo3::exceptions::PyTypeError::new_err("tangents must be an array of angles in radians (NaN where free)")
-    })?;
-    let arr: PyReadonlyArrayDyn<f64> = arr.extract()?;
-    if arr.shape().len() != 1 {
-        return Err(argument_error(format!("tangents must be one-dimensional, got shape {:?}", arr.shape())));
-    }
-    Ok(arr.as_array().iter().map(|t| (!t.is_nan()).then_some(*t)).collect())
-}
-
-fn corner_list(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<usize>> {
-    let Some(obj) = obj.filter(|o| !o.is_none()) else { return Ok(Vec::new()) };
-    obj.try_iter()
-        .map_err(|_| pyo3::exceptions::PyTypeError::new_err("corners must be a sequence of knot indices"))?
-        .map(|i| Ok(count(&i?, "corner", 0, MAX_KNOTS as u64)? as usize))
-        .collect()
-}
-
-fn problem(
-    points: &Bound<'_, PyAny>,
-    closed: bool,
-    tangents: Option<&Bound<'_, PyAny>>,
-    corners: Option<&Bound<'_, PyAny>>,
-    energy: &str,
-    sigma: Option<&Bound<'_, PyAny>>,
-    total_length: Option<&Bound<'_, PyAny>>,
-) -> PyResult<SplineProblem> {
-    let sigma = sigma.filter(|v| !v.is_none()).map(|v| real(v, "sigma", "a number >= 0")).transpose()?;
-    let length = total_length
-        .filter(|v| !v.is_none())
-        .map(|v| real(v, "total_length", "a number above the polygon's length"))
-        .transpose()?;
-    let sigma = if energy == Model::TENSION { sigma.or(Some(truespline_solvers::SPLINE_SIGMA)) } else { sigma };
-    let model = Model::new(energy, sigma, length).map_err(py_err)?;
-    SplineProblem::new(knot_array(points)?, closed, tangent_array(tangents)?, &corner_list(corners)?, model)
-        .map_err(py_err)
-}
-
-/// The spline through ``points`` (``truespline.spline`` spells the defaults).
-#[pyfunction]
-#[pyo3(signature = (points, closed, tangents, corners, energy, sigma, total_length))]
-pub(crate) fn spline_raw(
-    py: Python<'_>,
-    points: &Bound<'_, PyAny>,
-    closed: bool,
-    tangents: Option<&Bound<'_, PyAny>>,
-    corners: Option<&Bound<'_, PyAny>>,
-    energy: &str,
-    sigma: Option<&Bound<'_, PyAny>>,
-    total_length: Option<&Bound<'_, PyAny>>,
-) -> PyResult<PySpline> {
-    let p = problem(points, closed, tangents, corners, energy, sigma, total_length)?;
-    Ok(py.allow_threads(|| solve_spline(&p)).into())
-}
-
-/// The arguments of [`spline_raw`] after `py`, as pickled.
-type ProblemArgs<'py> = (
-    Bound<'py, PyAny>,
-    bool,
-    Option<Bound<'py, PyAny>>,
-    Option<Bound<'py, PyAny>>,
-    String,
-    Option<Bound<'py, PyAny>>,
-    Option<Bound<'py, PyAny>>,
-);
-
-/// A spline from its pickled state: the problem, each segment as
-/// `(x0, y0, theta0, kappa0, dkappa0, length)`, σ, the verdict, status,
-/// iterations, residual, whether it switched minimum and the alternative
-/// model it holds.
-#[pyfunction]
-#[pyo3(name = "_spline_from_state", signature = (args, segments, sigma, stable, status, iterations, residual, switched = false, alternative = None))]
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn spline_from_state(
-    args: ProblemArgs<'_>,
-    segments: Vec<[f64; 6]>,
-    sigma: f64,
-    stable: Option<bool>,
-    status: &str,
-    iterations: usize,
-    residual: f64,
-    switched: bool,
-    alternative: Option<&str>,
-) -> PyResult<PySpline> {
-    let (points, closed, tangents, corners, energy, sigma_given, total_length) = args;
-    let problem = problem(
-        &points,
-        closed,
-        tangents.as_ref(),
-        corners.as_ref(),
-        &energy,
-        sigma_given.as_ref(),
-        total_length.as_ref(),
-    )?;
-    let segments = segments
-        .iter()
-        .map(|s| Elastica::new_checked(Pose::new(s[0], s[1], s[2]), sigma, s[3], s[4], s[5]))
-        .collect::<Result<Vec<_>, Error>>()
-        .map_err(py_err)?;
-    let status = Status::from_name(status).ok_or_else(|| argument_error(format!("unknown status {status:?}")))?;
-    let alternative = match alternative {
-        None => None,
-        Some("scale_invariant") => Some(Model::ScaleInvariant),
-        Some(other) => return Err(argument_error(format!("unknown alternative model {other:?}"))),
-    };
-    Ok(Spline {
-        problem,
-        segments,
-        sigma,
-        stable,
-        status,
-        iterations,
-        residual,
-        switched,
-        alternative,
-        warm: Default::default(),
-        index: Default::default(),
-    }
-    .into())
-}
-
 impl PySpline {
     /// The spline as the geometry queries read it (through its state
     /// cache), and the bounds of |κ| and |κ'| over its segments.
@@ -200,6 +55,26 @@ impl PySpline {
         let segs = &self.inner.segments;
         py.allow_threads(|| truespline_output::fit_bezier_chain(segs, tol)).map_err(py_err)
     }
+}
+
+impl PySpline {
+    /// One field of the state at each arc length of ``s`` (same shape out).
+    fn field<'py>(
+        &self,
+        py: Python<'py>,
+        s: &Bound<'py, PyAny>,
+        f: fn(&CurveState) -> f64,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let sp = self.inner.clone();
+        map_values(py, s, "s", 1, move |v, o| {
+            o[0] = f(&sp.state(v)?);
+            Ok(())
+        })
+    }
+}
+
+fn wrap(r: Result<Spline, Error>) -> PyResult<PySpline> {
+    r.map(PySpline::from).map_err(py_err)
 }
 
 #[pymethods]
@@ -325,11 +200,26 @@ impl PySpline {
             Ok(())
         })
     }
-    /// ``n ≥ 2`` samples uniformly spaced in arc length over the whole spline.
-    fn sample(&self, py: Python<'_>, n: &Bound<'_, PyAny>) -> PyResult<PySamples> {
-        let n = size(n, "n")?;
+    /// Samples over the whole spline: ``n ≥ 2`` uniformly spaced in arc
+    /// length, or (``tol``) every knot and enough states between that the
+    /// polyline through them is within ``tol`` of the curve (chord
+    /// deviation ``≤ K h²/8`` for ``|κ| ≤ K``).
+    #[pyo3(signature = (n = None, *, tol = None))]
+    fn sample(&self, py: Python<'_>, n: Option<&Bound<'_, PyAny>>, tol: Option<Tol>) -> PyResult<PySamples> {
         let sp = &self.inner;
-        Ok(PySamples { states: py.allow_threads(|| sp.sample(n)).map_err(py_err)? })
+        let states = match (n, tol) {
+            (Some(n), None) => {
+                let n = size(n, "n")?;
+                py.allow_threads(|| sp.sample(n))
+            }
+            (None, Some(t)) => py.allow_threads(|| sp.sample_within(t.0)),
+            _ => {
+                return Err(argument_error(
+                    "give either n (a sample count) or tol (a distance), not both or neither".into(),
+                ))
+            }
+        };
+        Ok(PySamples { states: states.map_err(py_err)? })
     }
     /// Cubic Bézier control points of every segment, shape (m, 4, 2),
     /// within ``tol`` of the curve; knots are Bézier end points.
@@ -463,6 +353,70 @@ impl PySpline {
         let q = SplineProblem::new(knots, p.closed, p.tangents.clone(), &corners, p.model).map_err(py_err)?;
         let prev = &self.inner;
         Ok(py.allow_threads(|| solve_spline_from(&q, prev)).into())
+    }
+    /// Tangent angle θ(s) along the whole spline (radians, continuous).
+    fn theta<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        self.field(py, s, |c| c.theta)
+    }
+    /// Curvature κ(s) along the whole spline (at a knot: the segment
+    /// arriving there).
+    fn kappa<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        self.field(py, s, |c| c.kappa)
+    }
+    /// κ'(s) along the whole spline (it jumps at knots).
+    fn dkappa<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        self.field(py, s, |c| c.dkappa)
+    }
+    /// Exact bounding box ``(x_min, y_min, x_max, y_max)``: the union of
+    /// the segments' boxes.
+    fn bounding_box(&self) -> PyResult<(f64, f64, f64, f64)> {
+        let b = self.inner.bounding_box().map_err(py_err)?;
+        Ok((b.x_min, b.y_min, b.x_max, b.y_max))
+    }
+    /// Moved by ``(dx, dy)``: the spline of the moved knots.
+    fn translated(&self, dx: Real, dy: Real) -> PyResult<Self> {
+        wrap(self.inner.translated(dx.0, dy.0))
+    }
+    /// Rotated by ``angle`` radians about ``center``.
+    #[pyo3(signature = (angle, center = Xy((0.0, 0.0))), text_signature = "($self, angle, center=(0.0, 0.0))")]
+    fn rotated(&self, angle: Real, center: Xy) -> PyResult<Self> {
+        wrap(self.inner.rotated(angle.0, center.0 .0, center.0 .1))
+    }
+    /// Scaled by ``factor > 0`` about the origin: the spline of the scaled
+    /// knots at tension ``σ/factor²`` (a fixed length × factor).
+    fn scaled(&self, factor: Real) -> PyResult<Self> {
+        wrap(self.inner.scaled(factor.0))
+    }
+    /// Mirror image in the x axis.
+    fn mirrored(&self) -> PyResult<Self> {
+        wrap(self.inner.mirrored())
+    }
+    /// The same curve traversed from its end (knots reversed; knot 0 stays
+    /// first on a closed spline).
+    fn reversed(&self) -> PyResult<Self> {
+        wrap(self.inner.reversed())
+    }
+    /// The part on ``[a, b]`` (arc length from knot 0) as an open spline
+    /// through ``x(a)``, the knots inside and ``x(b)``, its end tangents
+    /// clamped, at the same σ (``model`` ``"tension"``; ``"free"`` and
+    /// ``"length"`` stay): a minimum of that problem where this spline is one.
+    fn subsegment(&self, a: Real, b: Real) -> PyResult<Self> {
+        wrap(self.inner.subsegment(a.0, b.0))
+    }
+    /// The parts on ``[0, s]`` and ``[s, L]`` (see :meth:`subsegment`).
+    fn split(&self, s: Real) -> PyResult<(Self, Self)> {
+        let (a, b) = self.inner.split(s.0).map_err(py_err)?;
+        Ok((a.into(), b.into()))
+    }
+    /// Draw into matplotlib axes and return them: see
+    /// :func:`truespline.render.plot` (knots as dots, optional comb).
+    #[pyo3(signature = (ax = None, **style))]
+    fn plot<'py>(
+        slf: &Bound<'py, Self>,
+        ax: Option<&Bound<'py, PyAny>>,
+        style: Option<&Bound<'py, pyo3::types::PyDict>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        crate::curve::plot(slf.as_any(), ax, style)
     }
     fn __len__(&self) -> usize {
         self.inner.segments.len()

@@ -71,6 +71,7 @@ mod pieces;
 mod problem;
 mod result;
 mod segment;
+mod shape;
 mod stability;
 
 pub use problem::SplineProblem;
