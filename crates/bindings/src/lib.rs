@@ -11,6 +11,7 @@ mod arrays;
 mod batch;
 mod curve;
 mod errors;
+mod fit;
 mod geometry;
 mod pen;
 mod report;
@@ -56,6 +57,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<spline::PySpline>()?;
     m.add_function(wrap_pyfunction!(spline_problem::spline_raw, m)?)?;
     m.add_function(wrap_pyfunction!(spline_problem::spline_from_state, m)?)?;
+    m.add_function(wrap_pyfunction!(fit::fit_raw, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory::trajectory_raw, m)?)?;
     m.add_function(wrap_pyfunction!(trajectory::trajectory_many_raw, m)?)?;
     m.add_function(wrap_pyfunction!(report::kappa_m_bound, m)?)?;

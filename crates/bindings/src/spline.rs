@@ -2,6 +2,8 @@
 
 use crate::arrays::{map_values, points, shaped};
 use crate::curve::{PyElastica, PySamples};
+use crate::fit::FitReport;
+use std::sync::Arc;
 use crate::errors::{argument_error, count, py_err, size, Real, Tol, Xy};
 use numpy::PyArrayDyn;
 use pyo3::prelude::*;
@@ -20,20 +22,29 @@ pub(crate) struct PySpline {
     states: StateCache,
     /// Bounds of |κ| and |κ'| over the segments.
     bounds: CurvatureBounds,
+    /// The fit that made this spline (`truespline.fit`), if one did.
+    pub(crate) fit: Option<Arc<FitReport>>,
 }
 
 impl From<Spline> for PySpline {
     fn from(inner: Spline) -> Self {
         let states = StateCache::for_pieces(inner.segments.len());
         let bounds = CurvatureBounds::of_elastica(&inner.segments);
-        PySpline { inner, states, bounds }
+        PySpline { inner, states, bounds, fit: None }
+    }
+}
+
+impl PySpline {
+    /// A fitted spline with its report.
+    pub(crate) fn fitted(inner: Spline, report: Arc<FitReport>) -> Self {
+        PySpline { fit: Some(report), ..inner.into() }
     }
 }
 
 impl PartialEq for PySpline {
     /// Splines are equal when they solve the same problem to the same curve.
     fn eq(&self, other: &Self) -> bool {
-        self.inner == other.inner
+        self.inner == other.inner && self.fit == other.fit
     }
 }
 
@@ -175,6 +186,34 @@ impl PySpline {
     #[getter]
     fn iterations(&self) -> usize {
         self.inner.iterations
+    }
+    /// The certified two-sided Hausdorff distance between the input and
+    /// this spline, for a spline made by :func:`truespline.fit` (else None).
+    #[getter]
+    fn fit_error(&self) -> Option<f64> {
+        self.fit.as_ref().map(|f| f.error)
+    }
+    /// A fitted spline's report (else None): ``fit_error``, ``pieces`` (the
+    /// spline's segments), ``source_pieces`` (the input's: cubics, 1 for a
+    /// trace), ``piece_errors`` (per segment: ``distance``, the largest found
+    /// either way, and ``point``, where) and ``solves`` (splines solved).
+    #[getter]
+    fn fit_report<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, pyo3::types::PyDict>>> {
+        let Some(f) = &self.fit else { return Ok(None) };
+        let d = pyo3::types::PyDict::new(py);
+        d.set_item("fit_error", f.error)?;
+        d.set_item("pieces", self.inner.segments.len())?;
+        d.set_item("source_pieces", f.source_pieces)?;
+        let per = pyo3::types::PyList::empty(py);
+        for p in &f.pieces {
+            let e = pyo3::types::PyDict::new(py);
+            e.set_item("distance", p.distance)?;
+            e.set_item("point", p.point.to_vec())?;
+            per.append(e)?;
+        }
+        d.set_item("piece_errors", per)?;
+        d.set_item("solves", f.solves)?;
+        Ok(Some(d))
     }
     /// Largest residual at the end (unit mean chord).
     #[getter]

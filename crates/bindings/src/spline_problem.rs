@@ -9,7 +9,7 @@ use truespline_core::{Elastica, Error, Pose};
 use truespline_solvers::{solve_spline, Model, Spline, SplineProblem, Status, MAX_KNOTS};
 
 /// `obj` as an (n, 2) float array.
-fn knot_array(obj: &Bound<'_, PyAny>) -> PyResult<Vec<[f64; 2]>> {
+pub(crate) fn knot_array(obj: &Bound<'_, PyAny>) -> PyResult<Vec<[f64; 2]>> {
     let np = obj.py().import("numpy")?;
     let arr = np.call_method1("asarray", (obj, "float64")).map_err(|_| {
         pyo3::exceptions::PyTypeError::new_err("points must be an (n, 2) array of numbers (x, y per knot)")
@@ -51,6 +51,22 @@ fn corner_list(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<usize>> {
         .collect()
 }
 
+/// The spline's energy by name, with its σ (tension: `SPLINE_SIGMA` where
+/// not given) or total length.
+pub(crate) fn model(
+    energy: &str,
+    sigma: Option<&Bound<'_, PyAny>>,
+    total_length: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Model> {
+    let sigma = sigma.filter(|v| !v.is_none()).map(|v| real(v, "sigma", "a number >= 0")).transpose()?;
+    let length = total_length
+        .filter(|v| !v.is_none())
+        .map(|v| real(v, "total_length", "a number above the polygon's length"))
+        .transpose()?;
+    let sigma = if energy == Model::TENSION { sigma.or(Some(truespline_solvers::SPLINE_SIGMA)) } else { sigma };
+    Model::new(energy, sigma, length).map_err(py_err)
+}
+
 fn problem(
     points: &Bound<'_, PyAny>,
     closed: bool,
@@ -60,13 +76,7 @@ fn problem(
     sigma: Option<&Bound<'_, PyAny>>,
     total_length: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<SplineProblem> {
-    let sigma = sigma.filter(|v| !v.is_none()).map(|v| real(v, "sigma", "a number >= 0")).transpose()?;
-    let length = total_length
-        .filter(|v| !v.is_none())
-        .map(|v| real(v, "total_length", "a number above the polygon's length"))
-        .transpose()?;
-    let sigma = if energy == Model::TENSION { sigma.or(Some(truespline_solvers::SPLINE_SIGMA)) } else { sigma };
-    let model = Model::new(energy, sigma, length).map_err(py_err)?;
+    let model = model(energy, sigma, total_length)?;
     SplineProblem::new(knot_array(points)?, closed, tangent_array(tangents)?, &corner_list(corners)?, model)
         .map_err(py_err)
 }

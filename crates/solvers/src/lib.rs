@@ -48,7 +48,7 @@ pub use interpolant::{Interpolant, Origin, ACCEPT};
 pub use problem::{solve, Model, Problem, Reason, Solution, Solved, Status, MAX_PERIODS};
 pub use scale_invariant::{solve_scale_invariant, ScaleInvariantResult};
 pub use spline::{
-    solve_spline, solve_spline_from, ArcIndex, Spline, SplineProblem, WarmStart, MAX_KNOTS, MAX_NEWTON, SPLINE_SIGMA,
+    solve_spline, solve_spline_from, solve_spline_near, ArcIndex, Spline, SplineProblem, WarmStart, MAX_KNOTS, MAX_NEWTON, SPLINE_SIGMA,
     SPLINE_TOL,
 };
 pub use stability::{Instability, DEGENERATE};

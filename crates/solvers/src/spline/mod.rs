@@ -191,6 +191,70 @@ pub fn solve_spline_from(problem: &SplineProblem, previous: &Spline) -> Spline {
     }
 }
 
+/// Solve `problem` from `guide`, another spline along the same curve
+/// (e.g. through fewer or more knots of it), `at[k]` the arc length along
+/// `guide` nearest knot `k`: the first guess takes each knot angle and
+/// each segment's start curvature from `guide` there. As a warm start
+/// (see [`solve_spline_from`]), a direct result that is a strict local
+/// minimum is returned without the other starts; falls back to
+/// [`solve_spline`] where no spline is found from there.
+pub fn solve_spline_near(problem: &SplineProblem, guide: &Spline, at: &[f64]) -> Spline {
+    let n = problem.knots.len();
+    let states: Option<Vec<CurveState>> = at.iter().map(|&s| guide.state(s).ok()).collect();
+    let Some(states) = states.filter(|s| s.len() == n && !guide.segments.is_empty()) else {
+        return solve_spline(problem);
+    };
+    let lay = Layout::new(problem);
+    let c = lay.scale;
+    let (mut theta, _) = guess_angles(&lay);
+    let total = guide.length();
+    // Turning of `guide` from knot k to the next (across its end when closed).
+    let turning = |k: usize| {
+        let j = (k + 1) % n;
+        let (a, b) = (&states[k], &states[j]);
+        if j > k {
+            b.theta - a.theta
+        } else {
+            let (first, last) = (guide.state(0.0), guide.state(total));
+            match (first, last) {
+                (Ok(f), Ok(l)) => (l.theta - a.theta) + (b.theta - f.theta),
+                _ => b.theta - a.theta,
+            }
+        }
+    };
+    let mut u = vec![[0.0; 3]; lay.segs.len()];
+    for (t, &o) in lay.seg_orig.iter().enumerate() {
+        let j = (o + 1) % n;
+        let length = if j > o { at[j] - at[o] } else { total - at[o] + at[j] };
+        let st = &states[o];
+        u[t] = [st.kappa * c, st.dkappa * c * c, length.max(1e-12 * total) / c];
+        let [_, _, a, b] = lay.segs[t];
+        theta[a] = st.theta;
+        if !(lay.cyclic && t + 1 == lay.segs.len()) {
+            theta[b] = st.theta + turning(o);
+        }
+    }
+    let wrap = if lay.cyclic {
+        let o = *lay.seg_orig.last().expect("a segment");
+        states[o].theta + turning(o) - theta[0]
+    } else {
+        0.0
+    };
+    for (k, sl) in lay.slots.iter().enumerate() {
+        if let Some(t) = sl.fixed {
+            // The given angle, on the guide's turn.
+            theta[k] = t + std::f64::consts::TAU * ((theta[k] - t) / std::f64::consts::TAU).round();
+        }
+    }
+    let st = State { theta, u, sigma: guide.sigma * c * c, wrap };
+    let near = run(problem, &lay, st, vec![SegMemo::default(); lay.segs.len()], None, true);
+    if near.status == Status::NoSolution {
+        solve_spline(problem)
+    } else {
+        Spline { switched: false, ..near }
+    }
+}
+
 /// Where the search ended: the spline's state and verdict, and whether it
 /// is another minimum than the one warm-started from, or another model's
 /// spline (no minimiser of the problem's own energy was found).

@@ -1,0 +1,355 @@
+//! The knot search: insertion where the deviation is largest, then removal
+//! of every knot the tolerance allows, each candidate spline solved exactly
+//! (the spline solver's least-energy minimum through its knots).
+
+use crate::deviation::{directed, Directed, End, Indexed};
+use crate::track::{Track, SAG_SHARE};
+use truespline_core::Error;
+use truespline_solvers::{solve_spline, solve_spline_near, Model, Spline, SplineProblem, Status};
+
+/// Continuity at the smooth knots of the fit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Continuity {
+    /// Curvature continuous (the spline's free knots).
+    G2,
+    /// Tangent continuous: each knot's tangent is the input's there, κ may jump.
+    G1,
+}
+
+/// What to fit with.
+#[derive(Debug, Clone, Copy)]
+pub struct FitOptions {
+    /// The largest two-sided Hausdorff distance allowed.
+    pub tol: f64,
+    /// G2 or G1 at smooth knots.
+    pub continuity: Continuity,
+    /// The spline's energy.
+    pub model: Model,
+}
+
+/// The largest deviation of one piece of the fit (knot `i` to `i + 1`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PieceError {
+    /// The distance (both directions: input to spline and spline to input).
+    pub distance: f64,
+    /// Where: the point of the input or of the spline farthest from the other.
+    pub point: [f64; 2],
+}
+
+/// A fitted spline and its certified deviation.
+#[derive(Debug, Clone)]
+pub struct Fit {
+    /// The spline through the chosen knots.
+    pub spline: Spline,
+    /// An upper bound of the two-sided Hausdorff distance between the
+    /// input curve and the spline, `≤ tol` (see [`fit`]).
+    pub error: f64,
+    /// Per piece of the spline, the largest distance found.
+    pub pieces: Vec<PieceError>,
+    /// The knots' positions as chord length along the track.
+    pub knots_t: Vec<f64>,
+    /// Splines solved during the search.
+    pub solves: usize,
+}
+
+/// Vertex distances above this share of `tol` ask for another knot: the
+/// rest is the room for the certified bound between vertices.
+const ACCEPT: f64 = 0.97;
+
+/// The search measures the spline on its polyline within `COARSE · tol`
+/// (the certificate within `SAG_SHARE · tol`).
+const COARSE: f64 = 0.05;
+
+/// Most insertion rounds (each adds at least one knot, so this is also a
+/// bound on the knots the insertion adds per round trip).
+const MAX_ROUNDS: usize = 400;
+
+/// Most evaluations of the branch and bound per certificate.
+const CERTIFY_BUDGET: usize = 200_000;
+
+/// One knot set evaluated: its spline, the spline as a polyline, and per
+/// span the largest vertex distance and where on the track it is.
+struct Trial {
+    spline: Spline,
+    /// Per span: (distance, track position t of the worst, point).
+    spans: Vec<(f64, f64, [f64; 2])>,
+    /// Each track vertex with its distance to the spline's polyline.
+    to_spline: Vec<End>,
+    /// Each spline-polyline vertex with its distance to the track.
+    to_track: Vec<End>,
+    tree: Indexed,
+    /// The spline polyline's distance from the spline.
+    delta: f64,
+}
+
+struct Search<'a> {
+    track: &'a Track,
+    opts: FitOptions,
+    tree: Indexed,
+    corner_t: Vec<f64>,
+    solves: usize,
+    /// The last spline accepted and its knots: the first guess of the next solves.
+    guide: Option<(Spline, Vec<f64>)>,
+}
+
+impl<'a> Search<'a> {
+    fn is_corner(&self, t: f64) -> bool {
+        self.corner_t.iter().any(|&c| c == t)
+    }
+
+    /// The spline through the knots at `knots_t` (sorted, distinct).
+    fn problem(&self, knots_t: &[f64]) -> Result<SplineProblem, Error> {
+        let tr = self.track;
+        let m = knots_t.len();
+        let knots: Vec<[f64; 2]> = knots_t.iter().map(|&t| tr.point_at(t)).collect();
+        let corners: Vec<usize> = (0..m).filter(|&k| self.is_corner(knots_t[k])).collect();
+        let tangents = (0..m)
+            .map(|k| {
+                let end = !tr.closed && (k == 0 || k + 1 == m);
+                let given = end || self.opts.continuity == Continuity::G1;
+                (given && !self.is_corner(knots_t[k])).then(|| tr.tangent_at(knots_t[k]))
+            })
+            .collect();
+        SplineProblem::new(knots, tr.closed, tangents, &corners, self.opts.model)
+    }
+
+    /// The spline through the knots at `knots_t` solved, and measured on
+    /// its polyline within `COARSE · tol`.
+    fn evaluate(&mut self, knots_t: &[f64]) -> Result<Option<Trial>, Error> {
+        let problem = self.problem(knots_t)?;
+        let spline = match &self.guide {
+            Some((g, gt)) => {
+                let at: Vec<f64> = knots_t.iter().map(|&t| self.arc_length(g, gt, t)).collect();
+                solve_spline_near(&problem, g, &at)
+            }
+            None => solve_spline(&problem),
+        };
+        self.solves += 1;
+        if spline.status == Status::NoSolution {
+            return Ok(None);
+        }
+        Ok(self.measure(spline, knots_t, COARSE * self.opts.tol))
+    }
+
+    /// The arc length along `guide` (through the knots at `guide_t`) of
+    /// track position `t`: linear in `t` between the guide's knots.
+    fn arc_length(&self, guide: &Spline, guide_t: &[f64], t: f64) -> f64 {
+        let total = self.track.total();
+        let m = guide.segments.len();
+        let k = span_of(guide_t, self.track.closed, t);
+        let (a, b) = (guide_t[k], if k + 1 < guide_t.len() { guide_t[k + 1] } else { guide_t[0] + total });
+        let t = if t < a { t + total } else { t };
+        let s0: f64 = guide.segments[..k].iter().map(|c| c.length()).sum();
+        let len = guide.segments[k.min(m - 1)].length();
+        s0 + if b > a { (t - a) / (b - a) * len } else { 0.0 }
+    }
+
+    /// Per span the largest vertex distance either way (plus the sags),
+    /// with the spline as a polyline within `delta`.
+    fn measure(&self, spline: Spline, knots_t: &[f64], delta: f64) -> Option<Trial> {
+        let Ok(states) = spline.sample_within(delta) else { return None };
+        let poly: Vec<[f64; 2]> = states.iter().map(|s| [s.x, s.y]).collect();
+        let tree = Indexed::new(&poly, false);
+        let tr = self.track;
+        let m = spline.segments.len();
+        let mut spans = vec![(0.0, 0.0, [0.0; 2]); m];
+        let slack = tr.sag + delta;
+        let to_spline: Vec<End> = tr.points.iter().map(|&p| tree.end(p)).collect();
+        for (j, e) in to_spline.iter().enumerate() {
+            let (k, d) = (span_of(knots_t, tr.closed, tr.t[j]), e.d);
+            if d + slack > spans[k].0 {
+                spans[k] = (d + slack, tr.t[j], tr.points[j]);
+            }
+        }
+        // Spline vertices: the span by arc length at the knots.
+        let mut ends = Vec::with_capacity(m + 1);
+        ends.push(0.0);
+        for c in &spline.segments {
+            ends.push(ends.last().copied().unwrap_or(0.0) + c.length());
+        }
+        let mut to_track = Vec::with_capacity(poly.len());
+        for (st, &q) in states.iter().zip(&poly) {
+            let (d, e, f) = self.tree.nearest(q);
+            to_track.push(End { p: q, d, edge: e });
+            let k = ends.partition_point(|&s| s <= st.s).saturating_sub(1).min(m - 1);
+            if d + slack > spans[k].0 {
+                let t = tr.t[e] + f * (tr.t[e + 1] - tr.t[e]);
+                spans[k] = (d + slack, t, q);
+            }
+        }
+        Some(Trial { spline, spans, to_spline, to_track, tree, delta })
+    }
+
+    /// The certified two-sided bound of a trial's spline (measured again
+    /// within `SAG_SHARE · tol`), where it is attained, and that measure.
+    fn certify(&self, trial: &Trial, knots_t: &[f64]) -> Option<(f64, Directed, Trial)> {
+        let tr = self.track;
+        let slack = 1e-3 * self.opts.tol;
+        let trial = self.measure(trial.spline.clone(), knots_t, SAG_SHARE * self.opts.tol)?;
+        let a = directed(&trial.to_spline, tr.closed, &trial.tree, slack, CERTIFY_BUDGET);
+        let b = directed(&trial.to_track, false, &self.tree, slack, CERTIFY_BUDGET);
+        let worst = if a.bound >= b.bound { a } else { b };
+        Some((worst.bound + tr.sag + trial.delta, worst, trial))
+    }
+
+    fn worst(trial: &Trial) -> f64 {
+        trial.spans.iter().fold(0.0, |m, s| m.max(s.0))
+    }
+}
+
+/// The first knots: the ends (open) or three evenly spaced (closed), and every corner.
+fn initial(track: &Track) -> Vec<f64> {
+    let total = track.total();
+    let mut t: Vec<f64> = track.corners.iter().map(|&j| track.t[j]).collect();
+    if track.closed {
+        if t.is_empty() {
+            t.push(0.0);
+        }
+        let first = t[0];
+        while t.len() < 3 {
+            let k = t.len() as f64;
+            t.push((first + k * total / 3.0) % total);
+        }
+    } else {
+        t.push(0.0);
+        t.push(total);
+    }
+    t.sort_by(f64::total_cmp);
+    t.dedup();
+    t
+}
+
+/// The fewest-knots spline within `tol` of the track that this search
+/// finds (see the crate doc for the method and its guarantee).
+///
+/// # Errors
+/// [`Error::OutOfRange`] for `tol` not finite and > 0, or at or below the
+/// track's own rounding; [`Error::NoCurve`] where no spline within `tol`
+/// was found within the bounds on knots and rounds, with the reason.
+pub fn fit(track: &Track, opts: FitOptions) -> Result<Fit, Error> {
+    let tol = opts.tol;
+    if !(tol > 0.0 && tol.is_finite()) {
+        return Err(Error::OutOfRange { name: "tol", value: tol, expected: "a finite tol > 0" });
+    }
+    let size = track.points.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+    if tol <= 1e-9 * size {
+        return Err(Error::OutOfRange {
+            name: "tol",
+            value: tol,
+            expected: "a tol above 1e-9 of the coordinates' size (below it the distances are rounding)",
+        });
+    }
+    let corner_t = track.corners.iter().map(|&j| track.t[j]).collect();
+    let mut s = Search { track, opts, tree: Indexed::new(&track.points, track.closed), corner_t, solves: 0, guide: None };
+    let min_gap = (1e-3 * tol).max(1e-9 * track.total());
+    let mut knots = initial(track);
+    let mut removed_once = false;
+    for _ in 0..MAX_ROUNDS {
+        let trial = s.evaluate(&knots)?;
+        if let Some(t) = &trial {
+            s.guide = Some((t.spline.clone(), knots.clone()));
+        }
+        let failing: Vec<(usize, f64)> = match &trial {
+            None => (0..knots.len().saturating_sub(usize::from(!track.closed))).map(|k| (k, f64::NAN)).collect(),
+            Some(tl) => {
+                let over: Vec<(usize, f64)> =
+                    tl.spans.iter().enumerate().filter(|(_, v)| v.0 > ACCEPT * tol).map(|(k, v)| (k, v.1)).collect();
+                if over.is_empty() && !removed_once {
+                    removed_once = true;
+                    knots = remove_knots(&mut s, knots)?;
+                    continue;
+                }
+                if over.is_empty() {
+                    let Some((bound, at, fine)) = s.certify(tl, &knots) else {
+                        return Err(Error::NoCurve("the fitted spline cannot be sampled within tol (too long or curled)"));
+                    };
+                    if bound <= tol {
+                        return Ok(finish(&s, &knots, &fine, bound));
+                    }
+                    // The bound between vertices: the worst point's span.
+                    let (_, e, f) = s.tree.nearest(at.at);
+                    let t = track.t[e] + f * (track.t[e + 1] - track.t[e]);
+                    vec![(span_of(&knots, track.closed, t), t)]
+                } else {
+                    over
+                }
+            }
+        };
+        let before = knots.len();
+        knots = insert(track, &knots, &failing, min_gap);
+        if knots.len() == before {
+            return Err(Error::NoCurve(
+                "no spline within tol was found: the pieces that miss it cannot be split further (a tol at the \
+                 input's own detail or noise: give a larger tol, or smoothing)",
+            ));
+        }
+        if knots.len() > truespline_solvers::MAX_KNOTS {
+            return Err(Error::NoCurve("no spline within tol was found within the most knots a spline may have"));
+        }
+    }
+    Err(Error::NoCurve("no spline within tol was found within the rounds of the knot search"))
+}
+
+/// The span of the knots at `knots` (sorted) holding track position `t`:
+/// the last one (closing) for `t` before the first knot of a closed track.
+fn span_of(knots: &[f64], closed: bool, t: f64) -> usize {
+    let spans = if closed { knots.len() } else { knots.len() - 1 };
+    match knots.partition_point(|&k| k <= t) {
+        0 if closed => spans - 1,
+        i => i.saturating_sub(1).min(spans - 1),
+    }
+}
+
+/// Knots with one more inside each failing span: at its worst point, or
+/// its middle where that is too near an end.
+fn insert(track: &Track, knots: &[f64], failing: &[(usize, f64)], min_gap: f64) -> Vec<f64> {
+    let total = track.total();
+    let m = knots.len();
+    let mut out = knots.to_vec();
+    for &(k, at) in failing {
+        let a = knots[k];
+        let b = if k + 1 < m { knots[k + 1] } else { total + if track.closed { knots[0] } else { 0.0 } };
+        if b - a < 2.0 * min_gap {
+            continue;
+        }
+        let t = if at.is_finite() && at - a >= min_gap && b - at >= min_gap { at } else { 0.5 * (a + b) };
+        out.push(if t >= total { t - total } else { t });
+    }
+    out.sort_by(f64::total_cmp);
+    out.dedup();
+    out
+}
+
+/// Every knot whose removal keeps the fit within tol, removed (one sweep,
+/// knots of the lowest neighbouring deviation first).
+fn remove_knots(s: &mut Search<'_>, mut knots: Vec<f64>) -> Result<Vec<f64>, Error> {
+    let tol = s.opts.tol;
+    let fixed = |s: &Search<'_>, knots: &[f64], k: usize| {
+        s.is_corner(knots[k]) || (!s.track.closed && (k == 0 || k + 1 == knots.len())) || (s.track.closed && knots.len() <= 3)
+    };
+    let mut k = 0;
+    while k < knots.len() {
+        if fixed(s, &knots, k) {
+            k += 1;
+            continue;
+        }
+        let mut trial_knots = knots.clone();
+        trial_knots.remove(k);
+        let trial = s.evaluate(&trial_knots)?;
+        let ok = trial.as_ref().is_some_and(|t| Search::worst(t) <= ACCEPT * tol);
+        if let (true, Some(t)) = (ok, &trial) {
+            s.guide = Some((t.spline.clone(), trial_knots.clone()));
+        }
+        if ok {
+            knots = trial_knots;
+        } else {
+            k += 1;
+        }
+    }
+    Ok(knots)
+}
+
+fn finish(s: &Search<'_>, knots: &[f64], trial: &Trial, bound: f64) -> Fit {
+    let pieces = trial.spans.iter().map(|&(d, _, p)| PieceError { distance: d, point: p }).collect();
+    Fit { spline: trial.spline.clone(), error: bound, pieces, knots_t: knots.to_vec(), solves: s.solves }
+}
