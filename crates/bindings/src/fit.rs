@@ -22,9 +22,9 @@ pub(crate) struct FitReport {
 /// `obj` as an (m, 4, 2) array of cubic control points.
 fn cubic_array(obj: &Bound<'_, PyAny>) -> PyResult<Vec<Cubic>> {
     let np = obj.py().import("numpy")?;
-    let arr = np.call_method1("asarray", (obj, "float64")).map_err(|_| {
-        pyo3::exceptions::PyTypeError::new_err("cubics must be an (m, 4, 2) array of control points")
-    })?;
+    let arr = np
+        .call_method1("asarray", (obj, "float64"))
+        .map_err(|_| pyo3::exceptions::PyTypeError::new_err("cubics must be an (m, 4, 2) array of control points"))?;
     let arr: PyReadonlyArrayDyn<f64> = arr.extract()?;
     let shape = arr.shape().to_vec();
     if shape.len() != 3 || shape[1] != 4 || shape[2] != 2 || shape[0] == 0 {
@@ -76,7 +76,6 @@ pub(crate) fn fit_raw(
     .map_err(py_err)?;
     let opts = FitOptions { tol: tol.0, continuity, model };
     let f = py.allow_threads(|| fit(&track, opts)).map_err(py_err)?;
-    let report =
-        FitReport { error: f.error, pieces: f.pieces, source_pieces: track.source_pieces, solves: f.solves };
+    let report = FitReport { error: f.error, pieces: f.pieces, source_pieces: track.source_pieces, solves: f.solves };
     Ok(PySpline::fitted(f.spline, Arc::new(report)))
 }

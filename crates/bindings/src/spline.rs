@@ -2,12 +2,12 @@
 
 use crate::arrays::{map_values, points, shaped};
 use crate::curve::{PyElastica, PySamples};
-use crate::fit::FitReport;
-use std::sync::Arc;
 use crate::errors::{argument_error, count, py_err, size, Real, Tol, Xy};
+use crate::fit::FitReport;
 use numpy::PyArrayDyn;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
+use std::sync::Arc;
 use truespline_core::CurveState;
 use truespline_core::Error;
 use truespline_geometry::{Cached, CurvatureBounds, StateCache};

@@ -94,7 +94,7 @@ struct Search<'a> {
 
 impl<'a> Search<'a> {
     fn is_corner(&self, t: f64) -> bool {
-        self.corner_t.iter().any(|&c| c == t)
+        self.corner_t.contains(&t)
     }
 
     /// The spline through the knots at `knots_t` (sorted, distinct).
@@ -117,18 +117,35 @@ impl<'a> Search<'a> {
     /// its polyline within `COARSE · tol`.
     fn evaluate(&mut self, knots_t: &[f64]) -> Result<Option<Trial>, Error> {
         let problem = self.problem(knots_t)?;
-        let spline = match &self.guide {
-            Some((g, gt)) => {
-                let at: Vec<f64> = knots_t.iter().map(|&t| self.arc_length(g, gt, t)).collect();
-                solve_spline_near(&problem, g, &at)
-            }
-            None => solve_spline(&problem),
-        };
+        let guided = self.guide.as_ref().map(|(g, gt)| {
+            let at: Vec<f64> = knots_t.iter().map(|&t| self.arc_length(g, gt, t)).collect();
+            solve_spline_near(&problem, g, &at)
+        });
         self.solves += 1;
+        // A guided minimum may carry the guide's loop along: where a segment
+        // is far longer than its stretch of the track, the least-energy
+        // minimum from the cold starts instead.
+        let spline = match guided {
+            Some(g) if !self.loops(&g, knots_t) => g,
+            _ => {
+                self.solves += 1;
+                solve_spline(&problem)
+            }
+        };
         if spline.status == Status::NoSolution {
             return Ok(None);
         }
         Ok(self.measure(spline, knots_t, COARSE * self.opts.tol))
+    }
+
+    /// Whether a segment of `spline` is longer than twice its stretch of
+    /// the track plus `4·tol` (a loop the track does not make).
+    fn loops(&self, spline: &Spline, knots_t: &[f64]) -> bool {
+        let total = self.track.total();
+        spline.segments.iter().enumerate().any(|(k, c)| {
+            let (a, b) = (knots_t[k], knots_t.get(k + 1).copied().unwrap_or(knots_t[0] + total));
+            c.length() > 2.0 * (b - a) + 4.0 * self.opts.tol
+        })
     }
 
     /// The arc length along `guide` (through the knots at `guide_t`) of
@@ -197,26 +214,39 @@ impl<'a> Search<'a> {
     }
 }
 
-/// The first knots: the ends (open) or three evenly spaced (closed), and every corner.
+/// Turning of the track between two first knots.
+const FIRST_TURN: f64 = std::f64::consts::FRAC_PI_4;
+
+/// The first knots: the ends (open), every corner, and one knot each time
+/// the track's tangent has turned by `FIRST_TURN` since the last (so that
+/// the first spline already follows the track); a closed track has at
+/// least three, evenly spaced where it turns too little.
 fn initial(track: &Track) -> Vec<f64> {
     let total = track.total();
     let mut t: Vec<f64> = track.corners.iter().map(|&j| track.t[j]).collect();
-    if track.closed {
-        if t.is_empty() {
-            t.push(0.0);
+    if !track.closed {
+        t.extend([0.0, total]);
+    }
+    let mut turned = 0.0;
+    for (e, [a, b]) in track.edge_tangent.iter().enumerate() {
+        let next = track.edge_tangent.get(e + 1).map_or(*b, |n| n[0]);
+        turned += turn_abs(*a, *b) + turn_abs(*b, next);
+        if turned >= FIRST_TURN && e + 1 < track.t.len() - 1 {
+            t.push(track.t[e + 1]);
+            turned = 0.0;
         }
-        let first = t[0];
-        while t.len() < 3 {
-            let k = t.len() as f64;
-            t.push((first + k * total / 3.0) % total);
-        }
-    } else {
-        t.push(0.0);
-        t.push(total);
+    }
+    if track.closed && t.len() < 3 {
+        let first = t.first().copied().unwrap_or(0.0);
+        t.extend((1..3).map(|k| (first + k as f64 * total / 3.0) % total));
     }
     t.sort_by(f64::total_cmp);
     t.dedup();
     t
+}
+
+fn turn_abs(a: f64, b: f64) -> f64 {
+    ((b - a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI).abs()
 }
 
 /// The fewest-knots spline within `tol` of the track that this search
@@ -240,7 +270,8 @@ pub fn fit(track: &Track, opts: FitOptions) -> Result<Fit, Error> {
         });
     }
     let corner_t = track.corners.iter().map(|&j| track.t[j]).collect();
-    let mut s = Search { track, opts, tree: Indexed::new(&track.points, track.closed), corner_t, solves: 0, guide: None };
+    let mut s =
+        Search { track, opts, tree: Indexed::new(&track.points, track.closed), corner_t, solves: 0, guide: None };
     let min_gap = (1e-3 * tol).max(1e-9 * track.total());
     let mut knots = initial(track);
     let mut removed_once = false;
@@ -261,7 +292,9 @@ pub fn fit(track: &Track, opts: FitOptions) -> Result<Fit, Error> {
                 }
                 if over.is_empty() {
                     let Some((bound, at, fine)) = s.certify(tl, &knots) else {
-                        return Err(Error::NoCurve("the fitted spline cannot be sampled within tol (too long or curled)"));
+                        return Err(Error::NoCurve(
+                            "the fitted spline cannot be sampled within tol (too long or curled)",
+                        ));
                     };
                     if bound <= tol {
                         return Ok(finish(&s, &knots, &fine, bound));
@@ -312,7 +345,10 @@ fn insert(track: &Track, knots: &[f64], failing: &[(usize, f64)], min_gap: f64) 
         if b - a < 2.0 * min_gap {
             continue;
         }
-        let t = if at.is_finite() && at - a >= min_gap && b - at >= min_gap { at } else { 0.5 * (a + b) };
+        // At the worst point, kept a tenth of the span from its ends (a
+        // knot next to another makes a tiny, stiff segment).
+        let margin = (0.1 * (b - a)).max(min_gap);
+        let t = if at.is_finite() { at.clamp(a + margin, b - margin) } else { 0.5 * (a + b) };
         out.push(if t >= total { t - total } else { t });
     }
     out.sort_by(f64::total_cmp);
@@ -325,7 +361,9 @@ fn insert(track: &Track, knots: &[f64], failing: &[(usize, f64)], min_gap: f64) 
 fn remove_knots(s: &mut Search<'_>, mut knots: Vec<f64>) -> Result<Vec<f64>, Error> {
     let tol = s.opts.tol;
     let fixed = |s: &Search<'_>, knots: &[f64], k: usize| {
-        s.is_corner(knots[k]) || (!s.track.closed && (k == 0 || k + 1 == knots.len())) || (s.track.closed && knots.len() <= 3)
+        s.is_corner(knots[k])
+            || (!s.track.closed && (k == 0 || k + 1 == knots.len()))
+            || (s.track.closed && knots.len() <= 3)
     };
     let mut k = 0;
     while k < knots.len() {

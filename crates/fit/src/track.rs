@@ -23,8 +23,9 @@ pub struct Track {
     /// Cumulative chord length at each vertex, and at the end: `n + 1`
     /// values when closed (the last after the closing chord), else `n`.
     pub t: Vec<f64>,
-    /// Tangent angle at each vertex (radians).
-    pub tangent: Vec<f64>,
+    /// Tangent angles (radians) at the start and end of each edge (edge
+    /// `j` from vertex `j` to the next), from the input piece it lies on.
+    pub edge_tangent: Vec<[f64; 2]>,
     /// Vertices where the input's tangent breaks by more than the corner angle.
     pub corners: Vec<usize>,
     /// Whether the last vertex joins the first.
@@ -113,10 +114,13 @@ impl Track {
         let t = cumulative(&pts, closed);
         let n = pts.len();
         let mut track =
-            Track { points: pts, t, tangent: vec![0.0; n], corners: Vec::new(), closed, sag: 0.0, source_pieces: 1 };
-        track.tangent = (0..n).map(|j| angle(track.chord(j, tol))).collect();
+            Track { points: pts, t, edge_tangent: Vec::new(), corners: Vec::new(), closed, sag: 0.0, source_pieces: 1 };
+        let at: Vec<f64> = (0..n).map(|j| angle(track.chord(j, tol))).collect();
+        let edges = if closed { n } else { n - 1 };
+        track.edge_tangent = (0..edges).map(|e| [at[e], at[(e + 1) % n]]).collect();
         if let Some(limit) = corner_angle {
-            let turns: Vec<(f64, f64)> = (0..n).map(|j| (track.turn_at(j, 4.0 * tol), track.turn_at(j, 2.0 * tol))).collect();
+            let turns: Vec<(f64, f64)> =
+                (0..n).map(|j| (track.turn_at(j, 4.0 * tol), track.turn_at(j, 2.0 * tol))).collect();
             let interior = |j: usize| closed || (j > 0 && j + 1 < n);
             // A corner is the largest turn within its window.
             track.corners = (0..n)
@@ -156,10 +160,14 @@ impl Track {
         }
         let all: Vec<[f64; 2]> = cubics.iter().flatten().copied().collect();
         let size = extent(&all);
-        let live: Vec<&Cubic> =
-            cubics.iter().filter(|c| c.iter().any(|&p| dist(p, c[0]) > 1e-12 * size)).collect();
+        let live: Vec<&Cubic> = cubics.iter().filter(|c| c.iter().any(|&p| dist(p, c[0]) > 1e-12 * size)).collect();
         if live.is_empty() {
-            return Err(Error::OutOfBounds { name: "distinct points", value: 1.0, lo: 2.0, hi: MAX_TRACK_POINTS as f64 });
+            return Err(Error::OutOfBounds {
+                name: "distinct points",
+                value: 1.0,
+                lo: 2.0,
+                hi: MAX_TRACK_POINTS as f64,
+            });
         }
         let delta = SAG_SHARE * tol;
         let steps: Vec<usize> = live
@@ -176,7 +184,7 @@ impl Track {
         let (first, last) = (live[0][0], live[live.len() - 1][3]);
         let closed = closed.unwrap_or(dist(first, last) <= tol);
         let mut pts = Vec::with_capacity(total);
-        let mut tangent = Vec::with_capacity(total);
+        let mut edge_tangent = Vec::with_capacity(total);
         let mut joins = Vec::with_capacity(live.len());
         let mut previous_end: Option<f64> = None;
         for (c, &m) in live.iter().zip(&steps) {
@@ -187,44 +195,58 @@ impl Track {
                 }
             }
             for j in 0..m {
-                let u = j as f64 / m as f64;
+                let (u, v) = (j as f64 / m as f64, (j + 1) as f64 / m as f64);
                 pts.push(point(c, u));
-                tangent.push(angle(derivative(c, u)));
+                edge_tangent.push([angle(derivative(c, u)), angle(derivative(c, v))]);
             }
             previous_end = Some(angle(derivative(c, 1.0)));
         }
         pts.push(last);
-        tangent.push(previous_end.expect("at least one cubic"));
         if closed {
-            // The closing join: the chain's end tangent against its start.
-            pts.pop();
-            let end = tangent.pop().expect("non-empty");
             if dist(first, last) > 1e-12 * size {
                 // Ends apart: a closing chord, with a corner at each end.
-                pts.push(last);
-                tangent.push(end);
+                let ch = angle(sub(first, last));
+                edge_tangent.push([ch, ch]);
                 if corner_angle.is_some() {
                     joins.push(pts.len() - 1);
                     joins.push(0);
                 }
-            } else if corner_angle.is_some_and(|l| turn(end, tangent[0]).abs() > l) {
-                joins.push(0);
+            } else {
+                // The last edge ends at the first vertex: the closing join.
+                pts.pop();
+                let (end, start) = (edge_tangent[edge_tangent.len() - 1][1], edge_tangent[0][0]);
+                if corner_angle.is_some_and(|l| turn(end, start).abs() > l) {
+                    joins.push(0);
+                }
             }
         }
-        // Flattened steps shorter than the rounding collapse: keep the first.
+        // Flattened steps shorter than the rounding collapse: the vertex and
+        // the zero-length edge into it are dropped.
         let mut keep = vec![true; pts.len()];
         for j in 1..pts.len() {
             keep[j] = dist(pts[j], pts[j - 1]) > 1e-12 * size;
         }
-        let index: Vec<usize> = keep.iter().scan(0usize, |k, &v| { let i = *k; *k += v as usize; Some(i) }).collect();
+        let index: Vec<usize> = keep
+            .iter()
+            .scan(0usize, |k, &v| {
+                let i = *k;
+                *k += v as usize;
+                Some(i)
+            })
+            .collect();
         let corners: Vec<usize> = {
             let mut c: Vec<usize> = joins.iter().map(|&j| index[j.min(pts.len() - 1)]).collect();
             c.sort_unstable();
             c.dedup();
             c
         };
-        let (pts, tangent): (Vec<_>, Vec<_>) =
-            pts.into_iter().zip(tangent).zip(&keep).filter(|(_, &k)| k).map(|(p, _)| p).unzip();
+        let edge_tangent: Vec<[f64; 2]> = edge_tangent
+            .into_iter()
+            .enumerate()
+            .filter(|(e, _)| keep.get(e + 1).is_none_or(|&k| k))
+            .map(|(_, t)| t)
+            .collect();
+        let pts: Vec<[f64; 2]> = pts.into_iter().zip(&keep).filter(|(_, &k)| k).map(|(p, _)| p).collect();
         let least = if closed { 3 } else { 2 };
         if pts.len() < least {
             return Err(Error::OutOfBounds {
@@ -237,7 +259,7 @@ impl Track {
         let n = pts.len();
         let corners = corners.into_iter().filter(|&j| closed || (j > 0 && j + 1 < n)).collect();
         let t = cumulative(&pts, closed);
-        Ok(Track { points: pts, t, tangent, corners, closed, sag: delta, source_pieces: live.len() })
+        Ok(Track { points: pts, t, edge_tangent, corners, closed, sag: delta, source_pieces: live.len() })
     }
 
     /// Number of vertices.
@@ -275,11 +297,11 @@ impl Track {
         [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])]
     }
 
-    /// The tangent at `t`: interpolated between the edge's vertex tangents.
+    /// The tangent at `t`: interpolated along its edge between the input
+    /// piece's tangents at the edge's ends.
     pub fn tangent_at(&self, t: f64) -> f64 {
         let (e, f) = self.locate(t);
-        let n = self.points.len();
-        let (a, b) = (self.tangent[e % n], self.tangent[(e + 1) % n]);
+        let [a, b] = self.edge_tangent[e];
         a + f * turn(a, b)
     }
 

@@ -48,8 +48,8 @@ pub use interpolant::{Interpolant, Origin, ACCEPT};
 pub use problem::{solve, Model, Problem, Reason, Solution, Solved, Status, MAX_PERIODS};
 pub use scale_invariant::{solve_scale_invariant, ScaleInvariantResult};
 pub use spline::{
-    solve_spline, solve_spline_from, solve_spline_near, ArcIndex, Spline, SplineProblem, WarmStart, MAX_KNOTS, MAX_NEWTON, SPLINE_SIGMA,
-    SPLINE_TOL,
+    solve_spline, solve_spline_from, solve_spline_near, ArcIndex, Spline, SplineProblem, WarmStart, MAX_KNOTS,
+    MAX_NEWTON, SPLINE_SIGMA, SPLINE_TOL,
 };
 pub use stability::{Instability, DEGENERATE};
 pub use supplement::supplement_length;

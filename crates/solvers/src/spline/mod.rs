@@ -84,7 +84,7 @@ use layout::{Layout, Side, State};
 use memo::SegMemo;
 use newton::{continuation, max_abs, newton, residuals};
 use result::Warm;
-use segment::chord_guess;
+use segment::{chord_guess, polish};
 use stability::stability;
 use std::sync::Arc;
 use truespline_core::{wrap_angle, CurveState, Elastica, Pose};
@@ -200,26 +200,49 @@ pub fn solve_spline_from(problem: &SplineProblem, previous: &Spline) -> Spline {
 /// [`solve_spline`] where no spline is found from there.
 pub fn solve_spline_near(problem: &SplineProblem, guide: &Spline, at: &[f64]) -> Spline {
     let n = problem.knots.len();
-    let states: Option<Vec<CurveState>> = at.iter().map(|&s| guide.state(s).ok()).collect();
-    let Some(states) = states.filter(|s| s.len() == n && !guide.segments.is_empty()) else {
+    let states: Option<Vec<CurveState>> = at.iter().map(|&s| guide.state_leaving(s).ok()).collect();
+    let Some(mut states) = states.filter(|s| s.len() == n && !guide.segments.is_empty()) else {
         return solve_spline(problem);
     };
+    // The guide's angle unwrapped along it: each segment's start angle
+    // may differ from the previous end by a multiple of 2π (a corner by
+    // its turn in (−π, π]), so the angles are carried segment to segment.
+    let segs = &guide.segments;
+    let mut start_of = Vec::with_capacity(segs.len());
+    let mut unwrapped = segs[0].start().theta;
+    for (i, c) in segs.iter().enumerate() {
+        if i > 0 {
+            unwrapped += wrap_angle(c.start().theta - segs[i - 1].end().theta);
+        }
+        start_of.push(unwrapped - c.start().theta);
+        unwrapped += c.end().theta - c.start().theta;
+    }
+    // The unwrapped angle of the segment leaving (or arriving at) `s`.
+    let leaving = |s: f64| -> f64 {
+        guide.state_leaving(s).map_or(f64::NAN, |st| {
+            let (i, local, _) = guide.locate(s).unwrap_or((0, 0.0, 0.0));
+            let i = if local >= segs[i].length() && i + 1 < segs.len() { i + 1 } else { i };
+            st.theta + start_of[i]
+        })
+    };
+    let arriving = |s: f64| -> f64 {
+        guide.state(s).map_or(f64::NAN, |st| st.theta + guide.locate(s).map_or(0.0, |(i, _, _)| start_of[i]))
+    };
+    for (k, st) in states.iter_mut().enumerate() {
+        st.theta = leaving(at[k]);
+    }
     let lay = Layout::new(problem);
     let c = lay.scale;
     let (mut theta, _) = guess_angles(&lay);
     let total = guide.length();
-    // Turning of `guide` from knot k to the next (across its end when closed).
+    // Turning of `guide` from knot k to the next, arriving there (across
+    // its end when closed).
     let turning = |k: usize| {
         let j = (k + 1) % n;
-        let (a, b) = (&states[k], &states[j]);
         if j > k {
-            b.theta - a.theta
+            arriving(at[j]) - states[k].theta
         } else {
-            let (first, last) = (guide.state(0.0), guide.state(total));
-            match (first, last) {
-                (Ok(f), Ok(l)) => (l.theta - a.theta) + (b.theta - f.theta),
-                _ => b.theta - a.theta,
-            }
+            (arriving(total) - states[k].theta) + (arriving(at[j]) - leaving(0.0))
         }
     };
     let mut u = vec![[0.0; 3]; lay.segs.len()];
@@ -246,7 +269,25 @@ pub fn solve_spline_near(problem: &SplineProblem, guide: &Spline, at: &[f64]) ->
             theta[k] = t + std::f64::consts::TAU * ((theta[k] - t) / std::f64::consts::TAU).round();
         }
     }
-    let st = State { theta, u, sigma: guide.sigma * c * c, wrap };
+    let mut st = State { theta, u, sigma: guide.sigma * c * c, wrap };
+    // A segment that is not one of the guide's (it spans a knot the guide
+    // has, or ends where the guide has none) misses its next knot from the
+    // guide's data: solved for its own end conditions first.
+    for i in 0..lay.segs.len() {
+        let (start, target) = (st.start(&lay, i), st.target(&lay, i));
+        let misses = st
+            .end(&lay, i)
+            .is_none_or(|e| (e.x - target[0]).hypot(e.y - target[1]) + (e.theta - target[2]).abs() > 1e-6);
+        if misses {
+            // Polished from the guide's data, else from the small-angle
+            // cubic; a polish that found a loop is not taken.
+            let short = |u: &[f64; 3]| u[2] < 1.5 * target[0].hypot(target[1]);
+            let from = |u0| polish(start, target, st.sigma, u0).filter(short);
+            if let Some(u) = from(st.u[i]).or_else(|| from(chord_guess(start, target))) {
+                st.u[i] = u;
+            }
+        }
+    }
     let near = run(problem, &lay, st, vec![SegMemo::default(); lay.segs.len()], None, true);
     if near.status == Status::NoSolution {
         solve_spline(problem)

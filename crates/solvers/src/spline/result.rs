@@ -221,6 +221,26 @@ impl Spline {
         Ok(st)
     }
 
+    /// The state at arc length `s` of the segment leaving there: at a knot,
+    /// the next segment's start (its angle and curvature after a corner),
+    /// where [`Spline::state`] gives the arriving segment's end.
+    ///
+    /// # Errors
+    /// As [`Spline::state`].
+    pub fn state_leaving(&self, s: f64) -> Result<CurveState, Error> {
+        let (i, local, before) = self.locate(s)?;
+        let c = &self.segments[i];
+        let (i, local, before) = if local >= c.length() && i + 1 < self.segments.len() {
+            (i + 1, 0.0, before + c.bending_energy())
+        } else {
+            (i, local, before)
+        };
+        let mut st = self.segments[i].state(local)?;
+        st.s = s;
+        st.energy += before;
+        Ok(st)
+    }
+
     /// `n` states uniformly spaced in arc length over the whole spline.
     ///
     /// # Errors
