@@ -32,6 +32,7 @@ from truespline._core import (
     kappa_m_bound,
 )
 from truespline.compare import CompareRow, compare, compare_json
+from truespline.fitting import FitPen, fit, fit_all
 from truespline.solve import (
     Problem,
     SolveResult,
@@ -50,6 +51,9 @@ __all__ = [
     "Elastica",
     "Spline",
     "spline",
+    "fit",
+    "fit_all",
+    "FitPen",
     "Samples",
     "jacobi",
     "complete_integrals",

@@ -49,15 +49,19 @@ def curve_json(c: Elastica, tol: float = 1e-6, samples: int = 0) -> dict:
     return out
 
 
-def _svg_frame(xmin: float, ymin: float, xmax: float, ymax: float, width_px: int) -> tuple[list[str], float]:
-    """Opening tags of a y-up SVG showing the box with a 6 % margin, and a stroke width."""
+def _svg_frame(
+    xmin: float, ymin: float, xmax: float, ymax: float, width_px: int, y_down: bool = False
+) -> tuple[list[str], float]:
+    """Opening tags of an SVG showing the box with a 6 % margin (y axis up,
+    or SVG's own y down), and a stroke width."""
     span = max(xmax - xmin, ymax - ymin, 1e-12)
     pad = 0.06 * span
-    vx, vy, vw, vh = xmin - pad, -(ymax + pad), (xmax - xmin) + 2 * pad, (ymax - ymin) + 2 * pad
+    vy = ymin - pad if y_down else -(ymax + pad)
+    vx, vw, vh = xmin - pad, (xmax - xmin) + 2 * pad, (ymax - ymin) + 2 * pad
     return [
         f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="{vx} {vy} {vw} {vh}" '
         f'width="{width_px}" height="{max(1, round(width_px * vh / vw))}">',
-        '<g transform="scale(1,-1)">',
+        "<g>" if y_down else '<g transform="scale(1,-1)">',
     ], span / 250
 
 
@@ -76,6 +80,23 @@ def svg_document(curves: Sequence[Elastica], tol: float = 1e-6, width_px: int = 
         parts.append(
             f'<circle cx="{x1}" cy="{y1}" r="{2.5 * stroke}" fill="white" stroke="{col}" stroke-width="{stroke}"/>'
         )
+    parts += ["</g>", "</svg>", ""]
+    return "\n".join(parts)
+
+
+def fit_svg(splines: Sequence[Any], tol: float, y_down: bool = False, width_px: int = 640) -> str:
+    """A standalone SVG of fitted splines, one ``<path>`` each (closed ones
+    end in ``Z``), knots as dots; ``y_down`` keeps the input's SVG axes
+    (else y up, as the other drawings)."""
+    boxes = [s.bounding_box() for s in splines]
+    xmin, ymin = min(b[0] for b in boxes), min(b[1] for b in boxes)
+    xmax, ymax = max(b[2] for b in boxes), max(b[3] for b in boxes)
+    parts, stroke = _svg_frame(xmin, ymin, xmax, ymax, width_px, y_down)
+    for i, sp in enumerate(splines):
+        col = PALETTE[i % len(PALETTE)]
+        parts.append(f'<path d="{sp.to_svg_path(tol)}" fill="none" stroke="{col}" stroke-width="{stroke}"/>')
+        for x, y in sp.knots:
+            parts.append(f'<circle cx="{x}" cy="{y}" r="{1.5 * stroke}" fill="{col}"/>')
     parts += ["</g>", "</svg>", ""]
     return "\n".join(parts)
 

@@ -171,6 +171,27 @@ class SplineProblemModel(_Model):
     sigma: Optional[Number] = None
     total_length: Optional[Number] = None
 
+    @classmethod
+    def of(cls, sp) -> "SplineProblemModel":
+        """The problem a :class:`truespline.Spline` solves (its knots, given
+        tangents, corners and energy)."""
+        import math
+
+        tangents = [None if math.isnan(t) else float(t) for t in sp.given_tangents]
+        extra: dict[str, float] = {}
+        if sp.model == "tension":
+            extra["sigma"] = float(sp.sigma)
+        elif sp.model == "length":
+            extra["total_length"] = float(sp.length)
+        return cls(
+            points=[Point(x=float(p[0]), y=float(p[1])) for p in sp.knots],
+            closed=bool(sp.closed),
+            tangents=tangents if any(t is not None for t in tangents) else None,
+            corners=list(sp.corners),
+            energy=sp.model,
+            **extra,
+        )
+
     def to_spline(self):
         """The solved :class:`truespline.Spline` (raises the core's errors)."""
         from truespline.spline import spline
@@ -232,6 +253,26 @@ class SplineResponse(_Model):
     alternative: Optional[str] = None
     #: A warm solve (the editor's drag) left the minimum it followed.
     switched: bool = False
+
+
+class PieceErrorModel(_Model):
+    """The largest distance found between one piece of a fit and its input,
+    and where (a point of the input or of the spline)."""
+
+    distance: float
+    point: list[float]
+
+
+class FitResponse(SplineResponse):
+    """A fitted spline (``truespline fit --json``): the spline's keys, its
+    certified two-sided Hausdorff distance to the input ``fit_error``, its
+    ``pieces`` (segments), the input's ``source_pieces`` (cubics; 1 for a
+    trace) and per piece the largest distance found."""
+
+    fit_error: float
+    pieces: int
+    source_pieces: int
+    piece_errors: list[PieceErrorModel]
 
 
 class SplineRequest(SplineProblemModel):
@@ -346,3 +387,20 @@ def dump(model: BaseModel) -> dict:
 def solve_json(result) -> dict:
     """The JSON form of a :class:`truespline.SolveResult` (``SolveResult.to_json``)."""
     return dump(response(result))
+
+
+def fit_json(sp) -> dict:
+    """The JSON form of a fitted :class:`truespline.Spline` (``FitResponse``)."""
+    report = sp.fit_report
+    if report is None:
+        raise ValueError("not a fitted spline: truespline.fit makes one")
+    base = spline_json(sp, SplineProblemModel.of(sp))
+    return dump(
+        FitResponse(
+            **base,
+            fit_error=report["fit_error"],
+            pieces=report["pieces"],
+            source_pieces=report["source_pieces"],
+            piece_errors=[PieceErrorModel(**e) for e in report["piece_errors"]],
+        )
+    )

@@ -140,6 +140,20 @@ impl PySpline {
     fn tangents<'py>(&self, py: Python<'py>) -> Bound<'py, PyArrayDyn<f64>> {
         self.column(py, 0)
     }
+    /// The tangents given with the problem: an angle (radians) per knot,
+    /// NaN where free.
+    #[getter]
+    fn given_tangents<'py>(&self, py: Python<'py>) -> Bound<'py, PyArrayDyn<f64>> {
+        let v: Vec<f64> = self.inner.problem.tangents.iter().map(|t| t.unwrap_or(f64::NAN)).collect();
+        let n = v.len();
+        shaped(py, v, &[n])
+    }
+    /// The corner knots' indices.
+    #[getter]
+    fn corners(&self) -> Vec<usize> {
+        let c = &self.inner.problem.corners;
+        (0..c.len()).filter(|&k| c[k]).collect()
+    }
     /// Curvature at each knot (of the segment leaving it).
     #[getter]
     fn curvatures<'py>(&self, py: Python<'py>) -> Bound<'py, PyArrayDyn<f64>> {
@@ -490,6 +504,11 @@ impl PySpline {
             s.residual,
             s.switched,
             s.alternative.map(|m| m.name()),
+            slf.get().fit.as_ref().map(|f| {
+                let pieces: Vec<(f64, f64, f64)> =
+                    f.pieces.iter().map(|p| (p.distance, p.point[0], p.point[1])).collect();
+                (f.error, pieces, f.source_pieces, f.solves)
+            }),
         )
             .into_pyobject(py)?;
         Ok((f, args))

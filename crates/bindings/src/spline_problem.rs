@@ -2,10 +2,13 @@
 //! pickled state (`_spline_from_state`).
 
 use crate::errors::{argument_error, count, py_err, real};
+use crate::fit::FitReport;
 use crate::spline::PySpline;
 use numpy::{PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
+use std::sync::Arc;
 use truespline_core::{Elastica, Error, Pose};
+use truespline_fit::PieceError;
 use truespline_solvers::{solve_spline, Model, Spline, SplineProblem, Status, MAX_KNOTS};
 
 /// `obj` as an (n, 2) float array.
@@ -114,7 +117,7 @@ type ProblemArgs<'py> = (
 /// iterations, residual, whether it switched minimum and the alternative
 /// model it holds.
 #[pyfunction]
-#[pyo3(name = "_spline_from_state", signature = (args, segments, sigma, stable, status, iterations, residual, switched = false, alternative = None))]
+#[pyo3(name = "_spline_from_state", signature = (args, segments, sigma, stable, status, iterations, residual, switched = false, alternative = None, fit = None))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn spline_from_state(
     args: ProblemArgs<'_>,
@@ -126,6 +129,7 @@ pub(crate) fn spline_from_state(
     residual: f64,
     switched: bool,
     alternative: Option<&str>,
+    fit: Option<(f64, Vec<(f64, f64, f64)>, usize, usize)>,
 ) -> PyResult<PySpline> {
     let (points, closed, tangents, corners, energy, sigma_given, total_length) = args;
     let problem = problem(
@@ -148,7 +152,7 @@ pub(crate) fn spline_from_state(
         Some("scale_invariant") => Some(Model::ScaleInvariant),
         Some(other) => return Err(argument_error(format!("unknown alternative model {other:?}"))),
     };
-    Ok(Spline {
+    let sp = Spline {
         problem,
         segments,
         sigma,
@@ -160,6 +164,12 @@ pub(crate) fn spline_from_state(
         alternative,
         warm: Default::default(),
         index: Default::default(),
-    }
-    .into())
+    };
+    Ok(match fit {
+        None => sp.into(),
+        Some((error, pieces, source_pieces, solves)) => {
+            let pieces = pieces.into_iter().map(|(d, x, y)| PieceError { distance: d, point: [x, y] }).collect();
+            PySpline::fitted(sp, Arc::new(FitReport { error, pieces, source_pieces, solves }))
+        }
+    })
 }

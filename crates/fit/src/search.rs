@@ -373,7 +373,19 @@ fn remove_knots(s: &mut Search<'_>, mut knots: Vec<f64>) -> Result<Vec<f64>, Err
         }
         let mut trial_knots = knots.clone();
         trial_knots.remove(k);
-        let trial = s.evaluate(&trial_knots)?;
+        let mut trial = s.evaluate(&trial_knots)?;
+        let near_miss = trial.as_ref().is_some_and(|t| Search::worst(t) <= SLIDE_WITHIN * tol);
+        if near_miss && trial.as_ref().is_some_and(|t| Search::worst(t) > ACCEPT * tol) {
+            // Slide the two knots beside the merged span along the track.
+            for j in [k.wrapping_sub(1), k] {
+                if j < trial_knots.len() && !fixed(s, &trial_knots, j) && (!s.track.closed || j > 0) {
+                    if let Some((t, better)) = slide(s, &trial_knots, j)? {
+                        trial_knots[j] = t;
+                        trial = Some(better);
+                    }
+                }
+            }
+        }
         let ok = trial.as_ref().is_some_and(|t| Search::worst(t) <= ACCEPT * tol);
         if let (true, Some(t)) = (ok, &trial) {
             s.guide = Some((t.spline.clone(), trial_knots.clone()));
@@ -385,6 +397,54 @@ fn remove_knots(s: &mut Search<'_>, mut knots: Vec<f64>) -> Result<Vec<f64>, Err
         }
     }
     Ok(knots)
+}
+
+/// A removal whose spline misses tol by at most this factor is retried
+/// with its neighbouring knots slid along the track.
+const SLIDE_WITHIN: f64 = 2.0;
+
+/// Golden-section steps of one slide.
+const SLIDE_STEPS: usize = 6;
+
+/// Knot `j` moved within its neighbours to the position of least largest
+/// deviation by golden section (`SLIDE_STEPS` evaluations), if that
+/// lowers it: the position and its trial.
+fn slide(s: &mut Search<'_>, knots: &[f64], j: usize) -> Result<Option<(f64, Trial)>, Error> {
+    let total = s.track.total();
+    let lo = knots[j - 1];
+    let hi = knots.get(j + 1).copied().unwrap_or(total);
+    let (mut a, mut b) = (lo + 0.1 * (hi - lo), hi - 0.1 * (hi - lo));
+    let current = knots[j];
+    let mut best: Option<(f64, f64, Trial)> = None;
+    let at = |s: &mut Search<'_>, t: f64, best: &mut Option<(f64, f64, Trial)>| -> Result<f64, Error> {
+        let mut trial_knots = knots.to_vec();
+        trial_knots[j] = t;
+        Ok(match s.evaluate(&trial_knots)? {
+            Some(tr) => {
+                let w = Search::worst(&tr);
+                if best.as_ref().is_none_or(|b| w < b.1) {
+                    *best = Some((t, w, tr));
+                }
+                w
+            }
+            None => f64::INFINITY,
+        })
+    };
+    const G: f64 = 0.618_033_988_749_895;
+    let (mut x1, mut x2) = (b - G * (b - a), a + G * (b - a));
+    let (mut f1, mut f2) = (at(s, x1, &mut best)?, at(s, x2, &mut best)?);
+    for _ in 2..SLIDE_STEPS {
+        if f1 <= f2 {
+            (b, x2, f2) = (x2, x1, f1);
+            x1 = b - G * (b - a);
+            f1 = at(s, x1, &mut best)?;
+        } else {
+            (a, x1, f1) = (x1, x2, f2);
+            x2 = a + G * (b - a);
+            f2 = at(s, x2, &mut best)?;
+        }
+    }
+    Ok(best.filter(|b| b.0 != current).map(|(t, _, tr)| (t, tr)))
 }
 
 fn finish(s: &Search<'_>, knots: &[f64], trial: &Trial, bound: f64) -> Fit {

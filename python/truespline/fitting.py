@@ -90,16 +90,44 @@ class FitPen:
         self._current = []
 
 
-def _svg_cubics(d: str) -> list[tuple[np.ndarray, bool]]:
-    """Each subpath of SVG path data as cubics (``svgpathtools`` parses)."""
+def _svgpathtools() -> Any:
     try:
         import svgpathtools
     except ImportError as e:
         raise ImportError("fitting SVG paths needs svgpathtools: pip install 'truespline[svg]'") from e
+    return svgpathtools
+
+
+def _svg_cubics(d: str) -> list[tuple[np.ndarray, bool]]:
+    """Each subpath of SVG path data as cubics (``svgpathtools`` parses)."""
     try:
-        path = svgpathtools.parse_path(d)
+        path = _svgpathtools().parse_path(d)
     except Exception as e:  # svgpathtools raises several kinds on malformed data
         raise ArgumentError(f"not valid SVG path data ({e}): give the d attribute of a <path>") from e
+    return path_cubics(path)
+
+
+def svg_file_cubics(filename: str, path_id: str | None = None) -> list[tuple[np.ndarray, bool]]:
+    """Every subpath of the paths (and shapes) of an SVG file, its
+    transforms applied, as cubics; only the element ``path_id`` if given."""
+    svgpathtools = _svgpathtools()
+    try:
+        doc = svgpathtools.Document(filename)
+    except OSError:
+        raise
+    except Exception as e:  # the XML parser's errors
+        raise ArgumentError(f"{filename}: not a readable SVG file ({e})") from e
+    keep = (lambda el: el.get("id") == path_id) if path_id is not None else (lambda el: True)
+    paths = doc.paths(path_filter=keep)
+    if not paths:
+        where = f" with id {path_id!r}" if path_id is not None else ""
+        raise ArgumentError(f"{filename}: no path{where} in the SVG")
+    return [c for p in paths for c in path_cubics(p)]
+
+
+def path_cubics(path: Any) -> list[tuple[np.ndarray, bool]]:
+    """An ``svgpathtools.Path``'s subpaths as cubics, and whether each is closed."""
+    svgpathtools = _svgpathtools()
     out = []
     for sub in path.continuous_subpaths():
         cubics: list[np.ndarray] = []
