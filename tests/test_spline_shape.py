@@ -159,3 +159,22 @@ def test_plot_draws_the_sampled_curve_and_its_knots():
     assert np.array_equal(np.c_[knots.get_xdata(), knots.get_ydata()], sp.knots)
     assert len(ax.lines) == 2 + 200 + 1  # curve, knots, 200 teeth, the comb's outline
     plt.close(fig)
+
+
+def test_queries_do_not_reach_across_a_corner():
+    # A tangent break inside one cell made the bounds (which take the
+    # tangent as continuous) drop the arm after a corner: nearest points,
+    # distances and line hits against dense sampling, on both sides.
+    sp = ts.spline([(0, 0), (0, -1), (-2, 0), (-3, 1)], corners=[1], energy="scale_invariant")
+    dense = sp.sample(200_001)
+    rng = np.random.default_rng(8)
+    pts = np.array([0.0, -1.0]) + rng.normal(0, 0.2, (200, 2))
+    d = sp.distance(pts)
+    brute = np.array([np.hypot(dense.x - x, dense.y - y).min() for x, y in pts])
+    # Dense spacing L/2e5: the brute force is above the truth by < h²κ/8 + h/2.
+    assert np.all(d <= brute + 1e-12) and np.all(brute - d <= sp.length / 2e5)
+    s, dist, _ = sp.nearest((-0.3, -0.95))
+    assert s > sp.segments[0].length and abs(dist - sp.distance([[-0.3, -0.95]])[0]) < 1e-12
+    hits = sp.intersect_line((-0.5, -0.9), (1.0, 0.0))
+    crossings = np.count_nonzero(np.diff(np.sign(dense.y + 0.9)))
+    assert len(hits) == crossings

@@ -154,6 +154,12 @@ pub trait ArcLengthCurve {
     fn translation_period(&self) -> Option<f64> {
         None
     }
+    /// The arc lengths in `(0, L)`, increasing, where the tangent may jump
+    /// (a spline's corners): bounds that take the tangent as continuous
+    /// hold between them, so queries never let a cell span one.
+    fn breaks(&self) -> Vec<f64> {
+        Vec::new()
+    }
 }
 
 /// A curve point and data in the start frame (start at the origin, tangent

@@ -218,21 +218,35 @@ impl<'a> Search<'a> {
 const FIRST_TURN: f64 = std::f64::consts::FRAC_PI_4;
 
 /// The first knots: the ends (open), every corner, and one knot each time
-/// the track's tangent has turned by `FIRST_TURN` since the last (so that
-/// the first spline already follows the track); a closed track has at
-/// least three, evenly spaced where it turns too little.
-fn initial(track: &Track) -> Vec<f64> {
+/// the track has turned by `FIRST_TURN` since the last (so that the first
+/// spline already follows the track), the turning measured between chords
+/// of `4·tol` (shorter wiggles, noise included, are below the tolerance's
+/// concern); a closed track has at least three, evenly spaced where it
+/// turns too little.
+fn initial(track: &Track, tol: f64) -> Vec<f64> {
     let total = track.total();
     let mut t: Vec<f64> = track.corners.iter().map(|&j| track.t[j]).collect();
     if !track.closed {
         t.extend([0.0, total]);
     }
-    let mut turned = 0.0;
-    for (e, [a, b]) in track.edge_tangent.iter().enumerate() {
-        let next = track.edge_tangent.get(e + 1).map_or(*b, |n| n[0]);
-        turned += turn_abs(*a, *b) + turn_abs(*b, next);
-        if turned >= FIRST_TURN && e + 1 < track.t.len() - 1 {
-            t.push(track.t[e + 1]);
+    let steps = ((total / (4.0 * tol)).ceil() as usize).clamp(2, MAX_FIRST_STEPS);
+    let h = total / steps as f64;
+    let chord = |i: usize| {
+        let (p, q) = (track.point_at(i as f64 * h), track.point_at((i + 1) as f64 * h));
+        (q[1] - p[1]).atan2(q[0] - p[0])
+    };
+    let corners_t: Vec<f64> = track.corners.iter().map(|&j| track.t[j]).collect();
+    let (mut turned, mut previous) = (0.0, chord(0));
+    for i in 1..steps {
+        let next = chord(i);
+        turned += turn_abs(previous, next);
+        previous = next;
+        if turned >= FIRST_TURN {
+            // A corner within a chord is the knot of this turn.
+            let at = i as f64 * h;
+            if !corners_t.iter().any(|&c| (c - at).abs() <= h) {
+                t.push(at);
+            }
             turned = 0.0;
         }
     }
@@ -241,9 +255,31 @@ fn initial(track: &Track) -> Vec<f64> {
         t.extend((1..3).map(|k| (first + k as f64 * total / 3.0) % total));
     }
     t.sort_by(f64::total_cmp);
-    t.dedup();
-    t
+    // Knots closer than a tenth of tol merge, a corner winning.
+    let corner = |v: f64| track.corners.iter().any(|&j| track.t[j] == v);
+    let mut kept: Vec<f64> = Vec::with_capacity(t.len());
+    for v in t {
+        match kept.last_mut() {
+            Some(last) if v - *last < 0.1 * tol => {
+                if corner(v) && !corner(*last) {
+                    *last = v;
+                }
+            }
+            _ => kept.push(v),
+        }
+    }
+    if track.closed && kept.len() > 1 && kept[0] + total - kept[kept.len() - 1] < 0.1 * tol {
+        let last = kept.pop().expect("two or more");
+        if corner(last) && !corner(kept[0]) {
+            kept[0] = last;
+            kept.sort_by(f64::total_cmp);
+        }
+    }
+    kept
 }
+
+/// Most chords of the first knots' turning measure.
+const MAX_FIRST_STEPS: usize = 100_000;
 
 fn turn_abs(a: f64, b: f64) -> f64 {
     ((b - a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI).abs()
@@ -273,7 +309,7 @@ pub fn fit(track: &Track, opts: FitOptions) -> Result<Fit, Error> {
     let mut s =
         Search { track, opts, tree: Indexed::new(&track.points, track.closed), corner_t, solves: 0, guide: None };
     let min_gap = (1e-3 * tol).max(1e-9 * track.total());
-    let mut knots = initial(track);
+    let mut knots = initial(track, tol);
     let mut removed_once = false;
     for _ in 0..MAX_ROUNDS {
         let trial = s.evaluate(&knots)?;

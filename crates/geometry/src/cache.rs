@@ -105,4 +105,7 @@ impl<C: ArcLengthCurve> ArcLengthCurve for Cached<'_, C> {
     fn translation_period(&self) -> Option<f64> {
         self.curve.translation_period()
     }
+    fn breaks(&self) -> Vec<f64> {
+        self.curve.breaks()
+    }
 }

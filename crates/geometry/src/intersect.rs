@@ -108,7 +108,8 @@ pub fn intersect_line<C: ArcLengthCurve>(
     let len = curve.length();
     let k = bounds.kappa;
     let mut hits: Vec<f64> = Vec::new();
-    let mut stack = vec![(0.0, len)];
+    // One cell per smooth piece: the bounds need a continuous tangent.
+    let mut stack = crate::nearest::first_cells(curve, 1);
     let mut visited = 0usize;
     while let Some((a, b)) = stack.pop() {
         visited += 1;
@@ -232,7 +233,13 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
     // known), so only a new midpoint is evaluated (curves read through a
     // `StateCache` keep those across calls).
     let mut stack = Vec::with_capacity(64);
-    stack.push((Arc::whole(c1)?, Arc::whole(c2)?));
+    // Every pair of smooth pieces (the bounds need a continuous tangent).
+    let (pieces1, pieces2) = (Arc::pieces(c1)?, Arc::pieces(c2)?);
+    for a in &pieces1 {
+        for b in &pieces2 {
+            stack.push((*a, *b));
+        }
+    }
     let mut visited = 0usize;
     while let Some((mut arc1, mut arc2)) = stack.pop() {
         let ((a1, e1), (a2, e2)) = ((arc1.a, arc1.e), (arc2.a, arc2.e));
@@ -242,12 +249,13 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
         }
         if same {
             // Each unordered pair once, and none wholly within π/κ_max of
-            // the diagonal s = t (no arc that short meets itself).
-            if e2 < a1 || (e2 - a1).max(e1 - a2) < gap {
+            // the diagonal s = t (no arc of one smooth piece that short
+            // meets itself).
+            if e2 < a1 || (arc1.piece == arc2.piece && (e2 - a1).max(e1 - a2) < gap) {
                 continue;
             }
             // Closed: the ends are neighbours too (s near 0, t near L).
-            if closed && (l1 - a2) + e1 < gap {
+            if closed && arc1.piece == arc2.piece && (l1 - a2) + e1 < gap {
                 continue;
             }
         }
@@ -372,6 +380,8 @@ struct Arc {
     at_a: CurveState,
     at_e: CurveState,
     at_mid: Option<Mid>,
+    /// The smooth piece (between breaks) the arc lies in.
+    piece: usize,
 }
 
 /// The midpoint of a cell: its state, `(sin θ, cos θ)` and the [`band`]
@@ -384,9 +394,15 @@ struct Mid {
 }
 
 impl Arc {
-    fn whole<C: ArcLengthCurve>(c: &C) -> Result<Arc, Error> {
-        let l = c.length();
-        Ok(Arc { a: 0.0, e: l, at_a: c.state_at(0.0)?, at_e: c.state_at(l)?, at_mid: None })
+    /// One arc per smooth piece of the curve (between its breaks).
+    fn pieces<C: ArcLengthCurve>(c: &C) -> Result<Vec<Arc>, Error> {
+        let cells = crate::nearest::first_cells(c, 1);
+        let cells = if cells.is_empty() { vec![(0.0, 0.0)] } else { cells };
+        cells
+            .into_iter()
+            .enumerate()
+            .map(|(piece, (a, e))| Ok(Arc { a, e, at_a: c.state_at(a)?, at_e: c.state_at(e)?, at_mid: None, piece }))
+            .collect()
     }
     /// The midpoint (evaluated on first use) on a curve with `|κ| ≤ k`.
     fn mid<C: ArcLengthCurve>(&mut self, c: &C, k: f64) -> Result<Mid, Error> {
@@ -401,8 +417,8 @@ impl Arc {
     /// The two halves at the midpoint `m` with state `at_m`.
     fn halves(&self, m: f64, at_m: CurveState) -> (Arc, Arc) {
         (
-            Arc { a: self.a, e: m, at_a: self.at_a, at_e: at_m, at_mid: None },
-            Arc { a: m, e: self.e, at_a: at_m, at_e: self.at_e, at_mid: None },
+            Arc { a: self.a, e: m, at_a: self.at_a, at_e: at_m, at_mid: None, piece: self.piece },
+            Arc { a: m, e: self.e, at_a: at_m, at_e: self.at_e, at_mid: None, piece: self.piece },
         )
     }
 }

@@ -27,6 +27,17 @@ const NEWTON_STEPS: usize = 30;
 /// Cells of the first partition (then halved as needed).
 const FIRST_CELLS: usize = 4;
 
+/// `[0, L]` in `n` equal cells, each also cut at the curve's breaks (its
+/// tangent discontinuities), in order.
+pub(crate) fn first_cells<C: ArcLengthCurve>(curve: &C, n: usize) -> Vec<(f64, f64)> {
+    let len = curve.length();
+    let mut cuts: Vec<f64> = (0..=n).map(|i| len * i as f64 / n as f64).collect();
+    cuts.extend(curve.breaks().into_iter().filter(|&b| b > 0.0 && b < len));
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup();
+    cuts.windows(2).map(|w| (w[0], w[1])).filter(|(a, b)| b > a).collect()
+}
+
 /// The nearest point of a curve: its arc length `s`, the distance and the
 /// foot point `x(s)`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -206,8 +217,9 @@ pub fn nearest<C: ArcLengthCurve>(curve: &C, p: [f64; 2], bounds: CurvatureBound
     let mut q = Search { curve, p, bounds, evals: 1, best: (start, d0), heap: BinaryHeap::new() };
     q.at(len)?;
     if len > 0.0 {
-        for i in 0..FIRST_CELLS {
-            q.push(len * i as f64 / FIRST_CELLS as f64, len * (i + 1) as f64 / FIRST_CELLS as f64)?;
+        // Uniform cells, cut at the breaks too (the bounds need a continuous tangent).
+        for (a, b) in first_cells(curve, FIRST_CELLS) {
+            q.push(a, b)?;
         }
     }
     while let Some(c) = q.heap.pop() {

@@ -155,3 +155,47 @@ fn drag_keeps_the_verdicts_of_fresh_solves() {
         }
     }
 }
+
+/// `solve_spline_near` from a spline of the same curve through other knots
+/// (here: one knot fewer, one more) reaches the minimum a cold solve finds,
+/// in far fewer iterations.
+#[test]
+fn near_start_from_another_knot_set_reaches_the_cold_minimum() {
+    use truespline_solvers::solve_spline_near;
+    let knots: Vec<[f64; 2]> = (0..24)
+        .map(|i| {
+            let a = i as f64 / 24.0 * std::f64::consts::TAU;
+            [a.cos() * (1.0 + 0.3 * (3.0 * a).cos()), a.sin()]
+        })
+        .collect();
+    for (closed, corners) in [(true, vec![]), (true, vec![0, 10]), (false, vec![7])] {
+        for model in [Model::ScaleInvariant, Model::Tension { sigma: 0.7 }] {
+            let p = SplineProblem::new(knots.clone(), closed, vec![], &corners, model).unwrap();
+            let guide = solve_spline(&p);
+            assert_eq!(guide.stable, Some(true), "{}", guide.message());
+            let mut at = vec![0.0];
+            for c in &guide.segments {
+                at.push(at.last().unwrap() + c.length());
+            }
+            // One knot fewer (knot 5; corners renumbered), and the guide's own knots.
+            let mut k2 = knots.clone();
+            k2.remove(5);
+            let mut a2 = at[..knots.len()].to_vec();
+            a2.remove(5);
+            let c2: Vec<usize> = corners.iter().map(|&c| if c > 5 { c - 1 } else { c }).collect();
+            let p2 = SplineProblem::new(k2, closed, vec![], &c2, model).unwrap();
+            for (problem, at) in [(&p, &at[..knots.len()]), (&p2, &a2[..])] {
+                let near = solve_spline_near(problem, &guide, at);
+                let cold = solve_spline(problem);
+                assert_eq!((near.status, near.stable), (Status::Ok, Some(true)), "{}", near.message());
+                assert!(
+                    (near.energy() - cold.energy()).abs() <= 1e-9 * cold.energy(),
+                    "{} vs {}",
+                    near.energy(),
+                    cold.energy()
+                );
+                assert!(near.iterations < cold.iterations.max(12), "{} vs {}", near.iterations, cold.iterations);
+            }
+        }
+    }
+}

@@ -325,4 +325,10 @@ impl ArcLengthCurve for Spline {
     fn state_at(&self, s: f64) -> Result<CurveState, Error> {
         self.state(s)
     }
+    /// The arc lengths of the corner knots (not the first of a closed spline).
+    fn breaks(&self) -> Vec<f64> {
+        let ends = self.ends();
+        let n = self.problem.knots.len();
+        (1..self.segments.len()).filter(|&k| self.problem.corners[k % n]).map(|k| ends[k].0).collect()
+    }
 }
