@@ -129,6 +129,15 @@ SECTIONS = [
         "certified bounds. kurbo has no cubic–cubic intersection. The `StateCache` rows keep each curve's "
         "subdivision states across queries, as the Python objects do.",
     ),
+    (
+        "Fitting glyphs (docs/fit.md)",
+        f"{PY} bench/bench_fit.py",
+        "Every contour of a–z, A–Z of DejaVu Sans at tol = 1/1000 em: elastic splines (G2 and G1, "
+        "scale-invariant energy, `truespline.fit_all`) next to Schneider's cubic fit (Graphics Gems 1990, "
+        "bench/schneider.py) of the same contours flattened within tol/100 and cut at the same corners; piece "
+        "counts and the time of the set on one core. Goals: G1 pieces ≤ Schneider's (not met: 1.09×), G2 ≤ "
+        "1.5× (met), the set in ≤ 2 s (not met).",
+    ),
 ]
 
 

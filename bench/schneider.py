@@ -20,7 +20,12 @@ def _unit(v: np.ndarray) -> np.ndarray:
 
 def _bezier(c: np.ndarray, u: np.ndarray) -> np.ndarray:
     v = 1 - u
-    return (v**3)[:, None] * c[0] + (3 * u * v * v)[:, None] * c[1] + (3 * u * u * v)[:, None] * c[2] + (u**3)[:, None] * c[3]
+    return (
+        (v**3)[:, None] * c[0]
+        + (3 * u * v * v)[:, None] * c[1]
+        + (3 * u * u * v)[:, None] * c[2]
+        + (u**3)[:, None] * c[3]
+    )
 
 
 def _fit_one(d: np.ndarray, u: np.ndarray, t1: np.ndarray, t2: np.ndarray) -> np.ndarray:

@@ -72,8 +72,13 @@ def test_a_sampled_true_spline_is_fitted_within_tol(truth):
     kmax = np.abs(fitted.sample(2001).kappa).max()
     assert np.abs(fitted.kappa_jumps).max() <= 1e-9 * kmax
     # The fit is itself the spline of its knots.
-    again = ts.spline(fitted.knots, closed=fitted.closed, tangents=fitted.given_tangents,
-                      energy=fitted.model, sigma=fitted.sigma if fitted.model == "tension" else None)
+    again = ts.spline(
+        fitted.knots,
+        closed=fitted.closed,
+        tangents=fitted.given_tangents,
+        energy=fitted.model,
+        sigma=fitted.sigma if fitted.model == "tension" else None,
+    )
     assert abs(again.bending_energy - fitted.bending_energy) <= 1e-9 * fitted.bending_energy
     # Pieces: recorded against the truth's (the search is not proven minimal).
     assert len(fitted.segments) <= 3 * len(truth.segments) + 2
@@ -162,8 +167,9 @@ def test_bad_input_is_a_clear_error(data, kw, err):
 def test_large_and_noisy_traces_answer_in_bounded_time():
     # 10⁶ + 1 points: refused at once; 10⁵ points of a noisy circle: a
     # bounded answer within tol of the trace (noise 1e-4 below tol 1e-2).
+    n = int(ts.LIMITS["max_fit_points"]) + 1
     with pytest.raises(ts.OutOfRangeError, match="track points"):
-        ts.fit(np.zeros((int(ts.LIMITS["max_fit_points"]) + 1, 2)) + np.arange(int(ts.LIMITS["max_fit_points"]) + 1)[:, None], 1.0)
+        ts.fit(np.c_[np.arange(n), np.zeros(n)], 1.0)
     rng = np.random.default_rng(4)
     t = np.linspace(0, 2 * math.pi, 100_000, endpoint=False)
     pts = np.c_[np.cos(t), np.sin(t)] + rng.normal(0, 1e-4, (len(t), 2))
@@ -179,7 +185,12 @@ def test_cli_fit(tmp_path):
         '<path id="c" d="M 100 50 A 30 30 0 1 1 99.9 50 Z"/></g></svg>'
     )
     out = tmp_path / "out.svg"
-    run = lambda *a: subprocess.run([sys.executable, "-m", "truespline", "fit", *a], capture_output=True, text=True, timeout=120)  # noqa: E731
+
+    def run(*a):
+        return subprocess.run(
+            [sys.executable, "-m", "truespline", "fit", *a], capture_output=True, text=True, timeout=120
+        )
+
     r = run("--svg", str(svg), "--path-id", "w", "--tol", "0.5", "--json", "--out", str(out))
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)
@@ -192,7 +203,11 @@ def test_cli_fit(tmp_path):
     assert r.returncode == 0 and len(json.loads(r.stdout)["contours"]) == 2
     r = run("--glyph", f"{FONT}:o", "--tol", "2", "--g1")
     assert r.returncode == 0 and "2 contour(s)" in r.stdout, r.stderr
-    for bad in (["--svg", str(svg), "--tol", "0"], ["--svg", str(svg), "--path-id", "nope", "--tol", "1"],
-                ["--glyph", f"{FONT}:nosuchglyph", "--tol", "1"], ["--glyph", "nofont", "--tol", "1"]):
+    for bad in (
+        ["--svg", str(svg), "--tol", "0"],
+        ["--svg", str(svg), "--path-id", "nope", "--tol", "1"],
+        ["--glyph", f"{FONT}:nosuchglyph", "--tol", "1"],
+        ["--glyph", "nofont", "--tol", "1"],
+    ):
         r = run(*bad)
         assert r.returncode == 2 and r.stderr.count("\n") == 1, (bad, r.stderr)

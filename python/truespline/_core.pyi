@@ -12,6 +12,7 @@ __all__ = [
     "Elastica",
     "Spline",
     "spline_raw",
+    "fit_raw",
     "_spline_from_state",
     "Samples",
     "jacobi",
@@ -294,6 +295,14 @@ class Spline:
     def iterations(self) -> int: ...
     @property
     def residual(self) -> float: ...
+    @property
+    def fit_error(self) -> Optional[float]: ...
+    @property
+    def fit_report(self) -> Optional[dict[str, Any]]: ...
+    @property
+    def given_tangents(self) -> NDArray[np.float64]: ...
+    @property
+    def corners(self) -> list[int]: ...
     def point(self, s: ArrayLike) -> NDArray[np.float64]: ...
     def evaluate(self, s: ArrayLike) -> NDArray[np.float64]: ...
     def sample(self, n: Optional[int] = None, *, tol: Optional[float] = None) -> Samples: ...
@@ -341,6 +350,16 @@ def spline_raw(
     sigma: Optional[float],
     total_length: Optional[float],
 ) -> Spline: ...
+def fit_raw(
+    points: Optional[ArrayLike],
+    cubics: Optional[ArrayLike],
+    tol: float,
+    closed: Optional[bool],
+    corner_angle: Optional[float],
+    continuity: str,
+    energy: str,
+    sigma: Optional[float],
+) -> Spline: ...
 def _spline_from_state(
     args: Tuple[Any, ...],
     segments: list[Any],
@@ -351,4 +370,5 @@ def _spline_from_state(
     residual: float,
     switched: bool = False,
     alternative: Optional[str] = None,
+    fit: Optional[Tuple[float, list[Tuple[float, float, float]], int, int]] = None,
 ) -> Spline: ...

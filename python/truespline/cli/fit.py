@@ -23,14 +23,20 @@ def register(sub) -> None:
     src.add_argument("--glyph", metavar="FONT:NAME", help="a glyph of a font file (needs fontTools)")
     p.add_argument("--path-id", metavar="ID", help="with --svg: only the element with this id")
     p.add_argument("--tol", type=finite_float, required=True, help="the largest distance allowed, > 0")
-    p.add_argument("--g1", action="store_true", help="tangent (not curvature) continuous: knots take the input's tangent")
+    p.add_argument(
+        "--g1", action="store_true", help="tangent (not curvature) continuous: knots take the input's tangent"
+    )
     p.add_argument("--energy", default="scale_invariant", choices=["scale_invariant", "tension", "free"])
     p.add_argument("--sigma", type=finite_float, help="with --energy tension: the tension (default 1)")
     p.add_argument("--corner-angle", type=finite_float, default=10.0, metavar="DEG", help="corner threshold (10)")
     p.add_argument("--no-corners", action="store_true", help="no corners: every knot smooth")
     p.add_argument("--out", type=output_file, metavar="FILE", help="write the fitted splines as an SVG")
-    p.add_argument("--json", action="store_true", help="print JSON (radians): the spline keys plus fit_error, "
-                   "pieces, source_pieces; a list when the input has several contours")
+    p.add_argument(
+        "--json",
+        action="store_true",
+        help="print JSON (radians): the spline keys plus fit_error, "
+        "pieces, source_pieces; a list when the input has several contours",
+    )
     p.set_defaults(run=run)
 
 
@@ -90,13 +96,18 @@ def run(args) -> int:
         out = [fit_json(s) for s in splines]
         write_json(out[0] if len(out) == 1 else {"contours": out})
         return 0
+    reports = [s.fit_report or {} for s in splines]
     pieces = sum(len(s.segments) for s in splines)
-    source = sum(s.fit_report["source_pieces"] for s in splines)
-    worst = max(s.fit_error for s in splines)
-    print(f"{len(splines)} contour(s): {pieces} elastic pieces (input {source}), fit error {worst:.6g} <= tol {args.tol:g}")
+    source = sum(r["source_pieces"] for r in reports)
+    worst = max(r["fit_error"] for r in reports)
+    print(
+        f"{len(splines)} contour(s): {pieces} elastic pieces (input {source}), fit error {worst:.6g} <= tol {args.tol:g}"
+    )
     for i, s in enumerate(splines):
-        print(f"{i:>4} {'closed' if s.closed else 'open':>6} {len(s.segments):>5} pieces  error {s.fit_error:.6g}  "
-              f"stable {s.stable}")
+        print(
+            f"{i:>4} {'closed' if s.closed else 'open':>6} {len(s.segments):>5} pieces  error {s.fit_error:.6g}  "
+            f"stable {s.stable}"
+        )
     if args.out:
         print(f"wrote {args.out}")
     return 0
