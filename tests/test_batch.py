@@ -204,7 +204,9 @@ def test_a_worker_killed_mid_run_loses_nothing(cluster, tmp_path, monkeypatch):
 
 
 def test_interrupted_cli_leaves_no_complete_looking_output(tmp_path):
-    frame = problems(60_000, seed=13).drop(columns="sigma")
+    # Enough rows that the run is still going when the signal comes, even
+    # on a loaded machine (the signal follows the partial file by 0.5 s).
+    frame = problems(400_000, seed=13).drop(columns="sigma")
     src, out = tmp_path / "in.parquet", tmp_path / "out.parquet"
     frame.to_parquet(src, index=False)
     proc = subprocess.Popen(

@@ -102,15 +102,7 @@ impl Track {
         if closed && pts.len() > 1 && dist(pts[0], *pts.last().expect("non-empty")) <= 1e-12 * size {
             pts.pop();
         }
-        let least = if closed { 3 } else { 2 };
-        if pts.len() < least {
-            return Err(Error::OutOfBounds {
-                name: "distinct points",
-                value: pts.len() as f64,
-                lo: least as f64,
-                hi: MAX_TRACK_POINTS as f64,
-            });
-        }
+        enough_points(pts.len(), closed)?;
         let t = cumulative(&pts, closed);
         let n = pts.len();
         let mut track =
@@ -162,12 +154,7 @@ impl Track {
         let size = extent(&all);
         let live: Vec<&Cubic> = cubics.iter().filter(|c| c.iter().any(|&p| dist(p, c[0]) > 1e-12 * size)).collect();
         if live.is_empty() {
-            return Err(Error::OutOfBounds {
-                name: "distinct points",
-                value: 1.0,
-                lo: 2.0,
-                hi: MAX_TRACK_POINTS as f64,
-            });
+            enough_points(1, false)?;
         }
         let delta = SAG_SHARE * tol;
         let steps: Vec<usize> = live
@@ -247,15 +234,7 @@ impl Track {
             .map(|(_, t)| t)
             .collect();
         let pts: Vec<[f64; 2]> = pts.into_iter().zip(&keep).filter(|(_, &k)| k).map(|(p, _)| p).collect();
-        let least = if closed { 3 } else { 2 };
-        if pts.len() < least {
-            return Err(Error::OutOfBounds {
-                name: "distinct points",
-                value: pts.len() as f64,
-                lo: least as f64,
-                hi: MAX_TRACK_POINTS as f64,
-            });
-        }
+        enough_points(pts.len(), closed)?;
         let n = pts.len();
         let corners = corners.into_iter().filter(|&j| closed || (j > 0 && j + 1 < n)).collect();
         let t = cumulative(&pts, closed);
@@ -352,6 +331,20 @@ impl Track {
         }
         turn(angle(sub(p, pa)), angle(sub(pb, p))).abs()
     }
+}
+
+/// At least 2 distinct points (3 closed).
+fn enough_points(n: usize, closed: bool) -> Result<(), Error> {
+    let least = if closed { 3 } else { 2 };
+    if n < least {
+        return Err(Error::OutOfBounds {
+            name: "distinct points",
+            value: n as f64,
+            lo: least as f64,
+            hi: MAX_TRACK_POINTS as f64,
+        });
+    }
+    Ok(())
 }
 
 fn too_many(n: usize) -> Error {

@@ -154,3 +154,104 @@ fn random_open_knots_give_minima() {
         assert_minimum(&sp, sigma);
     }
 }
+
+mod common;
+
+/// `E(θ)` with every segment the least-energy curve between its two poses
+/// without a loop (BW's all-solutions search, at most one period; turning
+/// by at most a half-turn and shorter than twice its chord): the energy
+/// reduced to the knot angles, each segment globally minimised. (At low
+/// tension a curve with a loop or a long excursion can have less energy,
+/// about `4π√σ` for a loop: the spline does not seek those, so neither does
+/// this check.)
+fn least_reduced(knots: &[[f64; 2]], theta: &[f64], sigma: f64) -> f64 {
+    knots
+        .windows(2)
+        .zip(theta.windows(2))
+        .map(|(k, t)| {
+            let (a, b) = (Pose::new(k[0][0], k[0][1], t[0]), Pose::new(k[1][0], k[1][1], t[1]));
+            solve_tension(a, b, sigma, 1).map_or(f64::INFINITY, |r| {
+                r.solutions
+                    .iter()
+                    .filter(|s| {
+                        let chord = (b.x - a.x).hypot(b.y - a.y);
+                        (s.curve.end().theta - s.curve.start().theta).abs() <= std::f64::consts::PI
+                            && s.curve.length() < 2.0 * chord
+                    })
+                    .map(|s| s.curve.bending_energy() + sigma * s.curve.length())
+                    .fold(f64::INFINITY, f64::min)
+            })
+        })
+        .sum()
+}
+
+/// Compass search (coordinate steps halved from 0.5 rad to 1e-6, at most
+/// `budget` evaluations): a derivative-free local minimiser written here,
+/// independent of the spline's Newton and descent.
+fn compass(f: &dyn Fn(&[f64]) -> f64, mut x: Vec<f64>, budget: usize) -> (f64, Vec<f64>) {
+    let mut fx = f(&x);
+    let (mut step, mut used) = (0.5, 1);
+    while step > 1e-6 && used < budget {
+        let mut moved = false;
+        for k in 0..x.len() {
+            for sign in [1.0, -1.0] {
+                x[k] += sign * step;
+                let v = f(&x);
+                used += 1;
+                if v < fx {
+                    fx = v;
+                    moved = true;
+                    break;
+                }
+                x[k] -= sign * step;
+            }
+        }
+        if !moved {
+            step *= 0.5;
+        }
+    }
+    (fx, x)
+}
+
+/// Random open knot sets under tension: the spline's energy is at or below
+/// every minimum that an independent search of the reduced energy finds
+/// from 8 starts (the chord angles and random turns of them), to 1e-6.
+#[test]
+fn no_independent_search_finds_a_lower_spline() {
+    let mut rng = common::Rng(0x5eed_2024);
+    for case in 0..common::size(4, 40) {
+        let n = 3 + (rng.next() * 5.0) as usize;
+        let zig = rng.next() * 1.5;
+        let mut x = 0.0;
+        let knots: Vec<[f64; 2]> = (0..n)
+            .map(|_| {
+                x += 0.4 + 1.6 * rng.next();
+                [x, zig * (2.0 * rng.next() - 1.0)]
+            })
+            .collect();
+        let sigma = 10f64.powf(2.0 * rng.next() - 1.0);
+        let sp = solve_spline(&problem(&knots, false, Model::Tension { sigma }));
+        assert_eq!((sp.status, sp.stable), (Status::Ok, Some(true)), "case {case}: {}", sp.message());
+        let chords: Vec<f64> = (0..n)
+            .map(|k| {
+                let (a, b) = if k + 1 < n { (knots[k], knots[k + 1]) } else { (knots[k - 1], knots[k]) };
+                (b[1] - a[1]).atan2(b[0] - a[0])
+            })
+            .collect();
+        let f = |t: &[f64]| least_reduced(&knots, t, sigma);
+        let best = (0..8)
+            .map(|s| {
+                let start: Vec<f64> =
+                    chords.iter().map(|c| c + if s == 0 { 0.0 } else { 2.0 * rng.next() - 1.0 }).collect();
+                compass(&f, start, 4000)
+            })
+            .fold((f64::INFINITY, vec![]), |a, b| if b.0 < a.0 { b } else { a });
+        let (best, at) = best;
+        assert!(
+            sp.energy() <= best + 1e-6 * best.max(1.0),
+            "case {case}: spline {} above a minimum {best} at {at:?}; knots {knots:?} sigma {sigma}; spline angles {:?}",
+            sp.energy(),
+            angles(&sp)
+        );
+    }
+}
