@@ -204,29 +204,34 @@ def test_a_worker_killed_mid_run_loses_nothing(cluster, tmp_path, monkeypatch):
 
 
 def test_interrupted_cli_leaves_no_complete_looking_output(tmp_path):
-    # Enough rows that the run is still going when the signal comes, even
-    # on a loaded machine (the signal follows the partial file by 0.5 s).
-    frame = problems(400_000, seed=13).drop(columns="sigma")
+    frame = problems(60_000, seed=13).drop(columns="sigma")
     src, out = tmp_path / "in.parquet", tmp_path / "out.parquet"
     frame.to_parquet(src, index=False)
-    proc = subprocess.Popen(
-        [
-            sys.executable,
-            "-m",
-            "truespline",
-            "batch",
-            "--in",
-            str(src),
-            "--out",
-            str(out),
-            "--model",
-            "free",
-            "--partition-rows",
-            "500",
-        ],
-        stderr=subprocess.PIPE,
-        text=True,
-    )
+    # A run started in the background by a shell without job control has
+    # SIGINT ignored, and a child inherits that: the child is started with
+    # a handler in place here, so that it gets the default disposition.
+    inherited = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        proc = subprocess.Popen(
+            [
+                sys.executable,
+                "-m",
+                "truespline",
+                "batch",
+                "--in",
+                str(src),
+                "--out",
+                str(out),
+                "--model",
+                "free",
+                "--partition-rows",
+                "500",
+            ],
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+    finally:
+        signal.signal(signal.SIGINT, inherited)
     deadline = time.monotonic() + 60
     while not [p for p in os.listdir(tmp_path) if "partial" in p] and time.monotonic() < deadline:
         time.sleep(0.05)
