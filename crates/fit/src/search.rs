@@ -4,7 +4,7 @@
 
 use crate::deviation::{directed, Directed, End, Indexed};
 use crate::track::{Track, SAG_SHARE};
-use truespline_core::Error;
+use truespline_core::{wrap_angle, Error};
 use truespline_solvers::{solve_spline, solve_spline_near, Model, Spline, SplineProblem, Status};
 
 /// Continuity at the smooth knots of the fit.
@@ -118,7 +118,8 @@ impl<'a> Search<'a> {
     fn evaluate(&mut self, knots_t: &[f64]) -> Result<Option<Trial>, Error> {
         let problem = self.problem(knots_t)?;
         let guided = self.guide.as_ref().map(|(g, gt)| {
-            let at: Vec<f64> = knots_t.iter().map(|&t| self.arc_length(g, gt, t)).collect();
+            let starts = cumulative_lengths(g);
+            let at: Vec<f64> = knots_t.iter().map(|&t| self.arc_length(g, gt, &starts, t)).collect();
             solve_spline_near(&problem, g, &at)
         });
         self.solves += 1;
@@ -148,17 +149,15 @@ impl<'a> Search<'a> {
         })
     }
 
-    /// The arc length along `guide` (through the knots at `guide_t`) of
-    /// track position `t`: linear in `t` between the guide's knots.
-    fn arc_length(&self, guide: &Spline, guide_t: &[f64], t: f64) -> f64 {
+    /// The arc length along `guide` (through the knots at `guide_t`, its
+    /// segments starting at arc lengths `starts`) of track position `t`:
+    /// linear in `t` between the guide's knots.
+    fn arc_length(&self, guide: &Spline, guide_t: &[f64], starts: &[f64], t: f64) -> f64 {
         let total = self.track.total();
-        let m = guide.segments.len();
-        let k = span_of(guide_t, self.track.closed, t);
+        let k = span_of(guide_t, self.track.closed, t).min(guide.segments.len() - 1);
         let (a, b) = (guide_t[k], if k + 1 < guide_t.len() { guide_t[k + 1] } else { guide_t[0] + total });
         let t = if t < a { t + total } else { t };
-        let s0: f64 = guide.segments[..k].iter().map(|c| c.length()).sum();
-        let len = guide.segments[k.min(m - 1)].length();
-        s0 + if b > a { (t - a) / (b - a) * len } else { 0.0 }
+        starts[k] + if b > a { (t - a) / (b - a) * guide.segments[k].length() } else { 0.0 }
     }
 
     /// Per span the largest vertex distance either way (plus the sags),
@@ -179,11 +178,7 @@ impl<'a> Search<'a> {
             }
         }
         // Spline vertices: the span by arc length at the knots.
-        let mut ends = Vec::with_capacity(m + 1);
-        ends.push(0.0);
-        for c in &spline.segments {
-            ends.push(ends.last().copied().unwrap_or(0.0) + c.length());
-        }
+        let ends = cumulative_lengths(&spline);
         let mut to_track = Vec::with_capacity(poly.len());
         for (st, &q) in states.iter().zip(&poly) {
             let (d, e, f) = self.tree.nearest(q);
@@ -214,6 +209,11 @@ impl<'a> Search<'a> {
     }
 }
 
+/// `Σ_{j<i} L_j` for `i = 0..m`: the arc length where each segment starts.
+fn cumulative_lengths(spline: &Spline) -> Vec<f64> {
+    spline.segments.iter().scan(0.0, |s, c| Some(std::mem::replace(s, *s + c.length()))).collect()
+}
+
 /// Turning of the track between two first knots.
 const FIRST_TURN: f64 = std::f64::consts::FRAC_PI_4;
 
@@ -225,7 +225,8 @@ const FIRST_TURN: f64 = std::f64::consts::FRAC_PI_4;
 /// turns too little.
 fn initial(track: &Track, tol: f64) -> Vec<f64> {
     let total = track.total();
-    let mut t: Vec<f64> = track.corners.iter().map(|&j| track.t[j]).collect();
+    let corners_t: Vec<f64> = track.corners.iter().map(|&j| track.t[j]).collect();
+    let mut t = corners_t.clone();
     if !track.closed {
         t.extend([0.0, total]);
     }
@@ -235,11 +236,10 @@ fn initial(track: &Track, tol: f64) -> Vec<f64> {
         let (p, q) = (track.point_at(i as f64 * h), track.point_at((i + 1) as f64 * h));
         (q[1] - p[1]).atan2(q[0] - p[0])
     };
-    let corners_t: Vec<f64> = track.corners.iter().map(|&j| track.t[j]).collect();
     let (mut turned, mut previous) = (0.0, chord(0));
     for i in 1..steps {
         let next = chord(i);
-        turned += turn_abs(previous, next);
+        turned += wrap_angle(next - previous).abs();
         previous = next;
         if turned >= FIRST_TURN {
             // A corner within a chord is the knot of this turn.
@@ -256,7 +256,7 @@ fn initial(track: &Track, tol: f64) -> Vec<f64> {
     }
     t.sort_by(f64::total_cmp);
     // Knots closer than a tenth of tol merge, a corner winning.
-    let corner = |v: f64| track.corners.iter().any(|&j| track.t[j] == v);
+    let corner = |v: f64| corners_t.contains(&v);
     let mut kept: Vec<f64> = Vec::with_capacity(t.len());
     for v in t {
         match kept.last_mut() {
@@ -280,10 +280,6 @@ fn initial(track: &Track, tol: f64) -> Vec<f64> {
 
 /// Most chords of the first knots' turning measure.
 const MAX_FIRST_STEPS: usize = 100_000;
-
-fn turn_abs(a: f64, b: f64) -> f64 {
-    ((b - a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI).abs()
-}
 
 /// The fewest-knots spline within `tol` of the track that this search
 /// finds (see the crate doc for the method and its guarantee).
@@ -349,7 +345,7 @@ pub fn fit(track: &Track, opts: FitOptions) -> Result<Fit, Error> {
         if knots.len() == before {
             return Err(Error::NoCurve(
                 "no spline within tol was found: the pieces that miss it cannot be split further (a tol at the \
-                 input's own detail or noise: give a larger tol, or smoothing)",
+                 input's own detail or noise: give a larger tol)",
             ));
         }
         if knots.len() > truespline_solvers::MAX_KNOTS {

@@ -2,7 +2,7 @@
 //! input, the cumulative chord length `t` that places a knot on it, the
 //! tangent at every vertex and the corners (tangent breaks).
 
-use truespline_core::Error;
+use truespline_core::{wrap_angle, Error};
 
 /// A cubic Bézier segment: its four control points.
 pub type Cubic = [[f64; 2]; 4];
@@ -54,11 +54,6 @@ fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
 
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     (a[0] - b[0]).hypot(a[1] - b[1])
-}
-
-/// `b − a` wrapped to `[−π, π)`.
-fn turn(a: f64, b: f64) -> f64 {
-    (b - a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
 }
 
 impl Track {
@@ -177,7 +172,7 @@ impl Track {
         for (c, &m) in live.iter().zip(&steps) {
             let start_tangent = angle(derivative(c, 0.0));
             if let (Some(e), Some(limit)) = (previous_end, corner_angle) {
-                if turn(e, start_tangent).abs() > limit {
+                if wrap_angle(start_tangent - e).abs() > limit {
                     joins.push(pts.len());
                 }
             }
@@ -202,7 +197,7 @@ impl Track {
                 // The last edge ends at the first vertex: the closing join.
                 pts.pop();
                 let (end, start) = (edge_tangent[edge_tangent.len() - 1][1], edge_tangent[0][0]);
-                if corner_angle.is_some_and(|l| turn(end, start).abs() > l) {
+                if corner_angle.is_some_and(|l| wrap_angle(start - end).abs() > l) {
                     joins.push(0);
                 }
             }
@@ -281,7 +276,7 @@ impl Track {
     pub fn tangent_at(&self, t: f64) -> f64 {
         let (e, f) = self.locate(t);
         let [a, b] = self.edge_tangent[e];
-        a + f * turn(a, b)
+        a + f * wrap_angle(b - a)
     }
 
     /// Vertices within chord length `w` of vertex `j` (cyclic when closed).
@@ -329,7 +324,7 @@ impl Track {
         if a == j as isize || b == j as isize {
             return 0.0;
         }
-        turn(angle(sub(p, pa)), angle(sub(pb, p))).abs()
+        wrap_angle(angle(sub(pb, p)) - angle(sub(p, pa))).abs()
     }
 }
 
