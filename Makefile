@@ -13,7 +13,7 @@ STAMP  := $(VENV)/.deps-stamp
 BUILT  := $(VENV)/.built-stamp
 SOURCES := $(shell find crates python -name '*.rs' -o -name '*.py' -o -name 'Cargo.toml' 2>/dev/null) Cargo.toml pyproject.toml
 
-.PHONY: all build demo test test-full test-rust test-python chromium bench lint docs clean libspiro fuzz
+.PHONY: all build demo test test-full test-rust test-python chromium inkscape bench lint docs clean libspiro fuzz
 
 all: build
 
@@ -51,7 +51,12 @@ chromium:
 libspiro:
 	@ldconfig -p | grep -q libspiro.so.1 || { apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q libspiro1; }
 
-test-python: build chromium libspiro
+# The Inkscape effects are tested in Debian's inkscape, whose GUI (needed
+# for extension actions in Inkscape 1.2) runs under a virtual X display.
+inkscape:
+	@command -v inkscape >/dev/null 2>&1 && command -v xvfb-run >/dev/null 2>&1 || { apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends inkscape xvfb xauth; }
+
+test-python: build chromium libspiro inkscape
 	$(PY) -m pytest -q
 
 test: test-rust test-python
