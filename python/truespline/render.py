@@ -101,6 +101,26 @@ def fit_svg(splines: Sequence[Any], tol: float, y_down: bool = False, width_px: 
     return "\n".join(parts)
 
 
+def glyph_svg(glyph: Any, splines: Sequence[Any], glyph_set: Any = None, width_px: int = 640) -> str:
+    """A standalone SVG of a glyph (any object with ``draw(pen)``: its
+    outline filled, drawn with fontTools' SVG pen), font units y up, the
+    knots of ``splines`` as dots."""
+    from fontTools.pens.boundsPen import BoundsPen
+    from fontTools.pens.svgPathPen import SVGPathPen
+
+    bounds, outline = BoundsPen(glyph_set), SVGPathPen(glyph_set)
+    glyph.draw(bounds)
+    glyph.draw(outline)
+    xmin, ymin, xmax, ymax = bounds.bounds or (0.0, 0.0, 1.0, 1.0)
+    parts, stroke = _svg_frame(xmin, ymin, xmax, ymax, width_px)
+    parts.append(f'<path d="{outline.getCommands()}" fill="#d9e4f2" stroke="#1f4e8c" stroke-width="{stroke}"/>')
+    for i, sp in enumerate(splines):
+        col = PALETTE[i % len(PALETTE)]
+        parts += [f'<circle cx="{x}" cy="{y}" r="{2 * stroke}" fill="{col}"/>' for x, y in sp.knots]
+    parts += ["</g>", "</svg>", ""]
+    return "\n".join(parts)
+
+
 def polyline_svg(polys, best: int | None = None, width_px: int = 640) -> str:
     """A standalone SVG of polylines ((n, 2) point arrays), y axis up; the
     one at index `best` drawn thicker."""

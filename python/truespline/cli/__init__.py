@@ -15,9 +15,9 @@ import re
 import sys
 
 from truespline import __version__
-from truespline.cli import batch, compare, curve, fit, inkscape, reproduce, serve, solve, spline, trajectory
+from truespline.cli import batch, compare, curve, fit, glyph, inkscape, reproduce, serve, solve, spline, trajectory
 
-COMMANDS = (curve, solve, spline, fit, compare, trajectory, batch, reproduce, serve, inkscape)
+COMMANDS = (curve, solve, spline, fit, compare, trajectory, batch, reproduce, serve, glyph, inkscape)
 
 
 def parse_pose(text: str) -> tuple[float, float, float]:
