@@ -13,7 +13,7 @@ STAMP  := $(VENV)/.deps-stamp
 BUILT  := $(VENV)/.built-stamp
 SOURCES := $(shell find crates python -name '*.rs' -o -name '*.py' -o -name 'Cargo.toml' 2>/dev/null) Cargo.toml pyproject.toml
 
-.PHONY: all build demo test test-full test-rust test-python chromium inkscape bench lint docs clean libspiro fuzz
+.PHONY: all build demo test test-full test-rust test-python chromium inkscape screenshots bench lint docs clean libspiro fuzz
 
 all: build
 
@@ -93,6 +93,11 @@ docs: build
 	$(VENV)/bin/sphinx-build -q -W --keep-going -b html docs/api build/docs
 	RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --release --exclude truespline-python
 	@echo "API reference: build/docs/index.html"
+
+# The pictures of docs/inkscape.md and docs/fonts.md, made by the tests that check them.
+screenshots: build inkscape
+	$(PY) -m pytest -q tests/test_inkscape.py tests/test_fonts.py -k "applies_the_spline or fontmake"
+	cp build/screenshots/inkscape-nodes.png build/screenshots/inkscape-spline.png build/screenshots/font-glyphs.png docs/images/
 
 # Every table of docs/benchmarks.md, regenerated (bench/report.py runs them all).
 bench: build libspiro
