@@ -54,6 +54,7 @@ pub use spline::{
 pub use stability::{Instability, DEGENERATE};
 pub use supplement::supplement_length;
 pub use tension::{
-    borderline_groups, borderline_polynomial, borderline_roots, objective_value, search_intervals, solve_tension,
-    solve_tension_sampled, special_values, Case, Normalized, Objective, TensionResult, CELLS, RESOLVABLE_TENSION,
+    borderline_groups, borderline_polynomial, borderline_roots, layer_energy, objective_value, search_intervals,
+    solve_tension, solve_tension_sampled, special_values, Case, Normalized, Objective, TensionResult, CELLS,
+    LAYER_MARGIN, LAYER_TENSION, RESOLVABLE_TENSION,
 };

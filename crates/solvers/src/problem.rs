@@ -14,7 +14,7 @@ use crate::free::{solve_free, StationaryResult};
 use crate::interpolant::Interpolant;
 use crate::scale_invariant::solve_scale_invariant;
 use crate::stability::Instability;
-use crate::tension::{solve_tension, Case, Normalized, RESOLVABLE_TENSION};
+use crate::tension::{layer_energy, solve_tension, Case, Normalized, TensionResult, LAYER_MARGIN, RESOLVABLE_TENSION};
 use truespline_core::{ChordFrame, Error, Pose};
 
 /// At most this many periods of κ may be asked for (every solver's limit).
@@ -271,6 +271,18 @@ pub fn solve(problem: &Problem) -> Result<Solved, Error> {
         // The first is the minimiser (`Solved::new` drops it where there is none).
         Model::Tension { sigma } => {
             let r = solve_tension(start, end, sigma, periods)?;
+            if let Some(t) = missed_layer_minimum(&r) {
+                let reason = Some(Reason::Unresolvable { tension: t });
+                let (solutions, case) = (plain(r.solutions), Some(r.case));
+                return Ok(Solved {
+                    problem: *problem,
+                    solutions,
+                    minimizer: None,
+                    status: Status::NoSolution,
+                    reason,
+                    case,
+                });
+            }
             (plain(r.solutions), Some(0), Some(r.case))
         }
         Model::ScaleInvariant => (plain(solve_scale_invariant(start, end, periods)?.solutions), Some(0), None),
@@ -284,6 +296,17 @@ pub fn solve(problem: &Problem) -> Result<Solved, Error> {
         }
     };
     Ok(Solved::new(*problem, solutions, minimizer, case))
+}
+
+/// The normalised tension σd² where the search missed the minimiser: under
+/// high tension it is the nearly straight curve of [`layer_energy`], whose
+/// start data lie within ~exp(−sqrt(σd²/2)) of the borderline, so its end
+/// is that sensitive to their rounding and it fails verification; the least
+/// curve found is then well above the estimate (measured: from σd² ≈ 500).
+fn missed_layer_minimum(r: &TensionResult) -> Option<f64> {
+    let estimate = layer_energy(&r.normalized)?;
+    let least = r.solutions.first().map_or(f64::INFINITY, |s| s.curve.total_energy() * r.normalized.chord);
+    (least > estimate * (1.0 + LAYER_MARGIN)).then_some(r.normalized.sigma)
 }
 
 /// The normalised tension beyond [`RESOLVABLE_TENSION`] that solutions of
@@ -354,7 +377,7 @@ impl Solved {
                      {undecided} undecided; the rest saddles){tail}"
                 )
             }
-            (_, reason) => no_solution_message(model, start, end, periods, reason, self.case),
+            (_, reason) => no_solution_message(model, start, end, periods, reason, self.case, n),
         }
     }
 }
@@ -367,6 +390,7 @@ fn no_solution_message(
     periods: u32,
     reason: Option<Reason>,
     case: Option<Case>,
+    found: usize,
 ) -> String {
     let unresolvable = match reason {
         Some(Reason::Unresolvable { tension }) => Some(tension),
@@ -374,6 +398,13 @@ fn no_solution_message(
     };
     match model {
         Model::Tension { sigma } => match (unresolvable, Normalized::new(start, end, sigma)) {
+            (Some(t), _) if t <= RESOLVABLE_TENSION || found > 0 => format!(
+                "the minimiser was not found ({found} curve(s) of higher energy were): at tension*chord^2 = {t} \
+                 the least-energy curve is nearly straight, \
+                 turning at each end in a layer of width sqrt(2/sigma), and its curvature data lie within about \
+                 exp(-sqrt(sigma/2)) of the borderline kappa_m^2 = 2*sigma, so rounding them moves its end by more \
+                 than the 1e-9 verification allows (a lower tension, or points closer together, resolves it)"
+            ),
             (Some(t), _) => format!(
                 "no solution found, and none can be represented: at tension*chord^2 = {t} (above {RESOLVABLE_TENSION}) \
                  an interpolating elastica runs so close to the borderline kappa_m^2 = 2*sigma that its curvature data \

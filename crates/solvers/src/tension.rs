@@ -39,7 +39,7 @@ use crate::interpolant::{dedupe_and_sort, Interpolant, Origin};
 use crate::problem::check_periods;
 use crate::roots::zeros_between;
 use std::f64::consts::{FRAC_PI_2, TAU};
-use truespline_core::{ChordFrame, Elastica, Error, Pose};
+use truespline_core::{wrap_angle, ChordFrame, Elastica, Error, Pose};
 
 /// Sampling density: the tanh-sinh points of each subinterval are spaced in
 /// its middle as `CELLS` uniform cells would be across the whole search
@@ -649,6 +649,47 @@ pub fn special_values(norm: &Normalized) -> Vec<f64> {
         out.extend([(-2.0 + rhs.sqrt()) / p[0], (-2.0 - rhs.sqrt()) / p[0]]);
     }
     out
+}
+
+/// Normalised tension above which [`layer_energy`] estimates the minimum.
+pub const LAYER_TENSION: f64 = 200.0;
+/// Relative error of [`layer_energy`] against the minimiser found: at most
+/// 9e-6 at σd² = 201 and falling like exp(−sqrt(σ/2)) above (measured on
+/// random data with |δ| ≤ π/2); a minimiser farther above it was missed.
+pub const LAYER_MARGIN: f64 = 1e-4;
+
+/// The energy `∫(κ² + σ)` of the nearly straight curve that joins the
+/// normalised poses under high tension (σd² above [`LAYER_TENSION`], else
+/// `None`), to relative O(exp(−sqrt(σ/2))) and O(1/σ): a line of direction
+/// φ with a boundary layer at each end. A layer is the tail of the
+/// borderline (homoclinic) elastica `κ = 2b·sech(b(s − s0))`, `b =
+/// sqrt(σ/2)`; turning the tangent by δ onto the line it holds `∫κ² =
+/// 4b(1 − cos(δ/2))`, adds `(2/b)(1 − cos(δ/2))` of length beyond its
+/// projection and leaves its knot `(2/b)·sin(δ/2)` off the line. So φ
+/// solves `sin(χ − φ) = (2/b)(sin(δ0/2) + sin(δ1/2))` (χ the chord's
+/// direction, δ0 = θ0 − φ, δ1 = θ1 − φ; a fixed point contracting like
+/// 1/b) and the energy is `σ·cos(χ − φ) + 8b·Σ(1 − cos(δi/2))`. Only
+/// where both layers turn by at most π/2 (`None` otherwise): nearer π a
+/// layer may turn either way round and the estimate is no guide.
+pub fn layer_energy(norm: &Normalized) -> Option<f64> {
+    let s = norm.sigma;
+    if s <= LAYER_TENSION {
+        return None;
+    }
+    let b = (0.5 * s).sqrt();
+    let chi = norm.p[1].atan2(norm.p[0]);
+    let (th0, th1) = (FRAC_PI_2, norm.v[1].atan2(norm.v[0]));
+    let mut phi = chi;
+    for _ in 0..12 {
+        let off = (2.0 / b) * ((0.5 * wrap_angle(th0 - phi)).sin() + (0.5 * wrap_angle(th1 - phi)).sin());
+        phi = chi - off.clamp(-1.0, 1.0).asin();
+    }
+    let deltas = [wrap_angle(th0 - phi), wrap_angle(th1 - phi)];
+    if deltas.iter().any(|d| d.abs() > FRAC_PI_2) {
+        return None;
+    }
+    let layers: f64 = deltas.iter().map(|d| 1.0 - (0.5 * d).cos()).sum();
+    Some(s * (chi - phi).cos() + 8.0 * b * layers)
 }
 
 /// Case 3's values of κ0, the roots of (24): `κ0² = σ` (κ0 = 0 at σ = 0),

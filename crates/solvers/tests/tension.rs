@@ -90,3 +90,34 @@ fn horn_data_keep_the_half_period_curve_for_every_period_count() {
     let n = truespline_solvers::Normalized::new(a, b, 0.0).unwrap();
     assert!(truespline_solvers::objective_value(&n, Objective::Case3(0), 0, 1.0).is_none());
 }
+
+/// Under high tension the minimiser is the nearly straight curve with a
+/// boundary layer at each end: `layer_energy` (its asymptotic energy) is
+/// matched by the minimiser found to within LAYER_MARGIN while the search
+/// resolves it (σd² up to about 500 on these data), and beyond, where the
+/// search misses it, `solve` says so (no minimiser) instead of naming a
+/// curve of higher energy.
+#[test]
+fn high_tension_minimiser_found_or_the_miss_reported() {
+    use truespline_solvers::{layer_energy, solve, Model, Normalized, Problem, Reason, Status, LAYER_MARGIN};
+    let cases = [(0.5, -0.5), (0.3, 0.9), (-1.2, 0.4), (1.1, 1.1), (-0.2, -1.3)];
+    for &(a, b) in &cases {
+        let (start, end) = (Pose::new(0.0, 0.0, a), Pose::new(1.0, 0.0, b));
+        for sigma in [201.0, 300.0, 450.0] {
+            let r = solve_tension(start, end, sigma, 1).unwrap();
+            let est = layer_energy(&Normalized::new(start, end, sigma).unwrap()).unwrap();
+            let found = r.solutions[0].curve.total_energy();
+            assert!(((found - est) / est).abs() < LAYER_MARGIN, "{a} {b} {sigma}: {found} vs {est}");
+        }
+    }
+    let (start, end) = (Pose::new(0.0, 0.0, 0.5), Pose::new(1.0, 0.0, -0.5));
+    let p = Problem::new(start, end, Model::Tension { sigma: 1000.0 }, 1).unwrap();
+    let s = solve(&p).unwrap();
+    let est = layer_energy(&Normalized::new(start, end, 1000.0).unwrap()).unwrap();
+    assert_eq!(s.status, Status::NoSolution);
+    assert_eq!(s.minimizer, None);
+    assert!(matches!(s.reason, Some(Reason::Unresolvable { .. })));
+    assert!(!s.solutions.is_empty(), "the curves found are still listed");
+    assert!(s.solutions.iter().all(|x| x.interpolant.curve.total_energy() > 1.1 * est));
+    assert!(s.message().starts_with("the minimiser was not found (1 curve(s) of higher energy were)"));
+}
