@@ -30,3 +30,19 @@ def server():
     yield f"http://127.0.0.1:{port}"
     srv.should_exit = True
     t.join(5)
+
+
+@pytest.fixture(scope="module")
+def page(server):
+    """A Chromium page (1400×900) driven by Playwright."""
+    from browser import CHROMIUM
+
+    # Not a skip: `make test` installs Chromium, so a missing one is a failure.
+    assert CHROMIUM, "Chromium not found: install Debian's chromium (make test does) or set TRUESPLINE_CHROMIUM"
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM, args=["--no-sandbox"])
+        pg = browser.new_page(viewport={"width": 1400, "height": 900}, accept_downloads=True)
+        yield pg
+        browser.close()

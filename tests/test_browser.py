@@ -6,27 +6,10 @@ Screenshots are saved to build/test-artifacts/ (editor.png, editor-free-compare.
 
 import json
 import os
-import shutil
 import urllib.request
 import xml.etree.ElementTree as ET
 
-import pytest
-
-CHROMIUM = os.environ.get("TRUESPLINE_CHROMIUM") or shutil.which("chromium") or shutil.which("chromium-browser")
-ARTIFACTS = os.path.join(os.path.dirname(__file__), os.pardir, "build", "test-artifacts")
-
-
-@pytest.fixture(scope="module")
-def page(server):
-    # Not a skip: `make test` installs Chromium, so a missing one is a failure.
-    assert CHROMIUM, "Chromium not found: install Debian's chromium (make test does) or set TRUESPLINE_CHROMIUM"
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=CHROMIUM, args=["--no-sandbox"])
-        pg = browser.new_page(viewport={"width": 1400, "height": 900}, accept_downloads=True)
-        yield pg
-        browser.close()
+from browser import ARTIFACTS, wait_settled
 
 
 def api(server, problem):
@@ -74,10 +57,6 @@ def problem_of(st):
     if st["model"] == "length":
         p["length"] = st["length"]
     return p
-
-
-def wait_settled(pg, rev_before):
-    pg.wait_for_function(f"Number(document.body.dataset.rev) > {rev_before} && !inflight && !pending")
 
 
 def test_editor_drag_switch_export(server, page, tmp_path):

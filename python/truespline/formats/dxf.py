@@ -11,7 +11,9 @@ below ``tol``.
 
 from __future__ import annotations
 
+import io
 import math
+from typing import Any
 
 import numpy as np
 
@@ -59,10 +61,10 @@ def polyline_points(curve, tol: float) -> np.ndarray:
     return curve.sample(int(need)).points
 
 
-def write(curves, path: str, tol: float = 1e-6, polyline: bool = False) -> None:
-    """Write ``curves`` (one curve or a list) to the DXF file ``path``: each
-    a B-spline (or an LWPOLYLINE) within ``tol`` of the exact curve; a
-    closed spline's entity is closed."""
+def document(curves, tol: float = 1e-6, polyline: bool = False) -> Any:
+    """An ezdxf document holding ``curves`` (one curve or a list): each a
+    B-spline (or an LWPOLYLINE) within ``tol`` of the exact curve; a closed
+    spline's entity is closed."""
     ezdxf = _ezdxf()
     if not isinstance(curves, (list, tuple)):
         curves = [curves]
@@ -81,5 +83,18 @@ def write(curves, path: str, tol: float = 1e-6, polyline: bool = False) -> None:
             # Clamped, its last control point the first: the curve closes; the
             # flag tells a CAD program so (a closed profile, a region).
             entity.closed = closed
+    return doc
+
+
+def write(curves, path: str, tol: float = 1e-6, polyline: bool = False) -> None:
+    """Write :func:`document` of ``curves`` to the DXF file ``path``."""
+    doc = document(curves, tol, polyline)
     with replacing(path) as tmp:
         doc.saveas(tmp)
+
+
+def text(curves, tol: float = 1e-6, polyline: bool = False) -> str:
+    """:func:`document` of ``curves`` as DXF text."""
+    buf = io.StringIO()
+    document(curves, tol, polyline).write(buf)
+    return buf.getvalue()

@@ -19,8 +19,9 @@ these bodies; ``GET /`` is the editor (static files shipped in the
 package, no CDN). ``POST /api/spline`` takes the ``problem`` of
 ``truespline spline --json`` (:class:`truespline.schema.SplineRequest`)
 and answers its JSON (:class:`truespline.schema.SplineResponse`) with
-``samples`` per segment and, with ``bezier_tol``, the ``path``; ``GET
-/spline`` is the spline editor.
+``samples`` per segment and, with ``bezier_tol``, the ``path``; ``POST
+/api/spline.dxf`` takes the same body and answers the spline as a DXF
+file; ``GET /spline`` is the spline editor.
 
 Bad requests (bodies over 64 KiB, malformed JSON, non-finite numbers,
 wrong types, unknown models, values the core refuses, answers of more than
@@ -140,7 +141,23 @@ def solve_spline_request(req: schema.SplineRequest) -> dict:
     return schema.spline_json(sp, problem, samples=req.samples, path=path)
 
 
-async def _answer(request: Request, model, work):
+def spline_dxf_request(req: schema.SplineRequest) -> str:
+    """The DXF text of the request's spline (its B-spline within
+    ``bezier_tol`` of the mean chord, default 1e-6)."""
+    from truespline.formats import dxf
+
+    try:
+        dxf._ezdxf()
+    except ImportError as e:
+        raise ValueError(str(e)) from None
+    sp = req.to_spline()
+    if not sp.segments:
+        raise ValueError(f"no spline to write: {sp.message}")
+    tol = (req.bezier_tol or 1e-6) * sp.length / len(sp.segments)
+    return dxf.text(sp, tol)
+
+
+async def _answer(request: Request, model, work, media_type: str | None = None):
     """Read a bounded body, parse it as ``model`` here, run ``work`` in a
     worker process under the time limit; 400 for bad input, 413, 503 when
     busy (with Retry-After) or at the limit."""
@@ -169,11 +186,18 @@ async def _answer(request: Request, model, work):
             {"error": f"the solve took longer than the limit of {workers.time_limit} s and was stopped"},
             status_code=503,
         )
+    if media_type is not None and status == 200:
+        # The work returned text (encoded as one JSON string by the worker).
+        return Response(json.loads(content), media_type=media_type)
     return Response(content, status_code=status, media_type="application/json")
 
 
 async def api_spline(request: Request):
     return await _answer(request, schema.SplineRequest, solve_spline_request)
+
+
+async def api_spline_dxf(request: Request):
+    return await _answer(request, schema.SplineRequest, spline_dxf_request, media_type="application/dxf")
 
 
 async def api_solve(request: Request):
@@ -245,6 +269,21 @@ def openapi_document() -> dict:
                     },
                 }
             },
+            "/api/spline.dxf": {
+                "post": {
+                    "summary": "the same spline as a DXF file (one B-spline entity, closed for a closed spline)",
+                    "requestBody": {
+                        "required": True,
+                        "content": {"application/json": {"schema": ref(schema.SplineRequest)}},
+                    },
+                    "responses": {
+                        "200": {"description": "the DXF text", "content": {"application/dxf": {}}},
+                        "400": bad,
+                        "413": bad,
+                        "503": bad,
+                    },
+                }
+            },
             "/api/health": {
                 "get": {
                     "summary": "alive, version, model names and limits",
@@ -292,6 +331,7 @@ def create_app(time_limit: float = TIME_LIMIT_S, processes: int | None = None, q
             Route("/", index),
             Route("/api/solve", api_solve, methods=["POST"]),
             Route("/api/spline", api_spline, methods=["POST"]),
+            Route("/api/spline.dxf", api_spline_dxf, methods=["POST"]),
             Route("/spline", spline_page),
             Route("/api/health", health),
             Route("/api/openapi.json", openapi),
