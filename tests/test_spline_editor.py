@@ -252,3 +252,58 @@ def test_error_clears_the_old_curve(server, page):
     assert page.locator("#curves path").count() == 0
     assert "error" in page.get_attribute("#message", "class") and "coincid" in page.inner_text("#message")
     assert page.evaluate("window.lastSpline") is None
+
+
+def post_spline(server, body) -> dict:
+    import urllib.request
+
+    req = urllib.request.Request(
+        server + "/api/spline", data=json.dumps(body).encode(), headers={"Content-Type": "application/json"}
+    )
+    with urllib.request.urlopen(req) as r:
+        return json.load(r)
+
+
+def test_follow_solves_warm_from_the_previous_answer(server):
+    """`follow` with one knot moved: the answer is `Spline.moved` of the
+    previous spline (the same minimum followed); with two knots moved it is
+    ignored (the cold solve)."""
+    import truespline as ts
+
+    pts = [(0, 0), (1, 1), (2, 0.5), (3, 1.5), (4, 0), (5, 1)]
+    body = {"points": [{"x": x, "y": y} for x, y in pts], "energy": "tension", "sigma": 1.0}
+    first = post_spline(server, body)
+    follow = {
+        "problem": first["problem"],
+        "segments": [{k: v for k, v in s.items() if k != "samples"} for s in first["segments"]],
+        "sigma": first["sigma"],
+    }
+    one = [list(p) for p in pts]
+    one[2] = [2.05, 0.55]
+    warm = post_spline(server, {**body, "points": [{"x": x, "y": y} for x, y in one], "follow": follow})
+    want = ts.spline(pts, sigma=1.0).moved(2, 2.05, 0.55)
+    assert warm["status"] == "ok" and warm["total_energy"] == pytest.approx(want.total_energy, rel=1e-12)
+    assert [s["kappa0"] for s in warm["segments"]] == pytest.approx(
+        [c.kappa0 for c in want.segments], rel=1e-9, abs=1e-12
+    )
+    two = [list(p) for p in one]
+    two[4] = [4.1, 0.1]
+    cold = post_spline(server, {**body, "points": [{"x": x, "y": y} for x, y in two], "follow": follow})
+    assert cold["total_energy"] == pytest.approx(ts.spline(two, sigma=1.0).total_energy, rel=1e-12)
+
+
+def test_drag_sends_the_previous_answer(server, page):
+    start(page, server)
+    sent = []
+    page.on("request", lambda r: r.url.endswith("/api/spline") and sent.append(json.loads(r.post_data)))
+    x, y = screen(page, *knots(page)[2])
+    r = rev(page)
+    page.mouse.move(x, y)
+    page.mouse.down()
+    for i in range(1, 6):
+        page.mouse.move(x + 4 * i, y - 6 * i)
+    page.mouse.up()
+    wait_settled(page, r)
+    assert sent and all("follow" in b for b in sent)
+    res = last(page)
+    assert res["status"] == "ok" and same([(p["x"], p["y"]) for p in res["problem"]["points"]], knots(page))

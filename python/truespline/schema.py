@@ -275,13 +275,63 @@ class FitResponse(SplineResponse):
     piece_errors: list[PieceErrorModel]
 
 
+class FollowModel(_Model):
+    """The spline an edit starts from (the previous answer's ``problem``,
+    ``segments`` and ``sigma``): where the new problem differs from it by
+    one knot's position, the new spline is solved warm from it
+    (``Spline.moved``), following the minimum it was on."""
+
+    problem: SplineProblemModel
+    segments: list[SegmentModel]
+    sigma: Number
+
+    def moved_spline(self, new: SplineProblemModel):
+        """The new problem's spline solved warm from this one, or None where
+        it is not this problem with one knot moved."""
+        from truespline import _core
+
+        old = self.problem
+        same = old.model_dump(exclude={"points"}) == new.model_dump(exclude={"points"})
+        moved = [i for i, (a, b) in enumerate(zip(old.points, new.points)) if a != b]
+        if not same or len(old.points) != len(new.points) or len(moved) != 1:
+            return None
+        nan = float("nan")
+        tangents = None if old.tangents is None else [nan if t is None else t for t in old.tangents]
+        args = (
+            [(p.x, p.y) for p in old.points],
+            old.closed,
+            tangents,
+            old.corners,
+            old.energy,
+            old.sigma,
+            old.total_length,
+        )
+        segs = [[c.start.x, c.start.y, c.start.theta, c.kappa0, c.dkappa0, c.length] for c in self.segments]
+        previous = _core._spline_from_state(args, segs, self.sigma, None, "ok", 0, 0.0)
+        i = moved[0]
+        return previous.moved(i, new.points[i].x, new.points[i].y)
+
+
 class SplineRequest(SplineProblemModel):
     """``POST /api/spline``: a spline problem plus what the editor draws:
     ``samples`` points per segment, ``bezier_tol`` (relative to the mean
-    chord) for the SVG path of the whole spline."""
+    chord) for the SVG path of the whole spline; ``follow`` the spline the
+    edit starts from (a drag follows its minimum; ``switched`` in the answer
+    says when it had to leave it)."""
 
     samples: Annotated[int, Field(strict=True, ge=2, le=MAX_DRAW_SAMPLES)] = 40
     bezier_tol: Optional[Annotated[float, Field(strict=True, ge=1e-9, le=0.1, allow_inf_nan=False)]] = None
+    follow: Optional[FollowModel] = None
+
+    def problem(self) -> SplineProblemModel:
+        """The spline problem alone."""
+        return SplineProblemModel(**self.model_dump(exclude={"samples", "bezier_tol", "follow"}, exclude_unset=True))
+
+    def solved(self):
+        """The spline: warm from ``follow`` where that applies, else cold."""
+        problem = self.problem()
+        warm = None if self.follow is None else self.follow.moved_spline(problem)
+        return warm if warm is not None else problem.to_spline()
 
 
 def spline_json(sp, problem: SplineProblemModel, samples: int | None = None, path: str | None = None) -> dict:

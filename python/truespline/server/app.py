@@ -132,13 +132,12 @@ def solve_problem(req: schema.SolveRequest) -> dict:
 
 def solve_spline_request(req: schema.SplineRequest) -> dict:
     """The CLI's spline JSON for the request, plus drawing data."""
-    sp = req.to_spline()
+    sp = req.solved()
     check_answer_size(len(sp.segments) * req.samples)
     path = None
     if req.bezier_tol is not None and sp.segments:
         path = sp.to_svg_path(tol=req.bezier_tol * sp.length / len(sp.segments))
-    problem = schema.SplineProblemModel(**req.model_dump(exclude={"samples", "bezier_tol"}, exclude_unset=True))
-    return schema.spline_json(sp, problem, samples=req.samples, path=path)
+    return schema.spline_json(sp, req.problem(), samples=req.samples, path=path)
 
 
 def spline_dxf_request(req: schema.SplineRequest) -> str:
@@ -150,7 +149,7 @@ def spline_dxf_request(req: schema.SplineRequest) -> str:
         dxf._ezdxf()
     except ImportError as e:
         raise ValueError(str(e)) from None
-    sp = req.to_spline()
+    sp = req.solved()
     if not sp.segments:
         raise ValueError(f"no spline to write: {sp.message}")
     tol = (req.bezier_tol or 1e-6) * sp.length / len(sp.segments)

@@ -140,6 +140,14 @@ function problem() {
   return body;
 }
 
+// The previous answer, for the server to follow its minimum when one knot moved.
+function follow() {
+  const res = window.lastSpline;
+  if (!res || res.status !== "ok" || !res.segments.length) return {};
+  const segments = res.segments.map(({ samples, ...seg }) => seg);
+  return { follow: { problem: res.problem, segments, sigma: res.sigma } };
+}
+
 function post(path, extra) {
   return fetch(path, {
     method: "POST",
@@ -237,7 +245,8 @@ function draw(res) {
       el("path", { d: "M " + tips.map((t) => `${t[0]} ${t[1]}`).join(" L "), class: "combline" }, comb);
     }
   });
-  showMessage(`${res.status}: ${res.message}`, res.status !== "ok");
+  const switched = res.switched ? " (the minimum followed ceased to exist: switched to another)" : "";
+  showMessage(`${res.status}: ${res.message}${switched}`, res.status !== "ok");
   const rows = [
     ["length", res.length],
     ["∫κ²", res.bending_energy],
@@ -274,7 +283,7 @@ async function solve() {
   }
   inflight = true;
   try {
-    const r = await post("/api/spline", { samples: 40 });
+    const r = await post("/api/spline", { samples: 40, ...follow() });
     const res = await r.json();
     if (r.ok) draw(res);
     else {
