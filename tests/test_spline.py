@@ -400,3 +400,16 @@ def test_corners_split_the_spline_into_independent_pieces():
     around = ts.spline(np.r_[pts[5:12], pts[:6]], sigma=0.5)
     assert loop.status == around.status == "ok"
     assert [s.start for s in loop.segments[5:] + loop.segments[:5]] == [s.start for s in around.segments]
+
+
+def test_high_tension_failure_names_the_tension_and_a_tension_that_works():
+    """Knots 36 apart at σ = 1 (σh² = 1300): the segments would be lines
+    with layers of width sqrt(2) at the knots, beyond the search; the
+    message says so and names σ = 60/h², at which the same knots solve."""
+    pts = np.array([[15, 55], [35, 25], [55, 55], [75, 25], [95, 55]], float)
+    sp = ts.spline(pts, sigma=1.0)
+    assert sp.status == "no_solution" and "sigma*h^2 = 1300.0" in sp.message
+    h = np.hypot(*np.diff(pts, axis=0).T).mean()
+    assert f"sigma below {60 / h**2:.6f}" in sp.message
+    ok = ts.spline(pts, sigma=0.9 * 60 / h**2)
+    assert ok.status == "ok" and ok.stable is True

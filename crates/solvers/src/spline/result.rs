@@ -304,17 +304,40 @@ impl Spline {
                 self.iterations,
                 self.residual,
                 match self.problem.model {
-                    Model::Free => {
-                        "; with the length free a stationary spline need not exist (Levien: the MEC has none for \
-                         many inputs; along the tension splines the length grows as sigma -> 0): try the \
-                         scale-invariant energy"
+                    Model::Free => "; with the length free a stationary spline need not exist (Levien: the MEC \
+                                    has none for many inputs; along the tension splines the length grows as sigma \
+                                    -> 0): try the scale-invariant energy"
+                        .to_string(),
+                    Model::Tension { sigma } if sigma * self.mean_chord().powi(2) > HIGH_TENSION => {
+                        let h = self.mean_chord();
+                        format!(
+                            "; the tension is high for knots this far apart: sigma*h^2 = {:.1} (h = {h:.6}, the mean \
+                             knot spacing), where each segment turns in layers of width sqrt(2/sigma) and its end \
+                             moves like exp(sqrt(sigma/2)*h) with its start data, which the search does not \
+                             resolve; sigma below {:.6} (= {HIGH_TENSION}/h^2), or energy='scale_invariant' (free \
+                             of scale), is solved for most knots",
+                            sigma * h * h,
+                            HIGH_TENSION / (h * h)
+                        )
                     }
-                    _ =>
-                        "; knots far apart relative to their spacing, very sharp turns or a total length far \
-                          above the polygon make this likely",
+                    _ => "; knots far apart relative to their spacing, very sharp turns or a total length far above \
+                          the polygon make this likely"
+                        .to_string(),
                 }
             ),
         }
+    }
+}
+
+/// Normalised tension `σh²` (h the mean knot spacing) above which the
+/// message of a failed tension spline names the tension as the cause.
+pub const HIGH_TENSION: f64 = 60.0;
+
+impl Spline {
+    /// The mean chord of the knot polygon.
+    fn mean_chord(&self) -> f64 {
+        let n = self.problem.knots.len();
+        self.problem.polygon_length() / if self.problem.closed { n } else { n - 1 } as f64
     }
 }
 
