@@ -239,3 +239,17 @@ def test_batch_matches_single_calls(model):
         ts.solve_many("length", starts, ends)
     with pytest.raises(ValueError, match="model"):
         ts.solve_many("tension", starts, ends)
+
+
+def test_best_raises_with_the_reason_where_there_is_no_minimiser():
+    """Both tangents at 170°: no stationary free-length curve; `.minimizer`
+    is None and `.best` raises a TruesplineError carrying the status
+    message, rather than an AttributeError on None in the next line."""
+    import math
+
+    r = ts.solve_free((0, 0, math.radians(170)), (1, 0, math.radians(170)))
+    assert r.minimizer is None
+    with pytest.raises(ts.TruesplineError, match=r"^no minimiser \(no_solution\): no stationary curve"):
+        _ = r.best
+    ok = ts.solve_tension((0, 0, 0), (1, 0, 0.5), 1.0)
+    assert ok.best.length == ok.minimizer.length

@@ -326,6 +326,20 @@ impl PySolved {
     fn minimizer(&self, py: Python<'_>) -> Option<Py<PySolution>> {
         self.inner.minimizer.map(|i| self.solution(py, i))
     }
+    /// The minimiser; where there is none, raises
+    /// :class:`TruesplineError` saying why (the status message), so that
+    /// ``res.best.curve`` never ends in an AttributeError on None.
+    #[getter]
+    fn best(&self, py: Python<'_>) -> PyResult<Py<PySolution>> {
+        match self.inner.minimizer {
+            Some(i) => Ok(self.solution(py, i)),
+            None => Err(crate::errors::TruesplineError::new_err(format!(
+                "no minimiser ({}): {}",
+                self.inner.status.name(),
+                self.inner.message()
+            ))),
+        }
+    }
     fn __len__(&self) -> usize {
         self.inner.solutions.len()
     }
