@@ -6,8 +6,10 @@ from __future__ import annotations
 import math
 from typing import Any, Iterable, Sequence
 
-from truespline._core import Elastica
+from truespline._core import DEFAULTS, Elastica
 from truespline.files import replacing
+
+BEZIER_TOL = DEFAULTS["bezier_tol"]
 
 # Colours for several curves in one drawing (colour-blind safe, Okabe–Ito).
 PALETTE = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442", "#000000")
@@ -18,7 +20,7 @@ def finite_or_none(v: float) -> float | None:
     return v if math.isfinite(v) else None
 
 
-def curve_json(c: Elastica, tol: float = 1e-6, samples: int = 0) -> dict:
+def curve_json(c: Elastica, tol: float = BEZIER_TOL, samples: int = 0) -> dict:
     """The machine form of one curve: its defining data and derived numbers,
     angles in radians. Keys are a contract: add, never rename."""
     x0, y0, t0 = c.start
@@ -65,7 +67,7 @@ def _svg_frame(
     ], span / 250
 
 
-def svg_document(curves: Sequence[Elastica], tol: float = 1e-6, width_px: int = 640) -> str:
+def svg_document(curves: Sequence[Elastica], tol: float = BEZIER_TOL, width_px: int = 640) -> str:
     """A standalone SVG drawing the curves as exact-to-`tol` Bézier paths,
     y axis up, with start (filled) and end (open) points marked."""
     boxes = [c.bounding_box() for c in curves]

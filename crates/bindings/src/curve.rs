@@ -346,7 +346,7 @@ impl PyElastica {
     }
 
     /// Cubic Bézier control points, shape (n, 4, 2), within distance ``tol``.
-    #[pyo3(signature = (tol = Real(1e-6)), text_signature = "($self, tol=1e-06)")]
+    #[pyo3(signature = (tol = Real(truespline_output::BEZIER_TOL)), text_signature = "($self, tol=1e-06)")]
     fn to_bezier<'py>(&self, py: Python<'py>, tol: Real) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let c = self.inner;
         let path = py.allow_threads(|| truespline_output::fit_bezier(&c, tol.0)).map_err(py_err)?;
@@ -355,7 +355,7 @@ impl PyElastica {
     }
     /// SVG path data (``M … C …``) of the Bézier fit within ``tol``, in the
     /// curve's coordinates (y up).
-    #[pyo3(signature = (tol = Real(1e-6)), text_signature = "($self, tol=1e-06)")]
+    #[pyo3(signature = (tol = Real(truespline_output::BEZIER_TOL)), text_signature = "($self, tol=1e-06)")]
     fn to_svg_path(&self, py: Python<'_>, tol: Real) -> PyResult<String> {
         let c = self.inner;
         let path = py.allow_threads(|| truespline_output::fit_bezier(&c, tol.0)).map_err(py_err)?;
@@ -443,7 +443,7 @@ impl PyElastica {
     /// Write a DXF file (``truespline[cad]``): a control-point B-spline equal
     /// to the Bézier fit within ``tol``, or an LWPOLYLINE (``polyline``);
     /// see :func:`truespline.formats.dxf.write`.
-    #[pyo3(signature = (path, tol = Real(1e-6), polyline = false), text_signature = "($self, path, tol=1e-06, polyline=False)")]
+    #[pyo3(signature = (path, tol = Real(truespline_output::BEZIER_TOL), polyline = false), text_signature = "($self, path, tol=1e-06, polyline=False)")]
     fn to_dxf(slf: &Bound<'_, Self>, path: &Bound<'_, PyAny>, tol: Real, polyline: bool) -> PyResult<()> {
         let write = slf.py().import("truespline.formats.dxf")?.getattr("write")?;
         write.call1((slf, path, tol.0, polyline))?;
@@ -453,7 +453,7 @@ impl PyElastica {
     /// of travel for ``d > 0``) within ``tol``: ``(pieces, cusps)``, the
     /// Bézier pieces between cusps (each an ``(m, 4, 2)`` array) and the
     /// cusps ``(s, (x, y))`` where the radius of curvature equals ``d``.
-    #[pyo3(signature = (d, tol = Real(1e-6)), text_signature = "($self, d, tol=1e-06)")]
+    #[pyo3(signature = (d, tol = Real(truespline_output::BEZIER_TOL)), text_signature = "($self, d, tol=1e-06)")]
     fn offset<'py>(
         &self,
         py: Python<'py>,
@@ -472,7 +472,7 @@ impl PyElastica {
     /// Draw the Bézier fit within ``tol`` into a fontTools pen (``moveTo``,
     /// ``curveTo`` per piece, ``endPath``); the piece count depends only on
     /// the curve and ``tol``.
-    #[pyo3(signature = (pen, tol = Real(1e-6)), text_signature = "($self, pen, tol=1e-06)")]
+    #[pyo3(signature = (pen, tol = Real(truespline_output::BEZIER_TOL)), text_signature = "($self, pen, tol=1e-06)")]
     fn draw(&self, py: Python<'_>, pen: &Bound<'_, PyAny>, tol: Real) -> PyResult<()> {
         let c = self.inner;
         let path = py.allow_threads(|| truespline_output::fit_bezier(&c, tol.0)).map_err(py_err)?;

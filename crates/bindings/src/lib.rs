@@ -40,6 +40,7 @@ fn limits(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
 fn defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("spline_sigma", truespline_solvers::SPLINE_SIGMA)?;
+    d.set_item("bezier_tol", truespline_output::BEZIER_TOL)?;
     Ok(d)
 }
 

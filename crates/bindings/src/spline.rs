@@ -276,14 +276,14 @@ impl PySpline {
     }
     /// Cubic Bézier control points of every segment, shape (m, 4, 2),
     /// within ``tol`` of the curve; knots are Bézier end points.
-    #[pyo3(signature = (tol = Real(1e-6)), text_signature = "($self, tol=1e-06)")]
+    #[pyo3(signature = (tol = Real(truespline_output::BEZIER_TOL)), text_signature = "($self, tol=1e-06)")]
     fn to_bezier<'py>(&self, py: Python<'py>, tol: Real) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let path = self.fit(py, tol.0)?;
         let v: Vec<f64> = path.segments.iter().flat_map(|b| b.p.into_iter().flatten()).collect();
         Ok(shaped(py, v, &[path.segments.len(), 4, 2]))
     }
     /// SVG path data of the Bézier fit within ``tol`` (closed: ends in ``Z``).
-    #[pyo3(signature = (tol = Real(1e-6)), text_signature = "($self, tol=1e-06)")]
+    #[pyo3(signature = (tol = Real(truespline_output::BEZIER_TOL)), text_signature = "($self, tol=1e-06)")]
     fn to_svg_path(&self, py: Python<'_>, tol: Real) -> PyResult<String> {
         let path = self.fit(py, tol.0)?;
         let d = truespline_output::svg_path_data(&path);
@@ -355,7 +355,7 @@ impl PySpline {
     /// Write a DXF file (``truespline[cad]``): a control-point B-spline equal
     /// to the Bézier fit within ``tol``, or an LWPOLYLINE (``polyline``);
     /// see :func:`truespline.formats.dxf.write`.
-    #[pyo3(signature = (path, tol = Real(1e-6), polyline = false), text_signature = "($self, path, tol=1e-06, polyline=False)")]
+    #[pyo3(signature = (path, tol = Real(truespline_output::BEZIER_TOL), polyline = false), text_signature = "($self, path, tol=1e-06, polyline=False)")]
     fn to_dxf(slf: &Bound<'_, Self>, path: &Bound<'_, PyAny>, tol: Real, polyline: bool) -> PyResult<()> {
         let write = slf.py().import("truespline.formats.dxf")?.getattr("write")?;
         write.call1((slf, path, tol.0, polyline))?;
@@ -368,7 +368,7 @@ impl PySpline {
     /// At a corner the side where the offsets of its two segments open is
     /// joined by a circular arc of radius ``|d|`` about the knot; on the
     /// side where they cross, a new piece begins.
-    #[pyo3(signature = (d, tol = Real(1e-6)), text_signature = "($self, d, tol=1e-06)")]
+    #[pyo3(signature = (d, tol = Real(truespline_output::BEZIER_TOL)), text_signature = "($self, d, tol=1e-06)")]
     fn offset<'py>(
         &self,
         py: Python<'py>,
@@ -390,7 +390,7 @@ impl PySpline {
     /// Draw the Bézier fit within ``tol`` into a fontTools pen: ``moveTo``
     /// the first knot, ``curveTo`` per piece (knots are piece ends), then
     /// ``closePath`` (closed) or ``endPath``.
-    #[pyo3(signature = (pen, tol = Real(1e-6)), text_signature = "($self, pen, tol=1e-06)")]
+    #[pyo3(signature = (pen, tol = Real(truespline_output::BEZIER_TOL)), text_signature = "($self, pen, tol=1e-06)")]
     fn draw(&self, py: Python<'_>, pen: &Bound<'_, PyAny>, tol: Real) -> PyResult<()> {
         let path = self.fit(py, tol.0)?;
         crate::pen::draw(pen, &path, self.inner.problem.closed)

@@ -16,6 +16,11 @@ use truespline_core::{golden_min, ArcLengthCurve, CurveState, Error};
 
 /// Most pieces one fit may produce; a tolerance that needs more is refused.
 pub const MAX_SEGMENTS: usize = 100_000;
+
+/// The default distance between the exact curve and its Bézier output
+/// (SVG, DXF, pens), in the curve's units: far below any drawing's
+/// resolution at the sizes the papers' examples have.
+pub const BEZIER_TOL: f64 = 1e-6;
 /// Interior samples used for the least-squares handle fit.
 const FIT_SAMPLES: usize = 16;
 /// Points per direction used to measure a piece's distance.

@@ -10,7 +10,7 @@ mod bezier;
 mod offset;
 mod svg;
 
-pub use bezier::{fit_bezier, fit_bezier_chain, BezierPath, CubicBez, MAX_SEGMENTS};
+pub use bezier::{fit_bezier, fit_bezier_chain, BezierPath, CubicBez, BEZIER_TOL, MAX_SEGMENTS};
 pub use offset::{offset, offset_chain, Offset, MAX_OFFSET_PERIODS};
 pub use svg::{polyline, svg_path_data};
 pub use truespline_core::{ArcLengthCurve, Error};

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sys
 
-from truespline._core import Elastica
+from truespline._core import DEFAULTS, Elastica
 from truespline.files import STDOUT, write_text
 from truespline.render import curve_json, plot_png, svg_document
 
@@ -33,7 +33,7 @@ def register(sub) -> None:
     p.add_argument("--png", type=output_file, metavar="FILE", help="write a PNG of the curve and its curvature")
     add_dxf_options(p)
     p.add_argument(
-        "--tol", type=finite_float, default=1e-6, help="Bezier distance tolerance for SVG output (default 1e-6)"
+        "--tol", type=finite_float, default=DEFAULTS["bezier_tol"], help="Bezier distance tolerance for SVG output (default %(default)g)"
     )
     p.add_argument(
         "--samples",

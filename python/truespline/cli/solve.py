@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from truespline._core import DEFAULTS
 from truespline.files import STDOUT, write_text
 
 
@@ -47,7 +48,7 @@ def register(sub) -> None:
     p.add_argument("--svg", type=svg_file, metavar="FILE", help="write an SVG of all solutions (- for standard output)")
     p.add_argument("--png", type=output_file, metavar="FILE", help="write a PNG of all solutions and their curvature")
     add_dxf_options(p)
-    p.add_argument("--tol", type=finite_float, default=1e-6, help="Bezier tolerance for SVG output")
+    p.add_argument("--tol", type=finite_float, default=DEFAULTS["bezier_tol"], help="Bezier tolerance for SVG output")
     p.set_defaults(run=run)
 
 

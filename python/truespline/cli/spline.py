@@ -6,6 +6,7 @@ import argparse
 import json
 import math
 
+from truespline._core import DEFAULTS
 from truespline.files import STDOUT, write_text
 
 
@@ -87,7 +88,7 @@ def register(sub) -> None:
     p.add_argument("--svg", type=svg_file, metavar="FILE", help="write an SVG of the spline (- for standard output)")
     p.add_argument("--png", type=output_file, metavar="FILE", help="write a PNG of the spline and its curvature")
     add_dxf_options(p)
-    p.add_argument("--tol", type=finite_float, default=1e-6, help="Bezier tolerance for SVG output")
+    p.add_argument("--tol", type=finite_float, default=DEFAULTS["bezier_tol"], help="Bezier tolerance for SVG output")
     p.set_defaults(run=run)
 
 

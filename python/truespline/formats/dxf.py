@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from truespline._core import ArgumentError, OutOfRangeError
+from truespline._core import DEFAULTS, ArgumentError, OutOfRangeError
 from truespline.files import replacing
 
 #: Most LWPOLYLINE vertices one curve may get: ezdxf builds the entity in
@@ -25,6 +25,8 @@ from truespline.files import replacing
 #: 2.5 s, 100,000 in 20 s), so beyond this the polyline is refused at once
 #: (the B-spline, within the same tol, has a piece budget of its own).
 MAX_POLYLINE_VERTICES = 20_000
+
+BEZIER_TOL = DEFAULTS["bezier_tol"]
 
 
 def _ezdxf():
@@ -61,7 +63,7 @@ def polyline_points(curve, tol: float) -> np.ndarray:
     return curve.sample(int(need)).points
 
 
-def document(curves, tol: float = 1e-6, polyline: bool = False) -> Any:
+def document(curves, tol: float = BEZIER_TOL, polyline: bool = False) -> Any:
     """An ezdxf document holding ``curves`` (one curve or a list): each a
     B-spline (or an LWPOLYLINE) within ``tol`` of the exact curve; a closed
     spline's entity is closed."""
@@ -86,14 +88,14 @@ def document(curves, tol: float = 1e-6, polyline: bool = False) -> Any:
     return doc
 
 
-def write(curves, path: str, tol: float = 1e-6, polyline: bool = False) -> None:
+def write(curves, path: str, tol: float = BEZIER_TOL, polyline: bool = False) -> None:
     """Write :func:`document` of ``curves`` to the DXF file ``path``."""
     doc = document(curves, tol, polyline)
     with replacing(path) as tmp:
         doc.saveas(tmp)
 
 
-def text(curves, tol: float = 1e-6, polyline: bool = False) -> str:
+def text(curves, tol: float = BEZIER_TOL, polyline: bool = False) -> str:
     """:func:`document` of ``curves`` as DXF text."""
     buf = io.StringIO()
     document(curves, tol, polyline).write(buf)

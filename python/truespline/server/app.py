@@ -47,7 +47,7 @@ from starlette.responses import FileResponse, JSONResponse, Response
 from starlette.routing import Mount, Route
 from starlette.staticfiles import StaticFiles
 
-from truespline import LIMITS, MODELS, __version__, schema
+from truespline import DEFAULTS, LIMITS, MODELS, __version__, schema
 from truespline.compare import comparison_families, family
 from truespline.server.workers import Busy, TimeLimit, Workers
 from truespline.solve import solve
@@ -142,7 +142,7 @@ def solve_spline_request(req: schema.SplineRequest) -> dict:
 
 def spline_dxf_request(req: schema.SplineRequest) -> str:
     """The DXF text of the request's spline (its B-spline within
-    ``bezier_tol`` of the mean chord, default 1e-6)."""
+    ``bezier_tol`` of the mean chord, default ``DEFAULTS["bezier_tol"]``)."""
     from truespline.formats import dxf
 
     try:
@@ -152,7 +152,7 @@ def spline_dxf_request(req: schema.SplineRequest) -> str:
     sp = req.solved()
     if not sp.segments:
         raise ValueError(f"no spline to write: {sp.message}")
-    tol = (req.bezier_tol or 1e-6) * sp.length / len(sp.segments)
+    tol = (req.bezier_tol or DEFAULTS["bezier_tol"]) * sp.length / len(sp.segments)
     return dxf.text(sp, tol)
 
 
