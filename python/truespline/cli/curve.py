@@ -33,7 +33,10 @@ def register(sub) -> None:
     p.add_argument("--png", type=output_file, metavar="FILE", help="write a PNG of the curve and its curvature")
     add_dxf_options(p)
     p.add_argument(
-        "--tol", type=finite_float, default=DEFAULTS["bezier_tol"], help="Bezier distance tolerance for SVG output (default %(default)g)"
+        "--tol",
+        type=finite_float,
+        default=DEFAULTS["bezier_tol"],
+        help="Bezier distance tolerance for SVG output (default %(default)g)",
     )
     p.add_argument(
         "--samples",
