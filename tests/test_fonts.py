@@ -25,6 +25,7 @@ from fontTools.pens.recordingPen import RecordingPen
 from fontTools.ttLib import TTFont
 from ufoLib2.objects import Contour, Point
 
+import cubics
 import truespline as ts
 from truespline.fonts import LIB_KEY, ElasticSplineFilter
 
@@ -113,18 +114,6 @@ def cubic_points(contour) -> np.ndarray:
     return np.array([xy[k : k + 4] for k in range(0, len(xy) - 1, 3)])
 
 
-def sample(cubics: np.ndarray, n: int = 64) -> np.ndarray:
-    t = np.linspace(0, 1, n)[None, :, None]
-    c = cubics[:, None]
-    b = (
-        (1 - t) ** 3 * c[..., 0, :]
-        + 3 * (1 - t) ** 2 * t * c[..., 1, :]
-        + 3 * (1 - t) * t**2 * c[..., 2, :]
-        + t**3 * c[..., 3, :]
-    )
-    return b.reshape(-1, 2)
-
-
 @pytest.mark.parametrize("energy, sigma", [("scale_invariant", None), ("tension", 1e-4)])
 def test_filter_replaces_marked_contours_only(energy, sigma):
     font = build_ufo()
@@ -148,9 +137,9 @@ def test_filter_replaces_marked_contours_only(energy, sigma):
         named = {p.name: (p.x, p.y) for p in on if p.name}
         assert "top" in named
         # The outline within the Bézier tolerance of the spline on the same knots.
-        cubics = cubic_points(contour)
-        assert sp.distance(sample(cubics)).max() <= TOL * (1 + 1e-9)
-        assert np.allclose(cubics[1:, 0], cubics[:-1, 3])
+        chain = cubic_points(contour)
+        assert sp.distance(cubics.points(chain)).max() <= TOL * (1 + 1e-9)
+        assert np.allclose(chain[1:, 0], chain[:-1, 3])
         smooth = [k for k in range(len(pts)) if k not in corners]
         assert np.abs(sp.kappa_jumps[smooth if closed else smooth[1:-1]]).max() < 1e-9
 
@@ -191,7 +180,7 @@ def outline_points(value: list, n: int) -> np.ndarray:
             pts.append(cur)
         elif op == "curveTo":
             c = np.array([cur, *args], float)
-            pts.append(sample(c[None], n))
+            pts.append(cubics.points(c[None], n))
             cur = c[-1]
         elif op == "qCurveTo":
             from fontTools.pens.basePen import decomposeQuadraticSegment
@@ -336,8 +325,8 @@ def test_corners_none_makes_every_knot_smooth():
     pts, _, closed = knots_of(font["s"].contours[0])
     ElasticSplineFilter(corners="none")(font)
     sp = ts.spline(pts, closed=closed, energy="scale_invariant")
-    cubics = cubic_points(font["s"].contours[0])
-    assert sp.distance(sample(cubics)).max() <= TOL * (1 + 1e-9)
+    chain = cubic_points(font["s"].contours[0])
+    assert sp.distance(cubics.points(chain)).max() <= TOL * (1 + 1e-9)
     assert all(p.smooth for p in font["s"].contours[0].points[1:] if p.type)
 
 

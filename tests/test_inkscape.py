@@ -26,6 +26,7 @@ import svgpathtools
 from lxml import etree
 from scipy.spatial import cKDTree
 
+import cubics
 import truespline as ts
 from truespline.inkscape import find_inkex
 
@@ -138,19 +139,6 @@ def bezier_chain(d: str, m: np.ndarray) -> list[np.ndarray]:
     return chains
 
 
-def bezier_points(cubics: np.ndarray, n: int = 64) -> np.ndarray:
-    """``n`` points on each cubic, in order along the chain."""
-    t = np.linspace(0, 1, n)[None, :, None]
-    c = cubics[:, None]
-    b = (
-        (1 - t) ** 3 * c[..., 0, :]
-        + 3 * (1 - t) ** 2 * t * c[..., 1, :]
-        + 3 * (1 - t) * t**2 * c[..., 2, :]
-        + t**3 * c[..., 3, :]
-    )
-    return b.reshape(-1, 2)
-
-
 def input_nodes() -> dict[str, np.ndarray]:
     """The nodes of nodes.svg in document coordinates, read with svgpathtools."""
     with open(NODES_SVG, "rb") as f:
@@ -171,8 +159,8 @@ def assert_follows(out: np.ndarray, sp: ts.Spline, tol: float) -> None:
     ways: Bézier points to the spline exactly (``sp.distance``); spline
     points to 4,000 samples per cubic, allowing half their largest spacing
     (the nearest sample is at most that farther than the nearest point)."""
-    assert sp.distance(bezier_points(out)).max() <= tol * (1 + 1e-9)
-    dense = bezier_points(out, 4000)
+    assert sp.distance(cubics.points(out)).max() <= tol * (1 + 1e-9)
+    dense = cubics.points(out, 4000)
     spacing = np.hypot(*np.diff(dense, axis=0).T)
     spacing = spacing[spacing < 0.1].max()  # consecutive samples within one cubic
     s = np.linspace(0, sp.length, 4000)
@@ -233,7 +221,7 @@ def test_total_length_in_document_units():
     assert status == 0
     m, d = document_paths(out)["zigzag"]
     (chain,) = bezier_chain(d, m)
-    pts = bezier_points(chain, 2000)
+    pts = cubics.points(chain, 2000)
     assert abs(np.hypot(*np.diff(pts, axis=0).T).sum() - 160) < 1e-3  # the polygon of 2000 points per cubic
 
 
@@ -241,7 +229,7 @@ def hausdorff(a: np.ndarray, b: np.ndarray) -> float:
     """Two-sided Hausdorff distance of two cubic chains by 2,000 samples
     per cubic (their spacing here below 1e-2, so the sampling adds at most
     5e-3 to each side; the tests allow that, stated where used)."""
-    pa, pb = bezier_points(a, 2000), bezier_points(b, 2000)
+    pa, pb = cubics.points(a, 2000), cubics.points(b, 2000)
     return max(cKDTree(pa).query(pb)[0].max(), cKDTree(pb).query(pa)[0].max())
 
 
@@ -376,5 +364,5 @@ def test_math_of_the_check():
     k = 4 / 3 * math.tan(math.pi / 8)
     d = f"M 1 0 C 1 {k} {k} 1 0 1 C {-k} 1 -1 {k} -1 0 C -1 {-k} {-k} -1 0 -1 C {k} -1 1 {-k} 1 0 Z"
     (chain,) = bezier_chain(d, np.array([[1.0, 0, 0], [0, 1, 0]]))
-    r = np.hypot(*bezier_points(chain, 1000).T)
+    r = np.hypot(*cubics.points(chain, 1000).T)
     assert abs(r.max() - 1 - 2.7253e-4) < 1e-7

@@ -12,16 +12,12 @@ import pytest
 from scipy.optimize import minimize_scalar
 from scipy.spatial import cKDTree
 
+import cubics
 import truespline as ts
 
 
-def bezier_points(pieces, n=25):
-    u = np.linspace(0, 1, n)[:, None]
-    out = []
-    for p in pieces:
-        for b in p:
-            out.append((1 - u) ** 3 * b[0] + 3 * (1 - u) ** 2 * u * b[1] + 3 * (1 - u) * u**2 * b[2] + u**3 * b[3])
-    return np.concatenate(out)
+def bezier_pieces(pieces, n=25):
+    return np.concatenate([cubics.points(p, n) for p in pieces])
 
 
 def true_offset(c, d, s):
@@ -61,7 +57,7 @@ def test_offset_within_tol_and_cusps_at_the_radius(d):
     for s, pt in cusps:
         assert abs(1 - d * c.kappa(s)) < 1e-9
         assert np.allclose(true_offset(c, d, s)[0], pt, atol=1e-12)
-    pts = bezier_points(pieces)
+    pts = bezier_pieces(pieces)
     # Bézier samples: within tol of the true offset (the reference's own
     # error is that of the bounded minimisation, ~1e-12).
     assert np.max(distance_to_offset(c, d, pts[::3])) <= tol * (1 + 1e-6)
@@ -73,7 +69,7 @@ def test_offset_within_tol_and_cusps_at_the_radius(d):
 def test_spline_offset_and_errors():
     sp = ts.spline([(0, 0), (1, 1), (2, 0), (3, 1)], sigma=0.5)
     pieces, cusps = sp.offset(0.05, 1e-6)
-    assert not cusps and np.max(np.abs(sp.distance(bezier_points(pieces)) - 0.05)) <= 1e-6
+    assert not cusps and np.max(np.abs(sp.distance(bezier_pieces(pieces)) - 0.05)) <= 1e-6
     with pytest.raises(ts.NonFiniteError):
         ts.Elastica(1.0, 0.5, 0.8, 4.0).offset(math.nan)
 
@@ -93,7 +89,7 @@ def test_offset_of_many_periods_repeats_one_period(d):
         assert np.allclose(true_offset(c, d, s)[0], pt, atol=1e-11)
     for p in pieces:  # each piece one continuous chain
         assert all(np.array_equal(a[3], b[0]) for a, b in zip(p[:-1], p[1:]))
-    pts = bezier_points(pieces, n=9)
+    pts = bezier_pieces(pieces, n=9)
     assert np.max(distance_to_offset(c, d, pts)) <= tol * (1 + 1e-6)
 
 
@@ -110,7 +106,7 @@ def test_spline_offset_at_a_corner(d):
     segs = sp.segments
     for p in pieces:
         assert np.all(p[1:, 0] == p[:-1, 3])  # continuous within a piece
-    pts = bezier_points(pieces)
+    pts = bezier_pieces(pieces)
     # Every point is at distance |d| from one of the segments (the round
     # join's from the knot, the end of the segment before it), within tol.
     near = np.min([np.abs(s.distance(pts) - abs(d)) for s in segs], axis=0)
