@@ -52,7 +52,13 @@ class _PathEffect(inkex.EffectExtension):
         """A length in display units, in user units."""
         return float(self.svg.unittouu(f"{value!r}{self.svg.document_unit}"))
 
-    def curves(self, sub: Subpath, label: str) -> list[tuple[np.ndarray, bool]]:
+    def sigma(self) -> float | None:
+        """The tension σ in user units (the dialog's is per square display unit), with the tension energy."""
+        o = self.options
+        return o.sigma / self.length(1.0) ** 2 if o.energy == "tension" else None
+
+    def cubics(self, sub: Subpath, label: str) -> np.ndarray:
+        """The effect's curve for one subpath (document user units), as cubics."""
         raise NotImplementedError
 
     def effect(self) -> None:
@@ -80,7 +86,7 @@ class _PathEffect(inkex.EffectExtension):
                 raise inkex.AbortExtension(f"path {label}: a subpath has one node; it needs two or more")
             sub.nodes, sub.cubics = _apply(m, sub.nodes), _apply(m, sub.cubics)
             try:
-                pieces += [(_apply(inverse, c), closed) for c, closed in self.curves(sub, label)]
+                pieces.append((_apply(inverse, self.cubics(sub, label)), sub.closed))
             except ts.TruesplineError as e:
                 raise inkex.AbortExtension(f"path {label}: {e}") from None
         if not pieces:
@@ -98,21 +104,21 @@ class ElasticSpline(_PathEffect):
 
     spec = EFFECTS["spline"]
 
-    def curves(self, sub: Subpath, label: str) -> list[tuple[np.ndarray, bool]]:
+    def cubics(self, sub: Subpath, label: str) -> np.ndarray:
         o = self.options
         n = len(sub.nodes)
         corners = [] if o.corners == "none" else [int(k) for k in np.flatnonzero(sub.corner)]
         if not sub.closed:
             corners = [k for k in corners if 0 < k < n - 1]
-        unit = self.length(1.0)
-        sigma = o.sigma / unit**2 if o.energy == "tension" else None
         total = self.length(o.total_length) if o.energy == "length" else None
-        sp = ts.spline(sub.nodes, closed=sub.closed, corners=corners, energy=o.energy, sigma=sigma, total_length=total)
+        sp = ts.spline(
+            sub.nodes, closed=sub.closed, corners=corners, energy=o.energy, sigma=self.sigma(), total_length=total
+        )
         if sp.status == "no_solution":
             raise inkex.AbortExtension(f"path {label}: no elastic spline through its nodes: {sp.message}")
         if sp.status != "ok":
             inkex.errormsg(f"path {label}: {sp.message}")
-        return [(sp.to_bezier(self.length(o.tolerance)), sub.closed)]
+        return sp.to_bezier(self.length(o.tolerance))
 
 
 class FitElastic(_PathEffect):
@@ -122,20 +128,18 @@ class FitElastic(_PathEffect):
 
     spec = EFFECTS["fit"]
 
-    def curves(self, sub: Subpath, label: str) -> list[tuple[np.ndarray, bool]]:
+    def cubics(self, sub: Subpath, label: str) -> np.ndarray:
         o = self.options
-        unit = self.length(1.0)
-        sigma = o.sigma / unit**2 if o.energy == "tension" else None
         sp = ts.fit(
             sub.cubics,
             self.length(o.fit_tolerance),
             continuity=o.continuity,
             energy=o.energy,
-            sigma=sigma,
+            sigma=self.sigma(),
             closed=sub.closed,
             corner_angle=o.corner_angle,
         )
-        return [(sp.to_bezier(self.length(o.tolerance)), sub.closed)]
+        return sp.to_bezier(self.length(o.tolerance))
 
 
 BY_KEY = {"spline": ElasticSpline, "fit": FitElastic}
