@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import pickle
+import re
 import warnings
 
 import numpy as np
@@ -119,3 +120,29 @@ def test_bad_line(bad):
         ts.Elastica(1.0, 0.5, 0.1, 2.0).intersect_line(*bad)
     with pytest.raises(TypeError):
         ts.Elastica(1.0, 0.5, 0.1, 2.0).intersections("circle")
+
+
+@pytest.mark.parametrize(
+    "name",
+    ["spline and its reversal", "segment with itself", "circle of several turns"],
+)
+def test_overlaps_are_refused_at_once_with_where(name):
+    """Curves that coincide along an arc have infinitely many common points:
+    refused as soon as the search meets the overlap (it used to fill the
+    2e6-cell budget, 0.6-1.6 s), naming a point of it that is on both."""
+    import time
+
+    sp = ts.spline([(0, 0), (1, 1), (2, 0), (3, 1)])
+    seg = ts.Elastica(0.0, 0.0, 1.0, 40.0)
+    circle = ts.Elastica(1.0, 1.0, 0.0, 30.0)
+    a, b, call = {
+        "spline and its reversal": (sp, sp.reversed(), lambda: sp.intersections(sp.reversed())),
+        "segment with itself": (seg, seg, lambda: seg.intersections(seg)),
+        "circle of several turns": (circle, circle, lambda: circle.self_intersections()),
+    }[name]
+    t0 = time.perf_counter()
+    with pytest.raises(ts.OutOfRangeError, match="the curves coincide along an arc through s = ") as err:
+        call()
+    assert time.perf_counter() - t0 < 0.5
+    s, t = (float(v) for v in re.findall(r"[st] = ([-0-9.e]+)", str(err.value))[:2])
+    assert np.hypot(*(a.point(s) - b.point(t))) < 1e-7

@@ -29,7 +29,9 @@ pub(crate) fn py_err(e: Error) -> PyErr {
     let msg = e.to_string();
     match e {
         Error::NonFinite { .. } => NonFiniteError::new_err(msg),
-        Error::OutOfRange { .. } | Error::OutOfBounds { .. } | Error::NoCurve(_) => OutOfRangeError::new_err(msg),
+        Error::OutOfRange { .. } | Error::OutOfBounds { .. } | Error::NoCurve(_) | Error::Overlap { .. } => {
+            OutOfRangeError::new_err(msg)
+        }
         Error::UnknownName { .. } | Error::Argument { .. } | Error::Knot { .. } => ArgumentError::new_err(msg),
         _ => SpecialFunctionError::new_err(msg),
     }

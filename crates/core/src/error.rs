@@ -61,6 +61,14 @@ pub enum Error {
     Special(&'static str),
     /// No curve of the asked-for kind joins the data; the text says why.
     NoCurve(&'static str),
+    /// Two curves (or one with itself) coincide along an arc through `s`
+    /// on the first and `t` on the second: infinitely many common points.
+    Overlap {
+        /// Arc length on the first curve.
+        s: f64,
+        /// Arc length on the second.
+        t: f64,
+    },
 }
 
 impl fmt::Display for Error {
@@ -80,6 +88,12 @@ impl fmt::Display for Error {
             Error::Knot { index, why } => write!(f, "knot {index}: {why}"),
             Error::Special(msg) => write!(f, "special function failed: {msg}"),
             Error::NoCurve(why) => write!(f, "{why}"),
+            Error::Overlap { s, t } => write!(
+                f,
+                "the curves coincide along an arc through s = {s} on the first and t = {t} on the second: they \
+                 have infinitely many common points (intersections are the isolated ones; split the curves where \
+                 the overlap ends, or compare them as curves)"
+            ),
         }
     }
 }

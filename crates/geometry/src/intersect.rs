@@ -309,6 +309,9 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
         }
         if cones_apart || (small1 && small2) {
             if let Some(h) = newton_pair(c1, c2, (p, r), (m1, m2), (a1, e1), (a2, e2), (k1, k2), tol)? {
+                if small1 && small2 && coincide(c1, c2, (h.s, h.t), tol)? {
+                    return Err(Error::Overlap { s: h.s, t: h.t });
+                }
                 // A point where the curves meet to tol is an intersection
                 // wherever Newton found it; the pair that holds it skips
                 // its own search (above), and duplicates merge below.
@@ -320,6 +323,10 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
                     continue;
                 }
             } else if small1 && small2 {
+                // Newton fails where the curves coincide (its system is singular there).
+                if coincide(c1, c2, (m1, m2), w1 + w2 + tol)? {
+                    return Err(Error::Overlap { s: m1, t: m2 });
+                }
                 continue;
             }
             // (Newton did not converge: halve and try again.)
@@ -347,6 +354,53 @@ pub fn intersect_curves<A: ArcLengthCurve, B: ArcLengthCurve>(
         found.dedup_by(|x, y| (x.s - y.s).abs() <= 1e-9 * scale && (x.t - y.t).abs() <= 1e-9 * scale);
     }
     Ok(found)
+}
+
+/// Fraction of the shorter curve's length over which [`coincide`] checks
+/// that two meeting arcs stay together.
+const OVERLAP_PROBE: f64 = 1e-2;
+
+/// Whether `c1` at `s` and `c2` at `t` (within `slack` of each other, in
+/// cells of the smallest size) lie on one common arc: parallel tangents and
+/// equal curvature (of opposite sign where the tangents are opposite: the
+/// reversed curve has κ̃(t) = −κ(L − t)), both to 1e-6 plus what `slack`
+/// allows along the curve, and still within `slack` of each other at
+/// [`OVERLAP_PROBE`] of the shorter length along both, on every side that
+/// both curves reach. A crossing or an isolated tangency separates there;
+/// an overlap does not, and would otherwise fill the cell budget with
+/// meeting points.
+fn coincide<A: ArcLengthCurve, B: ArcLengthCurve>(
+    c1: &A,
+    c2: &B,
+    (s, t): (f64, f64),
+    slack: f64,
+) -> Result<bool, Error> {
+    let (p, r) = (c1.state_at(s)?, c2.state_at(t)?);
+    let (sin, cos) = (p.theta - r.theta).sin_cos();
+    let dir = if cos > 0.0 { 1.0 } else { -1.0 };
+    let k = p.kappa.abs().max(r.kappa.abs());
+    let dk = p.dkappa.abs().max(r.dkappa.abs());
+    if (p.x - r.x).hypot(p.y - r.y) > slack
+        || sin.abs() > 1e-6 + k * slack
+        || (p.kappa - dir * r.kappa).abs() > 1e-6 * (1.0 + k) + dk * slack
+    {
+        return Ok(false);
+    }
+    let (l1, l2) = (c1.length(), c2.length());
+    let d = OVERLAP_PROBE * l1.min(l2);
+    let mut probed = false;
+    for side in [-1.0, 1.0] {
+        let (ss, tt) = (s + side * d, t + side * dir * d);
+        if !(0.0..=l1).contains(&ss) || !(0.0..=l2).contains(&tt) {
+            continue;
+        }
+        let (a, b) = (c1.state_at(ss)?, c2.state_at(tt)?);
+        if (a.x - b.x).hypot(a.y - b.y) > slack {
+            return Ok(false);
+        }
+        probed = true;
+    }
+    Ok(probed)
 }
 
 /// How far an arc of half-length `w` with `|κ| ≤ k` can stray from its
