@@ -19,7 +19,7 @@ pub(crate) fn horn_comparisons<'py>(
     py: Python<'py>,
     arcs: Option<Vec<Bound<'py, PyAny>>>,
 ) -> PyResult<Vec<Bound<'py, pyo3::types::PyDict>>> {
-    use truespline_solvers as s;
+    use truespline_solvers::analysis as s;
     let arcs: Vec<usize> = match arcs {
         None => vec![3, 4, 5, 6, 8, 16, 32, 64],
         Some(a) => a.iter().map(|n| Ok(count(n, "arcs", 1, s::MAX_ARCS as u64)? as usize)).collect::<PyResult<_>>()?,
@@ -54,10 +54,10 @@ pub(crate) fn compare_families<'py>(
     start: (f64, f64, f64),
     end: (f64, f64, f64),
 ) -> PyResult<Vec<Bound<'py, pyo3::types::PyDict>>> {
-    use truespline_solvers as s;
-    let (a, b) = ([start.0, start.1, start.2], [end.0, end.1, end.2]);
+    use truespline_solvers::analysis as s;
+    let (a, b) = (Pose::new(start.0, start.1, start.2), Pose::new(end.0, end.1, end.2));
     // Bad data (NaN, coincident points) is the caller's error, not a family's.
-    s::Normalized::new(Pose::new(a[0], a[1], a[2]), Pose::new(b[0], b[1], b[2]), 0.0).map_err(py_err)?;
+    truespline_solvers::Normalized::new(a, b, 0.0).map_err(py_err)?;
     let results = py.allow_threads(|| {
         [("biarc", s::min_energy_biarc(a, b)), ("clothoid", s::clothoid_g1(a, b)), ("cubic", s::cubic_min_energy(a, b))]
     });
@@ -99,16 +99,16 @@ pub(crate) fn tension_analysis(
     .map_err(py_err)?;
     let b = match bound {
         Some(b) => b,
-        None => truespline_solvers::kappa_m_bound(n.sigma).map_err(py_err)?.kappa_m,
+        None => truespline_solvers::analysis::kappa_m_bound(n.sigma).map_err(py_err)?.kappa_m,
     };
     Ok((
         (n.p[0], n.p[1]),
         (n.v[0], n.v[1]),
         n.sigma,
         b,
-        truespline_solvers::search_intervals(&n, b),
-        truespline_solvers::borderline_groups(&n),
-        truespline_solvers::special_values(&n),
+        truespline_solvers::analysis::search_intervals(&n, b),
+        truespline_solvers::analysis::borderline_groups(&n),
+        truespline_solvers::analysis::special_values(&n),
     ))
 }
 
@@ -130,7 +130,7 @@ pub(crate) fn tension_objective(
     )
     .map_err(py_err)?;
     let obj = truespline_solvers::Objective::case1_branch(branch).map_err(py_err)?;
-    Ok(t.iter().map(|&k| truespline_solvers::objective_value(&n, obj, 0, k).unwrap_or(f64::NAN)).collect())
+    Ok(t.iter().map(|&k| truespline_solvers::analysis::objective_value(&n, obj, 0, k).unwrap_or(f64::NAN)).collect())
 }
 
 /// Bound on ``|κ_m|`` for elastic curves with tension ``sigma ≥ 0``, chord 1
@@ -138,7 +138,7 @@ pub(crate) fn tension_objective(
 /// Corollary 10, optimal ε; σ = 0 included). Returns ``(kappa_m, epsilon)``.
 #[pyfunction]
 pub(crate) fn kappa_m_bound(sigma: crate::errors::Real) -> PyResult<(f64, f64)> {
-    let b = truespline_solvers::kappa_m_bound(sigma.0).map_err(py_err)?;
+    let b = truespline_solvers::analysis::kappa_m_bound(sigma.0).map_err(py_err)?;
     Ok((b.kappa_m, b.epsilon))
 }
 

@@ -8,6 +8,9 @@
 //!   angle, curvature and energy at any arc length; period, inflections,
 //!   extrema, bounding box; rigid motions, scaling, reversal, splitting.
 //! * [`JacobiParam`] — `sn, cn, dn, am` and `D = ∫sn²` for `m ∈ [0, 1]`.
+//! * [`Pose`], [`CurveState`], [`ArcLengthCurve`] — what every curve of the
+//!   workspace shares (a segment or a spline): output and geometry queries
+//!   are written against the trait.
 //!
 //! ```
 //! use truespline_core::{Elastica, Pose};
@@ -20,14 +23,14 @@
 //! assert!((end.kappa - end.x).abs() < 1e-14 && (end.energy - 2.0 * end.y).abs() < 1e-14);
 //! ```
 
+mod curve;
 mod elastica;
 mod error;
 mod jacobi;
 mod numeric;
 
-pub use elastica::{
-    check_sample_count, ArcLengthCurve, BBox, CurveState, Elastica, Extremum, Pose, Regime, MAX_LISTED, MAX_SAMPLES,
-};
+pub use curve::{check_sample_count, ArcLengthCurve, BBox, CurveState, Extremum, Pose, MAX_LISTED, MAX_SAMPLES};
+pub use elastica::{Elastica, Regime};
 pub use error::Error;
 pub use jacobi::{JacobiParam, JacobiValues, MAX_HALF_PERIODS};
 pub use numeric::{check_poses, golden_min, wrap_angle, ChordFrame};

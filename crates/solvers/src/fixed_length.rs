@@ -25,11 +25,10 @@
 //! its KKT matrix (tridiagonal plus a rank-2 border, O(N)), on two
 //! resolutions, Richardson-extrapolated as in `free`.
 
-use crate::discrete::{link_angles, lowest_by_bisection, tridiag};
-use crate::free::{StationaryCurve, StationaryResult};
 use crate::interpolant::{dedupe_and_sort, Interpolant, Origin};
-use crate::problem::check_periods;
-use crate::stability::verdict;
+use crate::model::check_periods;
+use crate::polygon::{link_angles, lowest_by_bisection, tridiag};
+use crate::stability::{verdict, StationaryCurve, StationaryResult};
 use crate::tension::solve_tension;
 use nalgebra::{Matrix4, Vector4};
 use std::f64::consts::{PI, TAU};

@@ -21,12 +21,11 @@
 //! mode far from zero the extrapolation is skipped. tests/test_free.py checks the verdicts by
 //! perturbing the continuous curves directly.
 
-use crate::discrete::{
+use crate::polygon::{
     least_squares_lambda, link_angles, lowest_reduced_eigenvalue, lowest_reduced_mode, reduced_mode_below, solve_from,
     trajectory_cost, Cost,
 };
-use crate::interpolant::Interpolant;
-use crate::stability::{verdict, Instability};
+use crate::stability::{verdict, Instability, StationaryResult};
 use crate::tension::solve_tension;
 use truespline_core::{Elastica, Error, Pose};
 
@@ -35,51 +34,6 @@ pub const STABILITY_LINKS: usize = 200;
 /// Largest difference (radians) between the polished discrete angles and the
 /// curve's tangent angles at the link midpoints for the polish to count.
 pub const SAME_CURVE: f64 = 0.05;
-
-/// One stationary curve of a variational problem with a stability verdict
-/// (free length here, fixed length in [`crate::solve_length`]).
-#[derive(Debug, Clone, Copy)]
-pub struct StationaryCurve {
-    /// The elastica and how it was found.
-    pub solution: Interpolant,
-    /// Strict local minimum under admissible perturbations (`None`: undecided).
-    pub stable: Option<bool>,
-    /// Why it is not a minimum (`None` where it is one or undecided).
-    pub instability: Option<Instability>,
-    /// The extrapolated lowest mode of the second variation (scaled; see
-    /// [`free_length_lowest_mode`]): positive for a minimum; NaN where a
-    /// quick verdict (a mode beyond ±0.5) made it unnecessary.
-    pub lowest_mode: f64,
-}
-
-/// All stationary curves, sorted by bending energy, and the minimiser: the
-/// stable one of least energy (`None` where no curve is stable: then the
-/// energy has no minimiser near these curves).
-#[derive(Debug, Clone)]
-pub struct StationaryResult {
-    /// Stationary curves, sorted by ∫κ².
-    pub solutions: Vec<StationaryCurve>,
-    /// Index of the minimiser in `solutions`.
-    pub minimizer: Option<usize>,
-}
-
-impl StationaryResult {
-    /// Each curve with its verdict from `stability`, and the minimiser.
-    pub(crate) fn classify(
-        found: Vec<Interpolant>,
-        stability: impl Fn(&Elastica) -> (Option<bool>, f64, Option<Instability>),
-    ) -> Self {
-        let solutions: Vec<StationaryCurve> = found
-            .into_iter()
-            .map(|s| {
-                let (stable, lowest_mode, instability) = stability(&s.curve);
-                StationaryCurve { solution: s, stable, instability, lowest_mode }
-            })
-            .collect();
-        let minimizer = solutions.iter().position(|s| s.stable == Some(true));
-        StationaryResult { solutions, minimizer }
-    }
-}
 
 /// Every stationary curve of `∫κ² ds` with free length from `start` to
 /// `end` (positions and tangent directions) of at most `periods` periods of

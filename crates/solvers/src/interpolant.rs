@@ -1,9 +1,8 @@
 //! The verified two-pose elastica every solver returns, and the one
 //! de-duplication and ordering they share.
 
-use crate::tension::Objective;
 use std::f64::consts::TAU;
-use truespline_core::{Elastica, Pose, Regime};
+use truespline_core::{Elastica, Error, Pose, Regime};
 
 /// A candidate is a solution when its end point misses by at most this
 /// (relative to the chord) and its end tangent by at most this (radians).
@@ -51,6 +50,34 @@ impl Origin {
             "fixed_length" => Origin::FixedLength,
             _ => Origin::Tension(Objective::Case3(name.strip_prefix("case3_")?.parse().ok()?)),
         })
+    }
+}
+
+/// Which of the objective functions of BW section 4 a solution is a zero of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Objective {
+    /// Case 1 (P² ≠ 0), root `κ1 = (−V¹ + sqrt(·))/P²` of (17).
+    Case1Plus,
+    /// Case 1, root `κ1 = (−V¹ − sqrt(·))/P²` of (17).
+    Case1Minus,
+    /// Case 2 (P² = 0, V¹ ≠ 0): `κ1 = C` (21).
+    Case2,
+    /// Case 3 (P² = V¹ = 0), parameter κ0', with κ0 the given root of (24).
+    Case3(usize),
+}
+
+impl Objective {
+    /// Case 1's objective for the root of (17) called `branch`: `"plus"`
+    /// or `"minus"`.
+    ///
+    /// # Errors
+    /// [`Error::UnknownName`] for another name.
+    pub fn case1_branch(branch: &str) -> Result<Objective, Error> {
+        match branch {
+            "plus" => Ok(Objective::Case1Plus),
+            "minus" => Ok(Objective::Case1Minus),
+            _ => Err(Error::UnknownName { name: "branch", given: branch.into(), known: &["plus", "minus"] }),
+        }
     }
 }
 

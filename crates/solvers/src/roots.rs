@@ -9,6 +9,9 @@
 //! The objective returns two components: the first is the one searched;
 //! the second is a fallback searched on cells where the first vanishes at
 //! both ends up to rounding (pass the first twice when there is none).
+//!
+//! Also plain bisection of one known sign change ([`bisect`], [`bracket`]),
+//! for the comparison curves' constructions.
 
 use std::f64::consts::FRAC_PI_2;
 use truespline_core::golden_min;
@@ -397,4 +400,38 @@ fn probe_minimum(
 /// Component `coord` of `f(t)`.
 fn at(f: &mut dyn FnMut(f64) -> Option<[f64; 2]>, coord: usize, t: f64) -> Option<f64> {
     f(t).map(|v| v[coord])
+}
+
+/// Bisection steps: 2^-200 of the bracket, i.e. to the last bit.
+const BISECT: usize = 200;
+
+/// Root of `f` in `[a, b]` (`f(a)`, `f(b)` of opposite signs) by bisection.
+pub(crate) fn bisect(a: f64, b: f64, f: impl Fn(f64) -> f64) -> Option<f64> {
+    bracket(a, b, f).map(|(a, b)| 0.5 * (a + b))
+}
+
+/// The final bracket `(a, b)` of bisection for a sign change of `f`, `a` on
+/// the side of the original `a` (to the last bit).
+pub(crate) fn bracket(mut a: f64, mut b: f64, f: impl Fn(f64) -> f64) -> Option<(f64, f64)> {
+    let (mut fa, fb) = (f(a), f(b));
+    if !(fa * fb <= 0.0) {
+        return None;
+    }
+    for _ in 0..BISECT {
+        let m = 0.5 * (a + b);
+        if m <= a.min(b) || m >= a.max(b) {
+            break;
+        }
+        let fm = f(m);
+        if fm == 0.0 {
+            return Some((m, m));
+        }
+        if (fm < 0.0) == (fa < 0.0) {
+            a = m;
+            fa = fm;
+        } else {
+            b = m;
+        }
+    }
+    Some((a, b))
 }

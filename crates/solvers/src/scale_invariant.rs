@@ -29,7 +29,7 @@
 //! checked directly. Each curve is then scaled to the caller's chord.
 
 use crate::interpolant::{dedupe_and_sort, Interpolant, Origin};
-use crate::problem::check_periods;
+use crate::model::check_periods;
 use crate::roots::zeros_between;
 use crate::tension::CELLS;
 use std::f64::consts::{PI, TAU};

@@ -4,6 +4,9 @@
 //! to the continuum from two resolutions (Richardson; the discretisation
 //! error is O(1/N)).
 
+use crate::interpolant::Interpolant;
+use truespline_core::Elastica;
+
 /// An extrapolated lowest mode within this of zero counts as degenerate.
 /// Stable curves away from a fold have modes of order 1 (2.8 and 3.9 in the
 /// tests' examples); at Horn's symmetric data, a fold where a stable and an
@@ -62,4 +65,49 @@ pub(crate) fn verdict(
     };
     let mu = 2.0 * m2 - m1;
     ((mu.abs() > DEGENERATE).then_some(mu > 0.0), mu)
+}
+
+/// One stationary curve of a variational problem with a stability verdict
+/// (free length in [`crate::solve_free`], fixed length in [`crate::solve_length`]).
+#[derive(Debug, Clone, Copy)]
+pub struct StationaryCurve {
+    /// The elastica and how it was found.
+    pub solution: Interpolant,
+    /// Strict local minimum under admissible perturbations (`None`: undecided).
+    pub stable: Option<bool>,
+    /// Why it is not a minimum (`None` where it is one or undecided).
+    pub instability: Option<Instability>,
+    /// The extrapolated lowest mode of the second variation (scaled; see
+    /// [`crate::analysis::free_length_lowest_mode`]): positive for a minimum; NaN where a
+    /// quick verdict (a mode beyond ±0.5) made it unnecessary.
+    pub lowest_mode: f64,
+}
+
+/// All stationary curves, sorted by bending energy, and the minimiser: the
+/// stable one of least energy (`None` where no curve is stable: then the
+/// energy has no minimiser near these curves).
+#[derive(Debug, Clone)]
+pub struct StationaryResult {
+    /// Stationary curves, sorted by ∫κ².
+    pub solutions: Vec<StationaryCurve>,
+    /// Index of the minimiser in `solutions`.
+    pub minimizer: Option<usize>,
+}
+
+impl StationaryResult {
+    /// Each curve with its verdict from `stability`, and the minimiser.
+    pub(crate) fn classify(
+        found: Vec<Interpolant>,
+        stability: impl Fn(&Elastica) -> (Option<bool>, f64, Option<Instability>),
+    ) -> Self {
+        let solutions: Vec<StationaryCurve> = found
+            .into_iter()
+            .map(|s| {
+                let (stable, lowest_mode, instability) = stability(&s.curve);
+                StationaryCurve { solution: s, stable, instability, lowest_mode }
+            })
+            .collect();
+        let minimizer = solutions.iter().position(|s| s.stable == Some(true));
+        StationaryResult { solutions, minimizer }
+    }
 }

@@ -35,8 +35,8 @@
 //! checked directly. Completeness is tested against multi-start shooting.
 
 use crate::bounds::kappa_m_bound;
-use crate::interpolant::{dedupe_and_sort, Interpolant, Origin};
-use crate::problem::check_periods;
+use crate::interpolant::{dedupe_and_sort, Interpolant, Objective, Origin};
+use crate::model::check_periods;
 use crate::roots::zeros_between;
 use std::f64::consts::{FRAC_PI_2, TAU};
 use truespline_core::{wrap_angle, ChordFrame, Elastica, Error, Pose};
@@ -74,34 +74,6 @@ pub struct Normalized {
     pub v: [f64; 2],
     /// `σ d²`.
     pub sigma: f64,
-}
-
-/// Which of the objective functions of BW section 4 a solution is a zero of.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Objective {
-    /// Case 1 (P² ≠ 0), root `κ1 = (−V¹ + sqrt(·))/P²` of (17).
-    Case1Plus,
-    /// Case 1, root `κ1 = (−V¹ − sqrt(·))/P²` of (17).
-    Case1Minus,
-    /// Case 2 (P² = 0, V¹ ≠ 0): `κ1 = C` (21).
-    Case2,
-    /// Case 3 (P² = V¹ = 0), parameter κ0', with κ0 the given root of (24).
-    Case3(usize),
-}
-
-impl Objective {
-    /// Case 1's objective for the root of (17) called `branch`: `"plus"`
-    /// or `"minus"`.
-    ///
-    /// # Errors
-    /// [`Error::UnknownName`] for another name.
-    pub fn case1_branch(branch: &str) -> Result<Objective, Error> {
-        match branch {
-            "plus" => Ok(Objective::Case1Plus),
-            "minus" => Ok(Objective::Case1Minus),
-            _ => Err(Error::UnknownName { name: "branch", given: branch.into(), known: &["plus", "minus"] }),
-        }
-    }
 }
 
 /// Brunnett–Wendt's case split of the normalised data (section 4): which

@@ -1,7 +1,7 @@
 //! The κ_m bound against the paper's table (BW section 4) and against the
 //! period condition it encodes, checked on the closed-form curves.
 use truespline_core::{Elastica, Pose};
-use truespline_solvers::kappa_m_bound;
+use truespline_solvers::analysis::kappa_m_bound;
 
 #[test]
 fn reproduces_the_papers_table() {

@@ -6,7 +6,7 @@
 //! energy at O(1/n²).
 
 use std::f64::consts::FRAC_PI_2;
-use truespline_solvers::{best_ellipse, cornu, fresnel, multi_arc, semicircle, two_arc};
+use truespline_solvers::analysis::{best_ellipse, cornu, fresnel, multi_arc, semicircle, two_arc};
 
 /// `x` agrees with Horn's printed `digits` to one unit of the last digit.
 fn printed(x: f64, digits: &str) -> bool {

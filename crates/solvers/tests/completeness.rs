@@ -7,7 +7,8 @@
 
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 use truespline_core::{Elastica, Pose};
-use truespline_solvers::{kappa_m_bound, solve_tension, solve_tension_sampled, CELLS};
+use truespline_solvers::analysis::{kappa_m_bound, solve_tension_sampled, CELLS};
+use truespline_solvers::solve_tension;
 
 mod common;
 use common::{shoot, size, solve3, Rng};

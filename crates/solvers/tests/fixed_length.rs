@@ -7,7 +7,8 @@ mod common;
 use nalgebra::DMatrix;
 use std::f64::consts::{PI, TAU};
 use truespline_core::{Elastica, Pose};
-use truespline_solvers::{fixed_length_lowest_mode, solve_length};
+use truespline_solvers::analysis::fixed_length_lowest_mode;
+use truespline_solvers::solve_length;
 
 /// The reduced Hessian's lowest eigenvalue, dense, in mode units (the
 /// discretisation documented at `fixed_length_lowest_mode`).

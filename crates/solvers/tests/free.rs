@@ -3,7 +3,8 @@
 
 use std::f64::consts::FRAC_PI_2;
 use truespline_core::Pose;
-use truespline_solvers::{free_length_fold, free_length_lowest_mode, solve_free, Instability, DEGENERATE};
+use truespline_solvers::analysis::{free_length_fold, free_length_lowest_mode};
+use truespline_solvers::{solve_free, Instability, DEGENERATE};
 
 #[test]
 fn verdicts_at_a_minimum_a_saddle_and_horns_fold() {

@@ -1,7 +1,7 @@
 //! The paper's supplement to Theorem 7 (el2/cel) against the closed form:
 //! for random curves and L ∈ (0, T), from κ(L), κ'(L) it returns L.
 use truespline_core::{Elastica, Pose, Regime};
-use truespline_solvers::supplement_length;
+use truespline_solvers::analysis::supplement_length;
 
 #[test]
 fn supplement_reproduces_the_length() {

@@ -49,12 +49,12 @@ fn worked_example_intermediate_numbers() {
     let n = normalized_paper();
     // Î with the paper's bound 11.5: [−11.5, −2.71] ∪ [−0.356, 11.5] (BW prints
     // 3 digits; the corrected (18) reproduces them, the printed one gives no cut).
-    let iv = truespline_solvers::search_intervals(&n, 11.5);
+    let iv = truespline_solvers::analysis::search_intervals(&n, 11.5);
     println!("intervals {iv:?}");
     assert_eq!(iv.len(), 2);
     assert!((iv[0].1 + 2.71).abs() < 3e-3 && (iv[1].0 + 0.356).abs() < 3e-3, "{iv:?}");
     // Special values (45): −3.315, 3.315, 0.675, −5.283.
-    let mut sv = truespline_solvers::special_values(&n);
+    let mut sv = truespline_solvers::analysis::special_values(&n);
     sv.sort_by(f64::total_cmp);
     println!("special {sv:?}");
     for (got, want) in sv.iter().zip([-5.283, -3.315, 0.675, 3.315]) {
@@ -63,10 +63,10 @@ fn worked_example_intermediate_numbers() {
     // Roots of (40), R1 (f1) = {−4.006, 0.478, 1.079}, R2 (f2) = {−4.375,
     // −3.777, −2.718, 2.299, 4.076}. The paper's data are rounded to 3 digits,
     // which moves these roots by up to 2.3e-3 (−2.7157 here).
-    let r = truespline_solvers::borderline_roots(&n);
+    let r = truespline_solvers::analysis::borderline_roots(&n);
     println!("roots {r:?}");
     assert_eq!(r.len(), 8);
-    let (r1, r2) = truespline_solvers::borderline_groups(&n);
+    let (r1, r2) = truespline_solvers::analysis::borderline_groups(&n);
     assert_eq!((r1.len(), r2.len()), (3, 5), "{r1:?} {r2:?}");
     for (got, want) in r1.iter().chain(&r2).zip([-4.006, 0.478, 1.079, -4.375, -3.777, -2.718, 2.299, 4.076]) {
         assert!((got - want).abs() < 3e-3, "{r1:?} {r2:?}");
@@ -88,7 +88,7 @@ fn horn_data_keep_the_half_period_curve_for_every_period_count() {
     }
     // Case 3's objectives are not plotted: objective_value gives None there.
     let n = truespline_solvers::Normalized::new(a, b, 0.0).unwrap();
-    assert!(truespline_solvers::objective_value(&n, Objective::Case3(0), 0, 1.0).is_none());
+    assert!(truespline_solvers::analysis::objective_value(&n, Objective::Case3(0), 0, 1.0).is_none());
 }
 
 /// Under high tension the minimiser is the nearly straight curve with a
@@ -99,7 +99,8 @@ fn horn_data_keep_the_half_period_curve_for_every_period_count() {
 /// curve of higher energy.
 #[test]
 fn high_tension_minimiser_found_or_the_miss_reported() {
-    use truespline_solvers::{layer_energy, solve, Model, Normalized, Problem, Reason, Status, LAYER_MARGIN};
+    use truespline_solvers::analysis::{layer_energy, LAYER_MARGIN};
+    use truespline_solvers::{solve, Model, Normalized, Problem, Reason, Status};
     let cases = [(0.5, -0.5), (0.3, 0.9), (-1.2, 0.4), (1.1, 1.1), (-0.2, -1.3)];
     for &(a, b) in &cases {
         let (start, end) = (Pose::new(0.0, 0.0, a), Pose::new(1.0, 0.0, b));

@@ -77,7 +77,7 @@ mod stability;
 pub use problem::SplineProblem;
 pub use result::{ArcIndex, Spline, WarmStart};
 
-use crate::problem::{Model, Status};
+use crate::model::{Model, Status};
 use descent::{chord_segments, descend};
 use guess::{angles_by, circle_sigma, guess_angles, guess_segments, START_RULES};
 use layout::{Layout, Side, State};

@@ -12,7 +12,7 @@
 //! 30 s (400 iterations); apart, each piece converges in its own few.
 
 use super::{solve_spline, Spline, SplineProblem};
-use crate::problem::{Model, Status};
+use crate::model::{Model, Status};
 use rayon::prelude::*;
 
 /// The pieces between corners, each with the index of its first knot

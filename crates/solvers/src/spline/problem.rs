@@ -2,7 +2,7 @@
 //! and the energy, checked once.
 
 use super::MAX_KNOTS;
-use crate::problem::Model;
+use crate::model::Model;
 use truespline_core::Error;
 
 /// A knot closer than this (relative to the size of the coordinates) to its

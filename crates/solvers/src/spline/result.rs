@@ -4,7 +4,7 @@
 use super::layout::State;
 use super::memo::SegMemo;
 use super::problem::SplineProblem;
-use crate::problem::{Model, Status};
+use crate::model::{Model, Status};
 use std::sync::{Arc, OnceLock};
 use truespline_core::{check_sample_count, ArcLengthCurve, CurveState, Elastica, Error};
 

@@ -14,7 +14,7 @@
 //! stays one (the second variation restricted to a subspace).
 
 use super::{Spline, SplineProblem};
-use crate::problem::{Model, Status};
+use crate::model::{Model, Status};
 use truespline_core::{BBox, CurveState, Elastica, Error};
 
 impl Spline {

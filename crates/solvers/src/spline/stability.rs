@@ -7,7 +7,7 @@ use super::linear::Inertia;
 use super::memo::{SegMemo, STABILITY_EPS};
 use super::newton::assemble;
 use super::segment::{self, SegLin, Variation};
-use crate::problem::Model;
+use crate::model::Model;
 use truespline_core::{CurveState, Elastica};
 
 /// A reduced-Hessian pivot or stability criterion within this (relative)
