@@ -19,6 +19,7 @@ from truespline._core import (
     LIMITS,
     MODELS,
     ArgumentError,
+    Curve,
     Elastica,
     NonFiniteError,
     OutOfRangeError,
@@ -48,6 +49,7 @@ from truespline.spline import Spline, spline
 from truespline.trajectory import TrajectoryResult, trajectory, trajectory_many
 
 __all__ = [
+    "Curve",
     "Elastica",
     "Spline",
     "spline",

@@ -1,23 +1,13 @@
 //! Fitting in Python: `fit_raw` takes a track (points, or cubic Béziers)
 //! and returns the fitted `Spline` carrying its report.
 
+use crate::curve::{new_spline, FitReport, PySpline};
 use crate::errors::{argument_error, py_err, Real};
-use crate::spline::PySpline;
 use crate::spline_problem::{knot_array, model};
 use numpy::{PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use std::sync::Arc;
-use truespline_fit::{fit, Continuity, Cubic, FitOptions, PieceError, Track};
-
-/// What a fit adds to its spline: the certified deviation and, per piece,
-/// the largest distance found and where.
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) struct FitReport {
-    pub(crate) error: f64,
-    pub(crate) pieces: Vec<PieceError>,
-    pub(crate) source_pieces: usize,
-    pub(crate) solves: usize,
-}
+use truespline_fit::{fit, Continuity, Cubic, FitOptions, Track};
 
 /// `obj` as an (m, 4, 2) array of cubic control points.
 fn cubic_array(obj: &Bound<'_, PyAny>) -> PyResult<Vec<Cubic>> {
@@ -48,7 +38,7 @@ pub(crate) fn fit_raw(
     continuity: &str,
     energy: &str,
     sigma: Option<&Bound<'_, PyAny>>,
-) -> PyResult<PySpline> {
+) -> PyResult<Py<PySpline>> {
     let continuity = match continuity {
         "G2" => Continuity::G2,
         "G1" => Continuity::G1,
@@ -77,5 +67,5 @@ pub(crate) fn fit_raw(
     let opts = FitOptions { tol: tol.0, continuity, model };
     let f = py.allow_threads(|| fit(&track, opts)).map_err(py_err)?;
     let report = FitReport { error: f.error, pieces: f.pieces, source_pieces: track.source_pieces, solves: f.solves };
-    Ok(PySpline::fitted(f.spline, Arc::new(report)))
+    new_spline(py, f.spline, Some(Arc::new(report)))
 }

@@ -1,5 +1,6 @@
-//! Geometry queries in Python: the nearest point and distances, shared by
-//! `Elastica` and `Spline` (their methods call these).
+//! Geometry queries in Python: nearest points, distances, intersections,
+//! combs and offsets of any `ArcLengthCurve`, converted to Python values
+//! (the `Curve` methods call these).
 
 use crate::arrays::{shaped, PARALLEL_MIN};
 use crate::errors::{argument_error, py_err};
@@ -184,22 +185,3 @@ pub(crate) fn offset_of<'py, C: ArcLengthCurve + Sync>(
 
 /// Cusps as `(s, (x, y))`.
 pub(crate) type Hits1 = Vec<(f64, (f64, f64))>;
-
-/// Every intersection of `c1` with `other`, an `Elastica` or a `Spline`.
-pub(crate) fn intersections_with<A: ArcLengthCurve + Sync>(
-    py: Python<'_>,
-    c1: &A,
-    b1: CurvatureBounds,
-    other: &Bound<'_, PyAny>,
-    tol: Option<f64>,
-) -> PyResult<Hits> {
-    if let Ok(o) = other.downcast::<crate::curve::PyElastica>() {
-        let (c2, b2) = o.get().query();
-        return curve_hits(py, c1, b1, &c2, b2, None, tol);
-    }
-    let sp = other
-        .downcast::<crate::spline::PySpline>()
-        .map_err(|_| pyo3::exceptions::PyTypeError::new_err("other must be an Elastica or a Spline"))?;
-    let (c2, b2) = sp.get().query()?;
-    curve_hits(py, c1, b1, &c2, b2, None, tol)
-}

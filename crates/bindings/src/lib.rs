@@ -10,12 +10,17 @@
 mod arrays;
 mod batch;
 mod curve;
+mod elastica;
 mod errors;
 mod fit;
 mod geometry;
 mod pen;
+mod problem;
+mod queries;
 mod report;
+mod samples;
 mod solve;
+mod special;
 mod spline;
 mod spline_problem;
 mod trajectory;
@@ -47,16 +52,17 @@ fn defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
+    m.add_class::<curve::PyCurve>()?;
     m.add_class::<curve::PyElastica>()?;
-    m.add_class::<curve::PySamples>()?;
-    m.add_function(wrap_pyfunction!(curve::jacobi, m)?)?;
-    m.add_function(wrap_pyfunction!(curve::complete_integrals, m)?)?;
-    m.add_class::<solve::PyProblem>()?;
+    m.add_class::<samples::PySamples>()?;
+    m.add_function(wrap_pyfunction!(special::jacobi, m)?)?;
+    m.add_function(wrap_pyfunction!(special::complete_integrals, m)?)?;
+    m.add_class::<problem::PyProblem>()?;
     m.add_class::<solve::PySolution>()?;
     m.add_class::<solve::PySolved>()?;
     m.add_function(wrap_pyfunction!(solve::solve, m)?)?;
     m.add_function(wrap_pyfunction!(batch::solve_many_raw, m)?)?;
-    m.add_class::<spline::PySpline>()?;
+    m.add_class::<curve::PySpline>()?;
     m.add_function(wrap_pyfunction!(spline_problem::spline_raw, m)?)?;
     m.add_function(wrap_pyfunction!(spline_problem::spline_from_state, m)?)?;
     m.add_function(wrap_pyfunction!(fit::fit_raw, m)?)?;

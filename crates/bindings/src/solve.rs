@@ -1,120 +1,15 @@
 //! The two-pose contract in Python: `Problem` in, `Solved` (a sequence of
 //! `Solution`) out.
 
-use crate::curve::{hash_f64s, PyElastica};
-use crate::errors::{argument_error, count, pose, py_err, real};
+use crate::curve::{new_elastica, PyElastica};
+use crate::elastica::hash_f64s;
+use crate::errors::{argument_error, py_err};
+use crate::problem::PyProblem;
 use pyo3::exceptions::{PyIndexError, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::{PySlice, PyTuple};
-use truespline_core::{Elastica, Pose};
-use truespline_solvers::{Case, Instability, Interpolant, Model, Origin, Problem, Solution, Solved, MAX_PERIODS};
-
-/// One two-pose problem (see :func:`truespline.solve`).
-///
-/// ``Problem(start, end, model="tension", sigma=None, length=None,
-/// periods=1)``: from ``start = (x, y, θ)`` to ``end`` (radians) under
-/// ``model`` (``truespline.MODELS``): ``"tension"`` needs ``sigma ≥ 0``,
-/// ``"length"`` the total ``length``; solutions of at most ``periods``
-/// periods of κ. Validated on construction.
-#[pyclass(frozen, eq, name = "Problem", module = "truespline")]
-#[derive(Clone, PartialEq)]
-pub(crate) struct PyProblem {
-    pub(crate) inner: Problem,
-}
-
-fn pose_tuple(p: Pose) -> (f64, f64, f64) {
-    (p.x, p.y, p.theta)
-}
-
-#[pymethods]
-impl PyProblem {
-    #[new]
-    #[pyo3(signature = (start, end, model = "tension", sigma = None, length = None, periods = None))]
-    fn new(
-        start: &Bound<'_, PyAny>,
-        end: &Bound<'_, PyAny>,
-        model: &str,
-        sigma: Option<&Bound<'_, PyAny>>,
-        length: Option<&Bound<'_, PyAny>>,
-        periods: Option<&Bound<'_, PyAny>>,
-    ) -> PyResult<Self> {
-        let (a, b) = (pose(start, "start")?, pose(end, "end")?);
-        let sigma = sigma.map(|v| real(v, "sigma", "a number >= 0")).transpose()?;
-        let length = length.map(|v| real(v, "length", "a number >= the chord")).transpose()?;
-        let periods = match periods {
-            Some(p) => count(p, "periods", 1, MAX_PERIODS.into())? as u32,
-            None => 1,
-        };
-        let model = Model::new(model, sigma, length).map_err(py_err)?;
-        Problem::new(a, b, model, periods).map(|inner| PyProblem { inner }).map_err(py_err)
-    }
-    /// Start pose ``(x, y, theta)``.
-    #[getter]
-    fn start(&self) -> (f64, f64, f64) {
-        pose_tuple(self.inner.start)
-    }
-    /// End pose ``(x, y, theta)``.
-    #[getter]
-    fn end(&self) -> (f64, f64, f64) {
-        pose_tuple(self.inner.end)
-    }
-    /// The model's name, one of ``truespline.MODELS``.
-    #[getter]
-    fn model(&self) -> &'static str {
-        self.inner.model.name()
-    }
-    /// Tension σ (model ``"tension"``), else None.
-    #[getter]
-    fn sigma(&self) -> Option<f64> {
-        match self.inner.model {
-            Model::Tension { sigma } => Some(sigma),
-            _ => None,
-        }
-    }
-    /// Total length (model ``"length"``), else None.
-    #[getter]
-    fn length(&self) -> Option<f64> {
-        match self.inner.model {
-            Model::FixedLength { length } => Some(length),
-            _ => None,
-        }
-    }
-    /// Longest solution in periods of κ.
-    #[getter]
-    fn periods(&self) -> u32 {
-        self.inner.periods
-    }
-    /// Whether its solutions carry a stability verdict (free and fixed length).
-    #[getter]
-    fn has_stability(&self) -> bool {
-        self.inner.model.has_stability()
-    }
-    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
-        let p = slf.get();
-        let args = (p.start(), p.end(), p.model(), p.sigma(), p.length(), p.periods()).into_pyobject(slf.py())?;
-        Ok((slf.get_type().into_any(), args))
-    }
-    fn __hash__(&self) -> u64 {
-        let (a, b) = (self.inner.start, self.inner.end);
-        let param = self.sigma().or(self.length()).unwrap_or(0.0);
-        hash_f64s(&[a.x, a.y, a.theta, b.x, b.y, b.theta, param, self.inner.periods.into()])
-            ^ (self.model().len() as u64)
-    }
-    fn __repr__(&self) -> String {
-        let param = match self.inner.model {
-            Model::Tension { sigma } => format!(", sigma={sigma:?}"),
-            Model::FixedLength { length } => format!(", length={length:?}"),
-            _ => String::new(),
-        };
-        format!(
-            "Problem(start={:?}, end={:?}, model={:?}{param}, periods={})",
-            self.start(),
-            self.end(),
-            self.model(),
-            self.inner.periods
-        )
-    }
-}
+use truespline_core::Elastica;
+use truespline_solvers::{Case, Instability, Interpolant, Origin, Solution, Solved};
 
 /// One solution of a solve: the curve (``.curve``, an :class:`Elastica`
 /// in the caller's coordinates), how it was found and, for free and fixed
@@ -135,8 +30,8 @@ impl PySolution {
 impl PySolution {
     /// The curve, in the caller's coordinates.
     #[getter]
-    fn curve(&self) -> PyElastica {
-        PyElastica::from(*self.curve_ref())
+    fn curve(&self, py: Python<'_>) -> PyResult<Py<PyElastica>> {
+        new_elastica(py, *self.curve_ref())
     }
     /// Tension σ (for fixed length the multiplier of the length).
     #[getter]
@@ -217,7 +112,7 @@ impl PySolution {
     #[pyo3(signature = (curve, objective, extra_periods, end_error, stable = None, instability = None))]
     fn _from_state(
         _cls: &Bound<'_, pyo3::types::PyType>,
-        curve: PyElastica,
+        curve: PyRef<'_, PyElastica>,
         objective: &str,
         extra_periods: u32,
         end_error: f64,
@@ -241,7 +136,7 @@ impl PySolution {
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
         let s = slf.get();
         let i = &s.inner.interpolant;
-        let args = (s.curve(), s.objective(), i.extra_periods, i.end_error, s.inner.stable, s.instability())
+        let args = (s.curve(slf.py())?, s.objective(), i.extra_periods, i.end_error, s.inner.stable, s.instability())
             .into_pyobject(slf.py())?;
         Ok((slf.get_type().getattr("_from_state")?, args))
     }

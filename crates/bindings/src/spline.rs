@@ -1,91 +1,22 @@
-//! The spline through N knots in Python: `spline_raw` in, `Spline` out.
+//! `Spline`: the spline through N knots, a `Curve` with the problem it
+//! solves (knots, tangents, corners, model), how the solve ended, a fit's
+//! report, the warm drag (`moved`) and its pickled form.
 
-use crate::arrays::{map_values, points, shaped};
-use crate::curve::{PyElastica, PySamples};
-use crate::errors::{argument_error, count, py_err, size, Real, Tol, Xy};
-use crate::fit::FitReport;
+use crate::arrays::{points, shaped};
+use crate::curve::{new_elastica, new_spline, PyElastica, PySpline};
+use crate::errors::{argument_error, count, py_err, size, Real, Tol};
+use crate::samples::PySamples;
 use numpy::PyArrayDyn;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
-use std::sync::Arc;
-use truespline_core::CurveState;
-use truespline_core::Error;
-use truespline_geometry::{Cached, CurvatureBounds, StateCache};
-use truespline_solvers::{solve_spline_from, Model, Spline, SplineProblem};
-
-/// An elastic spline through knots (see :func:`truespline.spline`).
-#[pyclass(frozen, eq, name = "Spline", module = "truespline")]
-#[derive(Clone)]
-pub(crate) struct PySpline {
-    pub(crate) inner: Spline,
-    /// States kept across this spline's geometry queries.
-    states: StateCache,
-    /// Bounds of |κ| and |κ'| over the segments.
-    bounds: CurvatureBounds,
-    /// The fit that made this spline (`truespline.fit`), if one did.
-    pub(crate) fit: Option<Arc<FitReport>>,
-}
-
-impl From<Spline> for PySpline {
-    fn from(inner: Spline) -> Self {
-        let states = StateCache::for_pieces(inner.segments.len());
-        let bounds = CurvatureBounds::of_elastica(&inner.segments);
-        PySpline { inner, states, bounds, fit: None }
-    }
-}
+use truespline_solvers::{solve_spline_from, Model, SplineProblem};
 
 impl PySpline {
-    /// A fitted spline with its report.
-    pub(crate) fn fitted(inner: Spline, report: Arc<FitReport>) -> Self {
-        PySpline { fit: Some(report), ..inner.into() }
-    }
-}
-
-impl PartialEq for PySpline {
-    /// Splines are equal when they solve the same problem to the same curve.
-    fn eq(&self, other: &Self) -> bool {
-        self.inner == other.inner && self.fit == other.fit
-    }
-}
-
-impl PySpline {
-    /// The spline as the geometry queries read it (through its state
-    /// cache), and the bounds of |κ| and |κ'| over its segments.
-    pub(crate) fn query(&self) -> PyResult<(Cached<'_, Spline>, CurvatureBounds)> {
-        if self.inner.segments.is_empty() {
-            return Err(py_err(Error::NoCurve("no spline was found, so there is nothing to query")));
-        }
-        Ok((self.states.with(&self.inner), self.bounds))
-    }
     fn column<'py>(&self, py: Python<'py>, j: usize) -> Bound<'py, PyArrayDyn<f64>> {
         let v: Vec<f64> = self.inner.knot_data().iter().map(|k| k[j]).collect();
         let n = v.len();
         shaped(py, v, &[n])
     }
-    fn fit(&self, py: Python<'_>, tol: f64) -> PyResult<truespline_output::BezierPath> {
-        let segs = &self.inner.segments;
-        py.allow_threads(|| truespline_output::fit_bezier_chain(segs, tol)).map_err(py_err)
-    }
-}
-
-impl PySpline {
-    /// One field of the state at each arc length of ``s`` (same shape out).
-    fn field<'py>(
-        &self,
-        py: Python<'py>,
-        s: &Bound<'py, PyAny>,
-        f: fn(&CurveState) -> f64,
-    ) -> PyResult<Bound<'py, PyAny>> {
-        let sp = self.inner.clone();
-        map_values(py, s, "s", 1, move |v, o| {
-            o[0] = f(&sp.state(v)?);
-            Ok(())
-        })
-    }
-}
-
-fn wrap(r: Result<Spline, Error>) -> PyResult<PySpline> {
-    r.map(PySpline::from).map_err(py_err)
 }
 
 #[pymethods]
@@ -126,8 +57,8 @@ impl PySpline {
     }
     /// The segments, knot ``i`` to knot ``i + 1`` (empty without a spline).
     #[getter]
-    fn segments(&self) -> Vec<PyElastica> {
-        self.inner.segments.iter().map(|&c| PyElastica::from(c)).collect()
+    fn segments(&self, py: Python<'_>) -> PyResult<Vec<Py<PyElastica>>> {
+        self.inner.segments.iter().map(|&c| new_elastica(py, c)).collect()
     }
     /// Knot positions, shape (n, 2).
     #[getter]
@@ -163,21 +94,6 @@ impl PySpline {
     #[getter]
     fn kappa_jumps<'py>(&self, py: Python<'py>) -> Bound<'py, PyArrayDyn<f64>> {
         self.column(py, 2)
-    }
-    /// Total arc length.
-    #[getter]
-    fn length(&self) -> f64 {
-        self.inner.length()
-    }
-    /// ``Σ∫κ² ds``.
-    #[getter]
-    fn bending_energy(&self) -> f64 {
-        self.inner.bending_energy()
-    }
-    /// ``Σ∫(κ² + σ) ds`` with the spline's σ.
-    #[getter]
-    fn total_energy(&self) -> f64 {
-        self.inner.bending_energy() + self.inner.sigma * self.inner.length()
     }
     /// The energy the spline makes stationary: ``Σ∫(κ² + σ)`` (tension),
     /// ``∫κ²`` (free, fixed length), ``L·∫κ²`` (scale-invariant).
@@ -234,25 +150,6 @@ impl PySpline {
     fn residual(&self) -> f64 {
         self.inner.residual
     }
-    /// Point at arc length ``s`` along the whole spline: ``s.shape + (2,)``.
-    fn point<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        let sp = self.inner.clone();
-        map_values(py, s, "s", 2, move |v, o| {
-            let st = sp.state(v)?;
-            o.copy_from_slice(&[st.x, st.y]);
-            Ok(())
-        })
-    }
-    /// ``s.shape + (6,)`` with columns ``x, y, theta, kappa, dkappa, energy``
-    /// along the whole spline.
-    fn evaluate<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        let sp = self.inner.clone();
-        map_values(py, s, "s", 6, move |v, o| {
-            let st = sp.state(v)?;
-            o.copy_from_slice(&[st.x, st.y, st.theta, st.kappa, st.dkappa, st.energy]);
-            Ok(())
-        })
-    }
     /// Samples over the whole spline: ``n ≥ 2`` uniformly spaced in arc
     /// length, or (``tol``) every knot and enough states between that the
     /// polyline through them is within ``tol`` of the curve (chord
@@ -274,130 +171,9 @@ impl PySpline {
         };
         Ok(PySamples { states: states.map_err(py_err)? })
     }
-    /// Cubic Bézier control points of every segment, shape (m, 4, 2),
-    /// within ``tol`` of the curve; knots are Bézier end points.
-    #[pyo3(signature = (tol = Real(truespline_output::BEZIER_TOL)), text_signature = "($self, tol=1e-06)")]
-    fn to_bezier<'py>(&self, py: Python<'py>, tol: Real) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        let path = self.fit(py, tol.0)?;
-        let v: Vec<f64> = path.segments.iter().flat_map(|b| b.p.into_iter().flatten()).collect();
-        Ok(shaped(py, v, &[path.segments.len(), 4, 2]))
-    }
-    /// SVG path data of the Bézier fit within ``tol`` (closed: ends in ``Z``).
-    #[pyo3(signature = (tol = Real(truespline_output::BEZIER_TOL)), text_signature = "($self, tol=1e-06)")]
-    fn to_svg_path(&self, py: Python<'_>, tol: Real) -> PyResult<String> {
-        let path = self.fit(py, tol.0)?;
-        let d = truespline_output::svg_path_data(&path);
-        Ok(if self.inner.problem.closed { d + " Z" } else { d })
-    }
-    /// The globally nearest point of the whole spline to ``point``: ``(s,
-    /// distance, (x, y))`` with ``s`` along the whole spline.
-    #[pyo3(signature = (point, tol = None))]
-    fn nearest(&self, py: Python<'_>, point: Xy, tol: Option<Tol>) -> PyResult<(f64, f64, (f64, f64))> {
-        let (c, b) = self.query()?;
-        crate::geometry::nearest_point(py, &c, b, point.0, tol.map(|t| t.0))
-    }
-    /// Distance of each point of an ``(n, 2)`` array to the spline: ``(n,)``.
-    #[pyo3(signature = (points, tol = None))]
-    fn distance<'py>(
-        &self,
-        py: Python<'py>,
-        points: &Bound<'py, PyAny>,
-        tol: Option<Tol>,
-    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-        let (c, b) = self.query()?;
-        crate::geometry::distances(py, &c, b, points, tol.map(|t| t.0))
-    }
-    /// Every point where the spline meets the line through ``point`` along
-    /// ``direction``: ``[(s, t, (x, y))]``, ``s`` along the whole spline.
-    #[pyo3(signature = (point, direction, tol = None))]
-    fn intersect_line(
-        &self,
-        py: Python<'_>,
-        point: Xy,
-        direction: Xy,
-        tol: Option<Tol>,
-    ) -> PyResult<crate::geometry::Hits> {
-        let (p, d) = (point.0, direction.0);
-        let (c, b) = self.query()?;
-        crate::geometry::line_hits(py, &c, b, p, d, tol.map(|t| t.0))
-    }
-    /// Every intersection with ``other`` (an ``Elastica`` or a ``Spline``).
-    #[pyo3(signature = (other, tol = None))]
-    fn intersections(
-        &self,
-        py: Python<'_>,
-        other: &Bound<'_, PyAny>,
-        tol: Option<Tol>,
-    ) -> PyResult<crate::geometry::Hits> {
-        let (c, b) = self.query()?;
-        crate::geometry::intersections_with(py, &c, b, other, tol.map(|t| t.0))
-    }
-    /// The arc length (along the whole spline) of ``point``, a point on it
-    /// (within ``tol``, default 1e-9 of its length).
-    #[pyo3(signature = (point, tol = None))]
-    fn s_at_point(&self, py: Python<'_>, point: Xy, tol: Option<Tol>) -> PyResult<f64> {
-        let (c, b) = self.query()?;
-        crate::geometry::s_at(py, &c, b, point.0, tol.map(|t| t.0))
-    }
-    /// The curvature comb at ``n`` samples over the whole spline: ``(base,
-    /// tips)``, each ``(n, 2)``, tips at ``x − scale·κ·n``.
-    #[pyo3(signature = (n = None, scale = Real(1.0)), text_signature = "($self, n=200, scale=1.0)")]
-    fn curvature_comb<'py>(
-        &self,
-        py: Python<'py>,
-        n: Option<&Bound<'py, PyAny>>,
-        scale: Real,
-    ) -> PyResult<(Bound<'py, PyArrayDyn<f64>>, Bound<'py, PyArrayDyn<f64>>)> {
-        let n = n.map_or(Ok(200), |n| size(n, "n"))?;
-        let states = self.inner.sample(n).map_err(py_err)?;
-        crate::geometry::comb(py, &states, scale.0)
-    }
-    /// Write a DXF file (``truespline[cad]``): a control-point B-spline equal
-    /// to the Bézier fit within ``tol``, or an LWPOLYLINE (``polyline``);
-    /// see :func:`truespline.formats.dxf.write`.
-    #[pyo3(signature = (path, tol = Real(truespline_output::BEZIER_TOL), polyline = false), text_signature = "($self, path, tol=1e-06, polyline=False)")]
-    fn to_dxf(slf: &Bound<'_, Self>, path: &Bound<'_, PyAny>, tol: Real, polyline: bool) -> PyResult<()> {
-        let write = slf.py().import("truespline.formats.dxf")?.getattr("write")?;
-        write.call1((slf, path, tol.0, polyline))?;
-        Ok(())
-    }
-    /// The parallel curve at signed distance ``d`` (left of the direction
-    /// of travel for ``d > 0``) within ``tol``: ``(pieces, cusps)``, the
-    /// Bézier pieces between cusps (each an ``(m, 4, 2)`` array) and the
-    /// cusps ``(s, (x, y))`` where the radius of curvature equals ``d``.
-    /// At a corner the side where the offsets of its two segments open is
-    /// joined by a circular arc of radius ``|d|`` about the knot; on the
-    /// side where they cross, a new piece begins.
-    #[pyo3(signature = (d, tol = Real(truespline_output::BEZIER_TOL)), text_signature = "($self, d, tol=1e-06)")]
-    fn offset<'py>(
-        &self,
-        py: Python<'py>,
-        d: Real,
-        tol: Real,
-    ) -> PyResult<(Vec<Bound<'py, PyArrayDyn<f64>>>, crate::geometry::Hits1)> {
-        // Segment by segment: a corner's round join (see offset_chain).
-        let (dk, sp) = (self.query()?.1.dkappa, &self.inner);
-        crate::geometry::offset_of(py, sp, d.0, || {
-            truespline_output::offset_chain(&sp.segments, sp.problem.closed, d.0, dk, tol.0)
-        })
-    }
-    /// The points where the spline crosses itself: ``[(s, t, (x, y))]``, ``s < t``.
-    #[pyo3(signature = (tol = None))]
-    fn self_intersections(&self, py: Python<'_>, tol: Option<Tol>) -> PyResult<crate::geometry::Hits> {
-        let (c, b) = self.query()?;
-        crate::geometry::curve_hits(py, &c, b, &c, b, Some(self.inner.problem.closed), tol.map(|t| t.0))
-    }
-    /// Draw the Bézier fit within ``tol`` into a fontTools pen: ``moveTo``
-    /// the first knot, ``curveTo`` per piece (knots are piece ends), then
-    /// ``closePath`` (closed) or ``endPath``.
-    #[pyo3(signature = (pen, tol = Real(truespline_output::BEZIER_TOL)), text_signature = "($self, pen, tol=1e-06)")]
-    fn draw(&self, py: Python<'_>, pen: &Bound<'_, PyAny>, tol: Real) -> PyResult<()> {
-        let path = self.fit(py, tol.0)?;
-        crate::pen::draw(pen, &path, self.inner.problem.closed)
-    }
     /// The spline with knot ``i`` moved to ``(x, y)``, solved warm from
     /// this one (the editor's drag).
-    fn moved(&self, py: Python<'_>, i: &Bound<'_, PyAny>, x: Real, y: Real) -> PyResult<PySpline> {
+    fn moved(&self, py: Python<'_>, i: &Bound<'_, PyAny>, x: Real, y: Real) -> PyResult<Py<PySpline>> {
         let p = &self.inner.problem;
         let i = count(i, "i", 0, (p.knots.len() - 1) as u64)? as usize;
         let mut knots = p.knots.clone();
@@ -405,71 +181,7 @@ impl PySpline {
         let corners: Vec<usize> = (0..knots.len()).filter(|&k| p.corners[k]).collect();
         let q = SplineProblem::new(knots, p.closed, p.tangents.clone(), &corners, p.model).map_err(py_err)?;
         let prev = &self.inner;
-        Ok(py.allow_threads(|| solve_spline_from(&q, prev)).into())
-    }
-    /// Tangent angle θ(s) along the whole spline (radians, continuous).
-    fn theta<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        self.field(py, s, |c| c.theta)
-    }
-    /// Curvature κ(s) along the whole spline (at a knot: the segment
-    /// arriving there).
-    fn kappa<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        self.field(py, s, |c| c.kappa)
-    }
-    /// κ'(s) along the whole spline (it jumps at knots).
-    fn dkappa<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        self.field(py, s, |c| c.dkappa)
-    }
-    /// Exact bounding box ``(x_min, y_min, x_max, y_max)``: the union of
-    /// the segments' boxes.
-    fn bounding_box(&self) -> PyResult<(f64, f64, f64, f64)> {
-        let b = self.inner.bounding_box().map_err(py_err)?;
-        Ok((b.x_min, b.y_min, b.x_max, b.y_max))
-    }
-    /// Moved by ``(dx, dy)``: the spline of the moved knots.
-    fn translated(&self, dx: Real, dy: Real) -> PyResult<Self> {
-        wrap(self.inner.translated(dx.0, dy.0))
-    }
-    /// Rotated by ``angle`` radians about ``center``.
-    #[pyo3(signature = (angle, center = Xy((0.0, 0.0))), text_signature = "($self, angle, center=(0.0, 0.0))")]
-    fn rotated(&self, angle: Real, center: Xy) -> PyResult<Self> {
-        wrap(self.inner.rotated(angle.0, center.0 .0, center.0 .1))
-    }
-    /// Scaled by ``factor > 0`` about the origin: the spline of the scaled
-    /// knots at tension ``σ/factor²`` (a fixed length × factor).
-    fn scaled(&self, factor: Real) -> PyResult<Self> {
-        wrap(self.inner.scaled(factor.0))
-    }
-    /// Mirror image in the x axis.
-    fn mirrored(&self) -> PyResult<Self> {
-        wrap(self.inner.mirrored())
-    }
-    /// The same curve traversed from its end (knots reversed; knot 0 stays
-    /// first on a closed spline).
-    fn reversed(&self) -> PyResult<Self> {
-        wrap(self.inner.reversed())
-    }
-    /// The part on ``[a, b]`` (arc length from knot 0) as an open spline
-    /// through ``x(a)``, the knots inside and ``x(b)``, its end tangents
-    /// clamped, at the same σ (``model`` ``"tension"``; ``"free"`` and
-    /// ``"length"`` stay): a minimum of that problem where this spline is one.
-    fn subsegment(&self, a: Real, b: Real) -> PyResult<Self> {
-        wrap(self.inner.subsegment(a.0, b.0))
-    }
-    /// The parts on ``[0, s]`` and ``[s, L]`` (see :meth:`subsegment`).
-    fn split(&self, s: Real) -> PyResult<(Self, Self)> {
-        let (a, b) = self.inner.split(s.0).map_err(py_err)?;
-        Ok((a.into(), b.into()))
-    }
-    /// Draw into matplotlib axes and return them: see
-    /// :func:`truespline.render.plot` (knots as dots, optional comb).
-    #[pyo3(signature = (ax = None, **style))]
-    fn plot<'py>(
-        slf: &Bound<'py, Self>,
-        ax: Option<&Bound<'py, PyAny>>,
-        style: Option<&Bound<'py, pyo3::types::PyDict>>,
-    ) -> PyResult<Bound<'py, PyAny>> {
-        crate::curve::plot(slf.as_any(), ax, style)
+        new_spline(py, py.allow_threads(|| solve_spline_from(&q, prev)), None)
     }
     fn __len__(&self) -> usize {
         self.inner.segments.len()
@@ -530,5 +242,9 @@ impl PySpline {
                 None => "None",
             }
         )
+    }
+    /// Splines are equal when they solve the same problem to the same curve.
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other.downcast::<PySpline>().is_ok_and(|o| *o.get().inner == *self.inner && o.get().fit == self.fit)
     }
 }

@@ -1,9 +1,8 @@
 //! The spline problem from Python arguments (`spline_raw`) and from a
 //! pickled state (`_spline_from_state`).
 
+use crate::curve::{new_spline, FitReport, PySpline};
 use crate::errors::{argument_error, count, py_err, real};
-use crate::fit::FitReport;
-use crate::spline::PySpline;
 use numpy::{PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use std::sync::Arc;
@@ -96,9 +95,9 @@ pub(crate) fn spline_raw(
     energy: &str,
     sigma: Option<&Bound<'_, PyAny>>,
     total_length: Option<&Bound<'_, PyAny>>,
-) -> PyResult<PySpline> {
+) -> PyResult<Py<PySpline>> {
     let p = problem(points, closed, tangents, corners, energy, sigma, total_length)?;
-    Ok(py.allow_threads(|| solve_spline(&p)).into())
+    new_spline(py, py.allow_threads(|| solve_spline(&p)), None)
 }
 
 /// The arguments of [`spline_raw`] after `py`, as pickled.
@@ -120,6 +119,7 @@ type ProblemArgs<'py> = (
 #[pyo3(name = "_spline_from_state", signature = (args, segments, sigma, stable, status, iterations, residual, switched = false, alternative = None, fit = None))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn spline_from_state(
+    py: Python<'_>,
     args: ProblemArgs<'_>,
     segments: Vec<[f64; 6]>,
     sigma: f64,
@@ -130,7 +130,7 @@ pub(crate) fn spline_from_state(
     switched: bool,
     alternative: Option<&str>,
     fit: Option<(f64, Vec<(f64, f64, f64)>, usize, usize)>,
-) -> PyResult<PySpline> {
+) -> PyResult<Py<PySpline>> {
     let (points, closed, tangents, corners, energy, sigma_given, total_length) = args;
     let problem = problem(
         &points,
@@ -165,11 +165,9 @@ pub(crate) fn spline_from_state(
         warm: Default::default(),
         index: Default::default(),
     };
-    Ok(match fit {
-        None => sp.into(),
-        Some((error, pieces, source_pieces, solves)) => {
-            let pieces = pieces.into_iter().map(|(d, x, y)| PieceError { distance: d, point: [x, y] }).collect();
-            PySpline::fitted(sp, Arc::new(FitReport { error, pieces, source_pieces, solves }))
-        }
-    })
+    let fit = fit.map(|(error, pieces, source_pieces, solves)| {
+        let pieces = pieces.into_iter().map(|(d, x, y)| PieceError { distance: d, point: [x, y] }).collect();
+        Arc::new(FitReport { error, pieces, source_pieces, solves })
+    });
+    new_spline(py, sp, fit)
 }
