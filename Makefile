@@ -39,9 +39,11 @@ demo: build libspiro
 	$(VENV)/bin/truespline reproduce --out build/report
 	@echo "Open build/report/index.html to see the report."
 
+# Profile `quick` (Cargo.toml): release optimisation without LTO, which
+# compiles the tests of a fresh clone in a third of the time.
 test-rust:
-	cargo test --workspace --exclude truespline-python --release
-	cargo test -p truespline-output --features kurbo --release
+	cargo test --workspace --exclude truespline-python --profile quick
+	cargo test -p truespline-output --features kurbo --profile quick
 
 # The editor's browser test drives Debian's Chromium through Playwright.
 chromium:
@@ -64,8 +66,8 @@ test: test-rust test-python
 # The long tier: every test, then the campaigns again at full size
 # (TRUESPLINE_FULL=1: the tests marked campaign, and the Rust campaigns).
 test-full: test
-	TRUESPLINE_FULL=1 cargo test --release -p truespline-solvers --test completeness --test fixed_length
-	TRUESPLINE_FULL=1 cargo test --release -p truespline-output --test offset_campaign
+	TRUESPLINE_FULL=1 cargo test --profile quick -p truespline-solvers --test completeness --test fixed_length
+	TRUESPLINE_FULL=1 cargo test --profile quick -p truespline-output --test offset_campaign
 	TRUESPLINE_FULL=1 $(PY) -m pytest -q -m campaign
 
 # The nightly robustness campaign: 10^5 examples per public
@@ -73,7 +75,7 @@ test-full: test
 # `make test` runs the same properties at a short size.
 fuzz: build
 	TRUESPLINE_FUZZ=nightly $(PY) -m pytest -q tests/test_fuzz.py
-	PROPTEST_CASES=100000 cargo test --release -p truespline-solvers --test no_panic
+	PROPTEST_CASES=100000 cargo test --profile quick -p truespline-solvers --test no_panic
 
 # Formatting, lints, the type check and the stubs against the compiled module.
 lint: build

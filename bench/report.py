@@ -99,9 +99,11 @@ SECTIONS = [
         "The spline through N knots",
         "cargo bench -p truespline-solvers --bench spline",
         "One thread, tension σ = 0.5, 10 to 10,000 knots on a wave (open) or a three-lobed loop (closed): from "
-        "scratch, and warm (one knot moved, `solve_spline_from`), next to libspiro (the `spiro` crate, "
-        "`setup_path` + `solve_spiro`) on the same knots with G2 points. Goal: linear in the knots, per knot no "
-        "slower than libspiro; warm, 100 knots in 0.3 ms.",
+        "scratch, and warm (one knot moved, `solve_spline_from`), next to libspiro on the same knots with G2 "
+        "points and `{` `}` open ends: the C library (Debian's libspiro1, `run_spiro`, loaded at run time) and "
+        "its Rust translation (the `spiro` crate, `setup_path` + `solve_spiro`). `cold/C` and `warm/C` are the "
+        "times over the C library's. Goal: cold/C ≤ 1.0 (aim 0.5) at every size, open and closed; warm/C ≤ 0.3 "
+        "at 100 knots.",
     ),
     (
         "The spline's energy next to Spiro",
@@ -163,6 +165,11 @@ def machine() -> str:
 
 
 def main() -> int:
+    """Run every section, or (``--only TITLE``, repeatable) those named,
+    replacing them in the existing file."""
+    only = [sys.argv[i + 1] for i, a in enumerate(sys.argv[:-1]) if a == "--only"]
+    if only:
+        return update(only)
     parts = [
         "# Benchmarks",
         "",
@@ -172,21 +179,62 @@ def main() -> int:
         "",
         f"Machine: {machine()}.",
     ]
-    for title, cmd, text in SECTIONS:
-        print(f"running: {cmd}", file=sys.stderr)
-        run = subprocess.run(cmd, shell=True, cwd=ROOT, capture_output=True, text=True)
-        if run.returncode != 0:
-            print(run.stdout + run.stderr, file=sys.stderr)
-            print(
-                f"bench/report.py: '{cmd}' failed (exit {run.returncode}); docs/benchmarks.md not written",
-                file=sys.stderr,
-            )
+    for section in SECTIONS:
+        body = run_section(*section)
+        if body is None:
             return 1
-        lines = [ln for ln in run.stdout.splitlines() if ln.strip()]
-        parts += ["", f"## {title}", "", f"`{cmd}`", "", text, "", "```", *lines, "```"]
+        parts += ["", *body]
     with open(OUT, "w", encoding="utf-8") as f:
         f.write("\n".join(parts) + "\n")
     print(f"wrote {OUT}", file=sys.stderr)
+    return 0
+
+
+def run_section(title: str, cmd: str, text: str) -> list[str] | None:
+    """The section's lines (heading, command, text, output), or None if
+    the command failed."""
+    print(f"running: {cmd}", file=sys.stderr)
+    run = subprocess.run(cmd, shell=True, cwd=ROOT, capture_output=True, text=True)
+    if run.returncode != 0:
+        print(run.stdout + run.stderr, file=sys.stderr)
+        print(
+            f"bench/report.py: '{cmd}' failed (exit {run.returncode}); docs/benchmarks.md not written", file=sys.stderr
+        )
+        return None
+    lines = [ln for ln in run.stdout.splitlines() if ln.strip()]
+    return [f"## {title}", "", f"`{cmd}`", "", text, "", "```", *lines, "```"]
+
+
+def update(titles: list[str]) -> int:
+    """Re-run the sections called ``titles`` and replace them in
+    docs/benchmarks.md, with the machine line of this run."""
+    known = {t for t, _, _ in SECTIONS}
+    if unknown := [t for t in titles if t not in known]:
+        print(f"bench/report.py: no section {unknown}; sections: {sorted(known)}", file=sys.stderr)
+        return 2
+    with open(OUT, encoding="utf-8") as f:
+        doc = f.read()
+    for title, cmd, text in SECTIONS:
+        if title not in titles:
+            continue
+        body = run_section(title, cmd, text)
+        if body is None:
+            return 1
+        head = f"## {title}\n"
+        start = doc.index(head)
+        end = doc.find("\n## ", start + len(head))
+        end = len(doc) if end < 0 else end + 1
+        doc = doc[:start] + "\n".join(body) + "\n" + ("\n" if end < len(doc) else "") + doc[end:]
+    lines = doc.split("\n")
+    lines = [
+        f"Machine: {machine()} (sections {', '.join(titles)}; the others as before)."
+        if ln.startswith("Machine: ")
+        else ln
+        for ln in lines
+    ]
+    with open(OUT, "w", encoding="utf-8") as f:
+        f.write("\n".join(lines))
+    print(f"updated {OUT}", file=sys.stderr)
     return 0
 
 

@@ -1,11 +1,13 @@
 //! The spline through N knots, one thread: from scratch and warm (one knot
-//! moved, `solve_spline_from`), next to libspiro (the `spiro` crate, a
-//! translation of Levien's C library: `setup_path` + `solve_spiro`, the
-//! solve without the Bézier output) on the same knots with G2 (`c`) points
-//! as the spline (the crate panics on G4 `o` points), best of 5.
-//! Run: `cargo bench -p truespline-solvers --bench spline`.
+//! moved, `solve_spline_from`), next to libspiro on the same knots with G2
+//! (`c`) points, `{` `}` open ends: the C library FontForge and Inkscape
+//! link (Debian's libspiro1, `run_spiro`: set-up and solve, without the
+//! Bézier output), loaded at run time, and the `spiro` crate, its Rust
+//! translation (`setup_path` + `solve_spiro`; it panics on G4 `o` points).
+//! Best of 5. Run: `cargo bench -p truespline-solvers --bench spline`.
 
 use spiro::{setup_path, solve_spiro, SpiroCP};
+use std::ffi::{c_char, c_int, c_void};
 use std::hint::black_box;
 use std::time::Instant;
 use truespline_solvers::{solve_spline, solve_spline_from, Model, SplineProblem, Status};
@@ -27,6 +29,48 @@ fn knots(n: usize, closed: bool) -> Vec<[f64; 2]> {
         .collect()
 }
 
+/// libspiro's control point (`spiro_cp` of spiroentrypoints.h).
+#[repr(C)]
+struct CSpiroCp {
+    x: f64,
+    y: f64,
+    ty: c_char,
+}
+
+/// `run_spiro` and `free_spiro` of the C library.
+struct LibSpiro {
+    run: unsafe extern "C" fn(*const CSpiroCp, c_int) -> *mut c_void,
+    free: unsafe extern "C" fn(*mut c_void),
+    _lib: libloading::Library,
+}
+
+impl LibSpiro {
+    /// Debian's libspiro1 (`make libspiro` installs it), if installed.
+    fn load() -> Option<Self> {
+        // SAFETY: loading a C library runs its initialisers; libspiro has none
+        // beyond the C runtime's, and the two symbols have these signatures.
+        unsafe {
+            let lib = libloading::Library::new("libspiro.so.1").ok()?;
+            let run = *lib.get(b"run_spiro\0").ok()?;
+            let free = *lib.get(b"free_spiro\0").ok()?;
+            Some(LibSpiro { run, free, _lib: lib })
+        }
+    }
+    /// One `run_spiro` of `cps` (segments freed); whether it solved.
+    fn solve(&self, cps: &[CSpiroCp]) -> bool {
+        // SAFETY: `cps` is a valid array of `cps.len()` points; the result is
+        // freed once, by the library's own `free_spiro`.
+        unsafe {
+            let segs = (self.run)(cps.as_ptr(), cps.len() as c_int);
+            let ok = !segs.is_null();
+            if ok {
+                (self.free)(segs);
+            }
+            ok
+        }
+    }
+}
+
 /// Seconds per call, best of 5 runs of `reps` calls.
 fn best(reps: usize, f: &mut dyn FnMut()) -> f64 {
     (0..5)
@@ -41,9 +85,22 @@ fn best(reps: usize, f: &mut dyn FnMut()) -> f64 {
 }
 
 fn main() {
+    let c = LibSpiro::load();
+    if c.is_none() {
+        eprintln!("libspiro.so.1 not found (`make libspiro` installs Debian's libspiro1): its columns are NaN");
+    }
     println!(
-        "{:<7} {:>6} {:>13} {:>13} {:>13} {:>11} {:>11} {:>11}",
-        "spline", "knots", "cold µs/knot", "warm µs/knot", "spiro µs/knot", "cold ms", "warm ms", "spiro ms"
+        "{:<7} {:>6} {:>12} {:>12} {:>12} {:>12} {:>8} {:>8} {:>9} {:>9}",
+        "spline",
+        "knots",
+        "cold µs/knot",
+        "warm µs/knot",
+        "C spiro µs/k",
+        "crate µs/k",
+        "cold/C",
+        "warm/C",
+        "cold ms",
+        "C ms"
     );
     for closed in [false, true] {
         for n in [10usize, 100, 1000, 10_000] {
@@ -75,22 +132,31 @@ fn main() {
                     SpiroCP { x: k[0], y: k[1], ty }
                 })
                 .collect();
-            let spiro = best(reps, &mut || {
+            let crate_spiro = best(reps, &mut || {
                 let mut segs = setup_path(black_box(&cps));
                 solve_spiro(&mut segs);
                 black_box(segs);
             });
+            let ccps: Vec<CSpiroCp> = cps.iter().map(|p| CSpiroCp { x: p.x, y: p.y, ty: p.ty as c_char }).collect();
+            let c_spiro = c.as_ref().map_or(f64::NAN, |lib| {
+                assert!(lib.solve(&ccps), "libspiro solves the knots");
+                best(reps, &mut || {
+                    black_box(lib.solve(black_box(&ccps)));
+                })
+            });
             let per = |t: f64| t / n as f64 * 1e6;
             println!(
-                "{:<7} {:>6} {:>13.2} {:>13.2} {:>13.2} {:>11.3} {:>11.3} {:>11.3}",
+                "{:<7} {:>6} {:>12.2} {:>12.2} {:>12.2} {:>12.2} {:>8.2} {:>8.2} {:>9.3} {:>9.3}",
                 if closed { "closed" } else { "open" },
                 n,
                 per(cold),
                 per(warm),
-                per(spiro),
+                per(c_spiro),
+                per(crate_spiro),
+                cold / c_spiro,
+                warm / c_spiro,
                 cold * 1e3,
-                warm * 1e3,
-                spiro * 1e3
+                c_spiro * 1e3
             );
         }
     }
