@@ -142,3 +142,21 @@ def test_bad_calls(curve):
         curve.to_svg_path(0.0)
     with pytest.raises(ValueError, match="0 <= a <= b <= length"):
         curve.subsegment(1.0, 9.0)
+
+
+def test_query_defaults_are_the_published_ones():
+    """The defaults a call leaves out are ``DEFAULTS``' values (written once, in Rust)."""
+    c = ts.Elastica(0.0, 0.0, 1.0, 2.0)
+    sp = ts.spline([[0, 0], [1, 1], [2, 0]])
+    for curve in (c, sp):
+        base, tips = curve.curvature_comb()
+        assert base.shape == tips.shape == (ts.DEFAULTS["comb_samples"], 2)
+        # A point off the curve by the normal: taken as on it just inside the
+        # default distance, refused just outside.
+        s = 0.37 * curve.length
+        (x, y), th = curve.point(s), float(curve.theta(s))
+        n = np.array([-math.sin(th), math.cos(th)])
+        tol = ts.DEFAULTS["on_curve_tol"] * max(curve.length, 1.0)
+        assert abs(curve.s_at_point(tuple(np.array([x, y]) + 0.5 * tol * n)) - s) < 1e-6
+        with pytest.raises(ts.OutOfRangeError, match="from the curve"):
+            curve.s_at_point(tuple(np.array([x, y]) + 2.0 * tol * n))

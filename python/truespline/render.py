@@ -158,7 +158,7 @@ def plot(curve: Any, ax: Any = None, knots: bool = True, comb: float = 0.0, **st
         k = curve.knots
         ax.plot(k[:, 0], k[:, 1], "o", color=line.get_color(), ms=4)
     if comb:
-        base, tips = curve.curvature_comb(200, comb)
+        base, tips = curve.curvature_comb(int(DEFAULTS["comb_samples"]), comb)
         for b, t in zip(base, tips):
             ax.plot([b[0], t[0]], [b[1], t[1]], color="0.6", lw=0.6)
         ax.plot(tips[:, 0], tips[:, 1], color="0.4", lw=0.8)

@@ -10,10 +10,20 @@ use rayon::prelude::*;
 use truespline_core::{ArcLengthCurve, Error};
 use truespline_geometry::{nearest, CurvatureBounds};
 
-/// The default tolerance of a query: `1e-12` of the size of the problem
-/// (the curve's length and the point's distance from the origin).
+/// Default tolerance of a nearest-point query, relative to the size of
+/// the problem (the curve's length and the point's distance from the origin).
+pub(crate) const NEAREST_TOL: f64 = 1e-12;
+/// Default tolerance of intersections, relative to the curves' length.
+pub(crate) const MEET_TOL: f64 = 1e-10;
+/// Default distance within which `s_at_point` takes a point as on the
+/// curve, relative to its length.
+pub(crate) const ON_CURVE_TOL: f64 = 1e-9;
+/// Default number of teeth of a curvature comb.
+pub(crate) const COMB_SAMPLES: usize = 200;
+
+/// The default tolerance of a query: [`NEAREST_TOL`] of the size of the problem.
 fn tolerance<C: ArcLengthCurve>(curve: &C, p: [f64; 2], tol: Option<f64>) -> f64 {
-    tol.unwrap_or_else(|| 1e-12 * curve.length().max(p[0].hypot(p[1])).max(1.0))
+    tol.unwrap_or_else(|| NEAREST_TOL * curve.length().max(p[0].hypot(p[1])).max(1.0))
 }
 
 /// `(s, distance, (x, y))` of the nearest point of `curve` to `point`.
@@ -73,9 +83,9 @@ fn hits(v: Vec<truespline_geometry::Hit>) -> Hits {
     v.into_iter().map(|h| (h.s, h.t, (h.point[0], h.point[1]))).collect()
 }
 
-/// The default tolerance of intersections: 1e-10 of the curves' size.
+/// The default tolerance of intersections: [`MEET_TOL`] of the curves' size.
 fn meet_tol(size: f64, tol: Option<f64>) -> f64 {
-    tol.unwrap_or(1e-10 * size.max(1.0))
+    tol.unwrap_or(MEET_TOL * size.max(1.0))
 }
 
 /// Every intersection of `curve` with the line through `point` along `direction`.
@@ -119,7 +129,7 @@ pub(crate) fn s_at<C: ArcLengthCurve + Sync>(
     tol: Option<f64>,
 ) -> PyResult<f64> {
     let (s, d, _) = nearest_point(py, curve, b, point, None)?;
-    let tol = tol.unwrap_or(1e-9 * curve.length().max(1.0));
+    let tol = tol.unwrap_or(ON_CURVE_TOL * curve.length().max(1.0));
     if d > tol {
         return Err(crate::errors::out_of_range(format!(
             "point ({}, {}) is {d:.3e} from the curve: expected a point on it (within tol = {tol:.3e})",

@@ -46,6 +46,10 @@ fn defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("spline_sigma", truespline_solvers::SPLINE_SIGMA)?;
     d.set_item("bezier_tol", truespline_output::BEZIER_TOL)?;
+    d.set_item("nearest_tol", geometry::NEAREST_TOL)?;
+    d.set_item("intersection_tol", geometry::MEET_TOL)?;
+    d.set_item("on_curve_tol", geometry::ON_CURVE_TOL)?;
+    d.set_item("comb_samples", geometry::COMB_SAMPLES)?;
     Ok(d)
 }
 

@@ -301,7 +301,7 @@ impl PyCurve {
         n: Option<&Bound<'py, PyAny>>,
         scale: Real,
     ) -> PyResult<(Bound<'py, PyArrayDyn<f64>>, Bound<'py, PyArrayDyn<f64>>)> {
-        let n = n.map_or(Ok(200), |n| size(n, "n"))?;
+        let n = n.map_or(Ok(g::COMB_SAMPLES), |n| size(n, "n"))?;
         let states = on_shape!(&self.shape, c => c.sample(n)).map_err(py_err)?;
         g::comb(py, &states, scale.0)
     }
