@@ -106,6 +106,14 @@ SECTIONS = [
         "at 100 knots.",
     ),
     (
+        "Worst cases",
+        f"{PY} bench/bench_worst.py",
+        "The slowest case of each public call that the robustness campaigns found (DXF polylines of extreme "
+        "curves, overlapping curves' intersections, splines through 10⁴–3·10⁴ random-walk knots, the longest "
+        "trajectories, 64-period fixed-length and tension solves, huge offsets): one run each, the time to the "
+        "answer or the refusal and what it was. Goal: every refusal within 2 s, every answer within seconds.",
+    ),
+    (
         "The spline's energy next to Spiro",
         f"{PY} bench/spline_vs_spiro.py",
         "∫κ² of the MEC and L·∫κ² of the scale-invariant spline next to libspiro's curve (Debian's libspiro1, G2 "
@@ -221,17 +229,25 @@ def update(titles: list[str]) -> int:
         if body is None:
             return 1
         head = f"## {title}\n"
-        start = doc.index(head)
-        end = doc.find("\n## ", start + len(head))
-        end = len(doc) if end < 0 else end + 1
+        start = doc.find(head)
+        if start < 0:
+            # A new section: before the next one the file has, else at the end.
+            later = [t for t, _, _ in SECTIONS[[t for t, _, _ in SECTIONS].index(title) + 1 :]]
+            start = next((doc.index(f"## {t}\n") for t in later if f"## {t}\n" in doc), len(doc))
+            end = start
+        else:
+            end = doc.find("\n## ", start + len(head))
+            end = len(doc) if end < 0 else end + 1
         doc = doc[:start] + "\n".join(body) + "\n" + ("\n" if end < len(doc) else "") + doc[end:]
     lines = doc.split("\n")
-    lines = [
-        f"Machine: {machine()} (sections {', '.join(titles)}; the others as before)."
-        if ln.startswith("Machine: ")
-        else ln
-        for ln in lines
-    ]
+    # Sections re-run on this machine since the last full run accumulate.
+    for i, ln in enumerate(lines):
+        if ln.startswith("Machine: "):
+            before = (
+                ln.split(" (sections ", 1)[1].split("; the others", 1)[0].split(", ") if " (sections " in ln else []
+            )
+            rerun = [t for t, _, _ in SECTIONS if t in titles or t in before]
+            lines[i] = f"Machine: {machine()} (sections {', '.join(rerun)}; the others as before)."
     with open(OUT, "w", encoding="utf-8") as f:
         f.write("\n".join(lines))
     print(f"updated {OUT}", file=sys.stderr)
