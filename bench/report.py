@@ -240,14 +240,13 @@ def update(titles: list[str]) -> int:
             end = len(doc) if end < 0 else end + 1
         doc = doc[:start] + "\n".join(body) + "\n" + ("\n" if end < len(doc) else "") + doc[end:]
     lines = doc.split("\n")
-    # Sections re-run on this machine since the last full run accumulate.
+    # Sections re-run since the last full run accumulate in the machine line.
+    mark, end = " (re-run: ", ". The others as before.)"
     for i, ln in enumerate(lines):
         if ln.startswith("Machine: "):
-            before = (
-                ln.split(" (sections ", 1)[1].split("; the others", 1)[0].split(", ") if " (sections " in ln else []
-            )
+            before = ln.split(mark, 1)[1].split(end, 1)[0].split("; ") if mark in ln else []
             rerun = [t for t, _, _ in SECTIONS if t in titles or t in before]
-            lines[i] = f"Machine: {machine()} (sections {', '.join(rerun)}; the others as before)."
+            lines[i] = f"Machine: {machine()}{mark}{'; '.join(rerun)}{end}"
     with open(OUT, "w", encoding="utf-8") as f:
         f.write("\n".join(lines))
     print(f"updated {OUT}", file=sys.stderr)
