@@ -13,7 +13,7 @@ STAMP  := $(VENV)/.deps-stamp
 BUILT  := $(VENV)/.built-stamp
 SOURCES := $(shell find crates python -name '*.rs' -o -name '*.py' -o -name 'Cargo.toml' 2>/dev/null) Cargo.toml pyproject.toml
 
-.PHONY: all build demo test test-full test-rust test-python chromium inkscape screenshots bench lint docs clean libspiro fuzz
+.PHONY: all build wheel demo test test-full test-rust test-python chromium inkscape screenshots bench lint docs clean libspiro fuzz
 
 all: build
 
@@ -31,6 +31,10 @@ $(BUILT): $(STAMP) $(SOURCES)
 	touch $@
 
 build: $(BUILT)
+
+# A wheel to install elsewhere: dist/truespline-*.whl (abi3, CPython >= 3.9).
+wheel: $(STAMP)
+	$(VENV)/bin/maturin build --release --quiet --out dist
 
 demo: build libspiro
 	mkdir -p build
@@ -107,4 +111,4 @@ bench: build libspiro
 	$(PY) bench/report.py
 
 clean:
-	rm -rf $(VENV) build target
+	rm -rf $(VENV) build target dist
