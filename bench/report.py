@@ -222,7 +222,7 @@ def update(titles: list[str]) -> int:
         return 2
     with open(OUT, encoding="utf-8") as f:
         doc = f.read()
-    for title, cmd, text in SECTIONS:
+    for k, (title, cmd, text) in enumerate(SECTIONS):
         if title not in titles:
             continue
         body = run_section(title, cmd, text)
@@ -232,21 +232,20 @@ def update(titles: list[str]) -> int:
         start = doc.find(head)
         if start < 0:
             # A new section: before the next one the file has, else at the end.
-            later = [t for t, _, _ in SECTIONS[[t for t, _, _ in SECTIONS].index(title) + 1 :]]
-            start = next((doc.index(f"## {t}\n") for t in later if f"## {t}\n" in doc), len(doc))
-            end = start
+            heads = (f"## {t}\n" for t, _, _ in SECTIONS[k + 1 :])
+            start = stop = next((doc.index(h) for h in heads if h in doc), len(doc))
         else:
-            end = doc.find("\n## ", start + len(head))
-            end = len(doc) if end < 0 else end + 1
-        doc = doc[:start] + "\n".join(body) + "\n" + ("\n" if end < len(doc) else "") + doc[end:]
+            stop = doc.find("\n## ", start + len(head))
+            stop = len(doc) if stop < 0 else stop + 1
+        doc = doc[:start] + "\n".join(body) + "\n" + ("\n" if stop < len(doc) else "") + doc[stop:]
     lines = doc.split("\n")
     # Sections re-run since the last full run accumulate in the machine line.
-    mark, end = " (re-run: ", ". The others as before.)"
+    mark, tail = " (re-run: ", ". The others as before.)"
     for i, ln in enumerate(lines):
         if ln.startswith("Machine: "):
-            before = ln.split(mark, 1)[1].split(end, 1)[0].split("; ") if mark in ln else []
+            before = ln.split(mark, 1)[1].split(tail, 1)[0].split("; ") if mark in ln else []
             rerun = [t for t, _, _ in SECTIONS if t in titles or t in before]
-            lines[i] = f"Machine: {machine()}{mark}{'; '.join(rerun)}{end}"
+            lines[i] = f"Machine: {machine()}{mark}{'; '.join(rerun)}{tail}"
     with open(OUT, "w", encoding="utf-8") as f:
         f.write("\n".join(lines))
     print(f"updated {OUT}", file=sys.stderr)
