@@ -442,10 +442,13 @@ const MAX_SIGMA_STEPS: usize = 60;
 /// The scale-invariant or fixed-length minimum from the tension minima
 /// along σ: `h(σ) = σ − B/L` (scale-invariant) or `L − L(σ)` (fixed
 /// length), both rising with σ, bracketed by factors of 4 from `start`'s σ
-/// and narrowed by the Illinois rule to `|h| ≤ 1e-7`, then converged by the
-/// global Newton with the side equation and checked by the model's own
-/// stability verdict. Fixed length beyond the σ ≥ 0 tension minima
-/// (longer than the least-σ one found) is continued along the length.
+/// and narrowed by the Illinois rule in `asinh(σ/σ_min)` (log σ on either
+/// side of 0) to `|h| ≤ 1e-7`, then converged by the global Newton with the
+/// side equation and checked by the model's own stability verdict. A fixed
+/// length longer than the σ > 0 tension minima reach is a compressed
+/// strip: the bracket goes on through negative σ ([`next_sigma`]), the
+/// descents following the local minima there; where that fails, the least-σ
+/// minimum is continued along the length.
 fn along_sigma(
     lay: &Layout,
     start: State,
@@ -475,8 +478,8 @@ fn along_sigma(
     while (ha > 0.0) == (hb > 0.0) && steps < MAX_SIGMA_STEPS {
         steps += 1;
         let (from, up) = if ha > 0.0 { (&a, false) } else { (&b, true) };
-        let sigma = if up { from.sigma * 4.0 } else { from.sigma / 4.0 };
-        let next = if (1e-8..=1e8).contains(&sigma) { at(sigma, from, memo, used) } else { None };
+        let next =
+            next_sigma(from.sigma, up, matches!(side, Side::Length(_))).and_then(|sigma| at(sigma, from, memo, used));
         let Some((s, v)) = next else {
             // Fixed length longer than σ's reach: continue along the length.
             let Side::Length(total) = side else { return None };
@@ -503,11 +506,12 @@ fn along_sigma(
     let mut best = if ha.abs() < hb.abs() { a.clone() } else { b.clone() };
     while steps < MAX_SIGMA_STEPS && ha.abs().min(hb.abs()) > 1e-7 {
         steps += 1;
-        let (la, lb) = (a.sigma.ln(), b.sigma.ln());
+        let (la, lb) = (to_line(a.sigma), to_line(b.sigma));
         let (wa, wb) = (if side_a >= 2 { 0.5 } else { 1.0 }, if side_b >= 2 { 0.5 } else { 1.0 });
         let t = (wb * hb * la - wa * ha * lb) / (wb * hb - wa * ha);
-        let sigma = if t.is_finite() && t > la.min(lb) && t < la.max(lb) { t.exp() } else { (0.5 * (la + lb)).exp() };
-        let from = if (sigma.ln() - la).abs() < (sigma.ln() - lb).abs() { a.clone() } else { b.clone() };
+        let t = if t.is_finite() && t > la.min(lb) && t < la.max(lb) { t } else { 0.5 * (la + lb) };
+        let sigma = from_line(t);
+        let from = if (t - la).abs() < (t - lb).abs() { a.clone() } else { b.clone() };
         let Some((s, v)) = at(sigma, &from, memo, used) else { break };
         if v <= 0.0 {
             (a, ha, side_a, side_b) = (s.clone(), v, 0, side_b + 1);
@@ -521,6 +525,39 @@ fn along_sigma(
     let (it, good, _) = newton(lay, &mut best, side, MAX_NEWTON, memo);
     *used += it;
     (good && stability(lay, &best, model, memo) == Some(true)).then_some(best)
+}
+
+/// The least |σ| of [`along_sigma`]'s bracket, and the most.
+const SIGMA_MIN: f64 = 1e-8;
+const SIGMA_MAX: f64 = 1e8;
+/// The first negative σ tried below [`SIGMA_MIN`] (unit mean chord: the
+/// strip's compression at which a segment of unit chord starts to buckle
+/// is of order π²).
+const SIGMA_FIRST_NEGATIVE: f64 = -1.0 / 64.0;
+
+/// The next σ of the bracket from `sigma`: ×4 or ÷4 away from or towards
+/// 0, through 0 to negative σ where `negative` (fixed length), `None`
+/// beyond [`SIGMA_MIN`] … [`SIGMA_MAX`].
+fn next_sigma(sigma: f64, up: bool, negative: bool) -> Option<f64> {
+    let next = match (up, sigma > 0.0) {
+        (true, true) => sigma * 4.0,
+        (false, true) if sigma / 4.0 >= SIGMA_MIN => sigma / 4.0,
+        (false, true) => SIGMA_FIRST_NEGATIVE,
+        (false, false) => sigma * 4.0,
+        (true, false) if sigma / 4.0 <= SIGMA_FIRST_NEGATIVE => sigma / 4.0,
+        (true, false) => SIGMA_MIN,
+    };
+    (next.abs() <= SIGMA_MAX && (next > 0.0 || negative)).then_some(next)
+}
+
+/// σ on a line where the bracket's steps are even: `asinh(σ/σ_min)`, the
+/// logarithm of |σ| on either side of 0.
+fn to_line(sigma: f64) -> f64 {
+    (sigma / SIGMA_MIN).asinh()
+}
+
+fn from_line(t: f64) -> f64 {
+    t.sinh() * SIGMA_MIN
 }
 
 /// The side equation of the problem's energy.

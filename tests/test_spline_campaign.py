@@ -1,0 +1,169 @@
+"""The spline is the least-energy minimum: random knot sets (3–30 knots, open
+and closed, gentle to zigzag, random spacing, every energy) against an
+independent discretised minimisation (tests/discrete_spline.py: polylines
+of M = 400 links per segment, knot angles free, L-BFGS-B from 8 starts, the
+least minimum refined at 800 and 1600 links and extrapolated, Richardson
+on a/M + b/M²).
+
+Where the discretisation finds a minimum, the spline must be stable and its
+energy within 1e-6 (relative) of that minimum or below it. The
+discretisation's error after extrapolation is below 1e-8 relative on the
+cases checked by hand (the six knots of issue 24: 1.5e-10 under tension,
+6e-10 at a total length), so 1e-6 leaves the margin for the L-BFGS-B stop.
+
+`make test` runs three sets, `make test-full` 40; the whole campaign:
+
+    .venv/bin/python tests/test_spline_campaign.py --sets 2000 --out build/spline_campaign.jsonl
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import time
+
+import numpy as np
+import pytest
+
+import truespline as ts
+from discrete_spline import InnerFailure, Problem, minimise
+from sizes import FULL
+
+MODELS = ("tension", "length", "scale_invariant", "free")
+# Links per segment of the discretisation and its two refinements.
+LINKS = (400, 800, 1600)
+STARTS = 8
+# Relative margin of the energy comparison (see the module doc).
+REL = 1e-6
+
+
+def knot_set(seed: int):
+    """Knots and energy of campaign case `seed`: n in 3–30, open or closed,
+    turn between chords of standard deviation 0.1–2 rad (gentle to
+    zigzag), chords of random length (ratio up to about 5), the model
+    cycling through MODELS; σ from 0.1 to 10 per squared mean chord, a
+    total length 1.05–1.6 times the polygon's."""
+    rng = np.random.default_rng([20261224, seed])
+    model = MODELS[seed % len(MODELS)]
+    closed = bool(rng.integers(2))
+    n = int(rng.integers(3, 31))
+    zig = 10 ** rng.uniform(-1, math.log10(2))
+    if closed:
+        # A star-shaped loop: angles with random gaps, radii alternating by zig.
+        gaps = rng.uniform(0.4, 1.6, n)
+        t = np.cumsum(gaps) / gaps.sum() * 2 * math.pi
+        r = 1 + 0.15 * np.tanh(zig) * rng.choice([-1, 1]) * (-1) ** np.arange(n) + rng.normal(0, 0.05, n)
+        pts = np.c_[r * np.cos(t), r * np.sin(t)]
+    else:
+        step = np.exp(rng.uniform(-0.8, 0.8, n - 1))
+        heading = np.cumsum(np.r_[0.0, rng.normal(0, zig, n - 2)])
+        pts = np.r_[[[0.0, 0.0]], np.cumsum(np.c_[step * np.cos(heading), step * np.sin(heading)], axis=0)]
+    chords = np.hypot(*np.diff(np.r_[pts, pts[:1]] if closed else pts, axis=0).T)
+    kw = {}
+    if model == "tension":
+        kw["sigma"] = float(10 ** rng.uniform(-1, 1) / np.mean(chords) ** 2)
+    elif model == "length":
+        kw["total_length"] = float(chords.sum() * rng.uniform(1.05, 1.6))
+    return pts, closed, model, kw
+
+
+def discrete_minimum(pts, closed, model, kw, tangents, seed):
+    """The least discrete minimum from the starts, extrapolated; with the
+    count of starts that reached a minimum."""
+    problem = Problem(pts, closed, model, **kw)
+    rng = np.random.default_rng(seed)
+    best = None
+    reached = 0
+    for theta0 in problem.starts(rng, tangents, STARTS):
+        try:
+            e, x, _, is_min = minimise(problem, theta0, LINKS[0])
+        except InnerFailure:
+            continue
+        if is_min:
+            reached += 1
+            if best is None or e < best[0]:
+                best = (e, x)
+    if best is None:
+        return None, 0
+    n = len(pts)
+    energies = [best[0]]
+    for m in LINKS[1:]:
+        x = best[1]
+        extra = x[n] if model == "scale_invariant" else (x[n:] if model == "length" else None)
+        e, _, _, is_min = minimise(problem, x[:n], m, extra)
+        assert is_min, f"the refinement at M = {m} left the minimum"
+        energies.append(e)
+    e1, e2, e4 = energies
+    return (8 * e4 - 6 * e2 + e1) / 3, reached
+
+
+def check(seed: int) -> dict:
+    """One campaign case: the spline's answer against the discrete minimum."""
+    pts, closed, model, kw = knot_set(seed)
+    t = time.perf_counter()
+    sp = ts.spline(pts, closed=closed, energy=model, **kw)
+    own = sp.objective if sp.status == "ok" and sp.stable else None
+    tangents = np.asarray(sp.tangents) if len(sp.segments) else None
+    e_inf, reached = discrete_minimum(pts, closed, model, kw, tangents, seed)
+    return {
+        "seed": seed,
+        "knots": len(pts),
+        "closed": closed,
+        "model": model,
+        **kw,
+        "status": sp.status,
+        "stable": sp.stable,
+        "alternative": sp.alternative,
+        "spline": own,
+        "discrete": None if e_inf is None else float(e_inf),
+        "starts_at_minimum": reached,
+        "ok": bool(e_inf is None or (own is not None and own <= e_inf * (1 + REL))),
+        "seconds": round(time.perf_counter() - t, 2),
+    }
+
+
+# make test: one fast case of tension, scale-invariant and free length
+# (the length cases take 10–60 s); make test-full: the first 40.
+SEEDS = range(40) if FULL else (0, 2, 7)
+
+
+@pytest.mark.campaign
+@pytest.mark.parametrize("seed", SEEDS)
+def test_spline_is_the_least_minimum_the_discretisation_finds(seed):
+    r = check(seed)
+    assert r["ok"], r
+    if r["model"] != "free":
+        # Tension, a total length and the scale-invariant energy have
+        # minimisers through knots in general position.
+        assert r["discrete"] is not None and r["spline"] is not None, r
+
+
+def test_a_long_total_length_is_a_compressed_minimum():
+    """Campaign case 9: four open knots, a total length 1.29 times the
+    polygon's. The minimum is a compressed strip (σ = −2.99, the
+    discretisation's dE/dℓ = 2.99 on every segment); the search once ended
+    at the stationary point the continuation along the length reached,
+    ∫κ² = 30.98, a saddle ("no_stable_minimizer")."""
+    r = check(9)
+    assert r["ok"] and r["spline"] is not None and r["discrete"] is not None, r
+    pts, closed, model, kw = knot_set(9)
+    assert ts.spline(pts, closed=closed, energy=model, **kw).sigma < -2.9
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sets", type=int, default=2000)
+    ap.add_argument("--first", type=int, default=0)
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    with open(a.out, "a") as f:
+        for seed in range(a.first, a.first + a.sets):
+            r = check(seed)
+            f.write(json.dumps(r) + "\n")
+            f.flush()
+            print(json.dumps(r), flush=True)
+
+
+if __name__ == "__main__":
+    main()
