@@ -413,3 +413,35 @@ def test_high_tension_failure_names_the_tension_and_a_tension_that_works():
     assert f"sigma below {60 / h**2:.6f}" in sp.message
     ok = ts.spline(pts, sigma=0.9 * 60 / h**2)
     assert ok.status == "ok" and ok.stable is True
+
+
+def random_walk(n, seed):
+    a = np.random.default_rng(seed).uniform(0, 2 * np.pi, n)
+    return np.cumsum(np.c_[np.cos(a), np.sin(a)], axis=0)
+
+
+@pytest.mark.campaign
+def test_the_search_stops_at_its_work_budget():
+    # A 30,000-knot random walk: the direct Newton finds no minimum and the
+    # descents would take minutes (170 s); the search stops once iterations
+    # × segments reach LIMITS["spline_work"] (a descent finishes its step,
+    # the direct Newton of at most 2 × 60 iterations always runs) and says so.
+    budget = ts.LIMITS["spline_work"]
+    pts = random_walk(size(1_000, 30_000), 3)
+    sp = ts.spline(pts)
+    segments = len(pts) - 1
+    if size(0, 1):
+        assert "LIMITS['spline_work'] = %d" % budget in sp.message, sp.message
+        assert budget <= sp.iterations * segments <= budget + 2 * 60 * segments, sp.iterations
+    # Under the budget: the search ran to its end, and the message has no word of it.
+    if sp.iterations * segments < budget:
+        assert "spline_work" not in sp.message
+
+
+def test_a_spent_budget_survives_pickling_and_is_named():
+    sp = ts.spline(SIX)
+    state = sp.__reduce__()[1]
+    spent = ts._core._spline_from_state(*state[:-1], True)
+    assert "LIMITS['spline_work']" in spent.message and "lower energy may exist" in spent.message
+    assert "spline_work" in pickle.loads(pickle.dumps(spent)).message
+    assert "spline_work" not in sp.message

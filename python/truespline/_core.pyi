@@ -340,4 +340,5 @@ def _spline_from_state(
     switched: bool = False,
     alternative: Optional[str] = None,
     fit: Optional[Tuple[float, list[Tuple[float, float, float]], int, int]] = None,
+    budget_spent: bool = False,
 ) -> Spline: ...

@@ -37,6 +37,7 @@ fn limits(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("max_samples", truespline_core::MAX_SAMPLES)?;
     d.set_item("max_barrier_exponent", MAX_BARRIER_EXPONENT)?;
     d.set_item("max_knots", truespline_solvers::MAX_KNOTS)?;
+    d.set_item("spline_work", truespline_solvers::SPLINE_WORK)?;
     d.set_item("max_fit_points", truespline_fit::MAX_TRACK_POINTS)?;
     Ok(d)
 }

@@ -221,6 +221,7 @@ impl PySpline {
                     f.pieces.iter().map(|p| (p.distance, p.point[0], p.point[1])).collect();
                 (f.error, pieces, f.source_pieces, f.solves)
             }),
+            s.budget_spent,
         )
             .into_pyobject(py)?;
         Ok((f, args))

@@ -116,7 +116,7 @@ type ProblemArgs<'py> = (
 /// iterations, residual, whether it switched minimum and the alternative
 /// model it holds.
 #[pyfunction]
-#[pyo3(name = "_spline_from_state", signature = (args, segments, sigma, stable, status, iterations, residual, switched = false, alternative = None, fit = None))]
+#[pyo3(name = "_spline_from_state", signature = (args, segments, sigma, stable, status, iterations, residual, switched = false, alternative = None, fit = None, budget_spent = false))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn spline_from_state(
     py: Python<'_>,
@@ -130,6 +130,7 @@ pub(crate) fn spline_from_state(
     switched: bool,
     alternative: Option<&str>,
     fit: Option<(f64, Vec<(f64, f64, f64)>, usize, usize)>,
+    budget_spent: bool,
 ) -> PyResult<Py<PySpline>> {
     let (points, closed, tangents, corners, energy, sigma_given, total_length) = args;
     let problem = problem(
@@ -162,6 +163,7 @@ pub(crate) fn spline_from_state(
         residual,
         switched,
         alternative,
+        budget_spent,
         warm: Default::default(),
         index: Default::default(),
     };

@@ -49,7 +49,7 @@ pub use problem::{solve, Problem, Solution, Solved};
 pub use scale_invariant::{solve_scale_invariant, ScaleInvariantResult};
 pub use spline::{
     solve_spline, solve_spline_from, solve_spline_near, ArcIndex, Spline, SplineProblem, WarmStart, MAX_KNOTS,
-    MAX_NEWTON, SPLINE_SIGMA, SPLINE_TOL,
+    MAX_NEWTON, SPLINE_SIGMA, SPLINE_TOL, SPLINE_WORK,
 };
 pub use stability::{Instability, StationaryCurve, StationaryResult, DEGENERATE};
 pub use tension::{solve_tension, Case, Normalized, TensionResult, RESOLVABLE_TENSION};

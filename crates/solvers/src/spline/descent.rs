@@ -249,6 +249,9 @@ pub(super) fn descend(
     let Some(mut here) = relax(lay, st) else { return false };
     let mut radius = FIRST_RADIUS;
     for _ in 0..MAX_DESCENT {
+        if super::budget_spent(lay, *used) {
+            return false;
+        }
         *used += 1;
         let small = here.moments.iter().all(|m| m.abs() < HANDOVER);
         if small && definite(&here.hessian, 0.0).is_some() {

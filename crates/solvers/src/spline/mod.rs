@@ -102,6 +102,14 @@ pub const SPLINE_SIGMA: f64 = 1.0;
 /// seconds).
 pub const MANY_KNOTS: usize = 20_000;
 
+/// The work budget of one solve, in segment iterations (Newton or descent
+/// iterations times segments; one costs 1–10 µs): past it no further start
+/// of the least-energy search is tried and a descent stops where it is, so
+/// that the search ends within about a minute whatever the knots (a
+/// 30,000-knot random walk took 170 s without it). The direct Newton is
+/// always run to its end. A 10,000-knot random walk needs 5.5·10⁶.
+pub const SPLINE_WORK: usize = 6_000_000;
+
 /// Most Newton iterations of one solve.
 pub const MAX_NEWTON: usize = 60;
 
@@ -387,6 +395,9 @@ fn run(
     }
     let switched = follow;
     for (start, newton_first) in starts {
+        if budget_spent(lay, used) {
+            break;
+        }
         if newton_first {
             let reached = attempt(start.clone(), NEWTON_FIRST, &mut used, &mut res, memo);
             if let Some(d) = reached.filter(|d| stability(lay, d, model, memo) == Some(true)) {
@@ -604,6 +615,7 @@ fn finish(
         residual,
         switched: false,
         alternative: None,
+        budget_spent: budget_spent(lay, iterations),
         warm: WarmStart::default(),
         index: Default::default(),
     };
@@ -659,9 +671,16 @@ fn finish(
         residual,
         switched,
         alternative,
+        budget_spent: budget_spent(lay, iterations),
         warm,
         index: Default::default(),
     }
+}
+
+/// Whether `used` iterations have spent the work budget of a spline with
+/// `lay`'s segments.
+fn budget_spent(lay: &Layout, used: usize) -> bool {
+    used.saturating_mul(lay.segs.len()) >= SPLINE_WORK
 }
 
 /// Relative tolerance of the final check in the caller's frame: positions

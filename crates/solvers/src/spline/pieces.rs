@@ -84,6 +84,7 @@ pub(super) fn solve_by_pieces(p: &SplineProblem) -> Option<Spline> {
         residual: solved.iter().map(|(_, s)| s.residual).fold(0.0, f64::max),
         switched: false,
         alternative: None,
+        budget_spent: solved.iter().any(|(_, s)| s.budget_spent),
         warm: Default::default(),
         index: Default::default(),
     })

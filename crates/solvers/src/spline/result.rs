@@ -4,6 +4,7 @@
 use super::layout::State;
 use super::memo::SegMemo;
 use super::problem::SplineProblem;
+use super::SPLINE_WORK;
 use crate::model::{Model, Status};
 use std::sync::{Arc, OnceLock};
 use truespline_core::{check_sample_count, ArcLengthCurve, CurveState, Elastica, Error};
@@ -37,6 +38,10 @@ pub struct Spline {
     /// free length, where a segment lowers `∫κ²` by growing), and the
     /// segments are `model`'s spline through the same knots instead.
     pub alternative: Option<Model>,
+    /// The search for the least-energy minimum stopped at its work budget
+    /// ([`SPLINE_WORK`](super::SPLINE_WORK)) before every start was tried:
+    /// the answer is the best found by then.
+    pub budget_spent: bool,
     /// What [`solve_spline_from`](super::solve_spline_from) starts from (empty for a spline built
     /// from its parts; not part of its value: `==` ignores it).
     pub warm: WarmStart,
@@ -266,11 +271,20 @@ impl Spline {
         } else {
             ""
         };
+        let budget = if self.budget_spent {
+            format!(
+                "; the search stopped at its work budget (LIMITS['spline_work'] = {SPLINE_WORK} segment \
+                 iterations) before trying every start{}",
+                if self.segments.is_empty() { "" } else { ", so a minimum of lower energy may exist" }
+            )
+        } else {
+            String::new()
+        };
         match (self.status, self.alternative) {
             (_, Some(alt)) => format!(
-                "no {kind} {name} spline through {n} knots is a local minimum: with the length free a segment \
-                 lowers its bending energy by growing a loop, so no curve of least energy exists (Horn; Levien's \
-                 MEC); returned instead: the {} spline through the same knots, a bounded minimum ({} Newton and \
+                "no {kind} {name} spline through {n} knots that is a local minimum was found: with the length \
+                 free a segment can lower its bending energy by growing without bound, so no curve of least \
+                 energy exists (Horn; Levien's MEC); returned instead: the {} spline through the same knots, a bounded minimum ({} Newton and \
                  descent iteration(s))",
                 alt.name(),
                 self.iterations
@@ -282,12 +296,13 @@ impl Spline {
                     None => "stationary; whether it is a local minimum is undecided (degenerate second variation)",
                 };
                 format!(
-                    "{kind} {name} spline through {n} knots in {} Newton and descent iteration(s); {verdict}{switched}",
+                    "{kind} {name} spline through {n} knots in {} Newton and descent iteration(s); \
+                     {verdict}{switched}{budget}",
                     self.iterations
                 )
             }
             (Status::NoStableMinimizer, None) => format!(
-                "the {kind} {name} spline through {n} knots found is stationary but {}: {}",
+                "the {kind} {name} spline through {n} knots found is stationary but {}: {}{budget}",
                 if self.stable.is_none() { "its stability is undecided" } else { "not a strict local minimum" },
                 match self.problem.model {
                     Model::Free => {
@@ -300,7 +315,7 @@ impl Spline {
             (Status::NoSolution, None) => format!(
                 "no {kind} {name} spline was found through these {n} knots: neither Newton's method nor the descent \
                  of the energy from the circle, Catmull-Rom and chord tangents converged in {} iterations (largest \
-                 residual {:.3e} at unit mean chord){}",
+                 residual {:.3e} at unit mean chord){}{budget}",
                 self.iterations,
                 self.residual,
                 match self.problem.model {

@@ -183,6 +183,7 @@ impl Spline {
             residual: self.residual,
             switched: false,
             alternative: None,
+            budget_spent: false,
             warm: Default::default(),
             index: Default::default(),
         })
