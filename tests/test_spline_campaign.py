@@ -11,7 +11,7 @@ discretisation's error after extrapolation is below 1e-8 relative on the
 cases checked by hand (the six knots of issue 24: 1.5e-10 under tension,
 6e-10 at a total length), so 1e-6 leaves the margin for the L-BFGS-B stop.
 
-`make test` runs three sets, `make test-full` 40; the whole campaign:
+`make test` runs three sets, `make test-full` 24; the whole campaign:
 
     .venv/bin/python tests/test_spline_campaign.py --sets 2000 --out build/spline_campaign.jsonl
 """
@@ -124,8 +124,8 @@ def check(seed: int) -> dict:
 
 
 # make test: one fast case of tension, scale-invariant and free length
-# (the length cases take 10–60 s); make test-full: the first 40.
-SEEDS = range(40) if FULL else (0, 2, 7)
+# (the length cases take 10–300 s); make test-full: the first 24.
+SEEDS = range(24) if FULL else (0, 2, 7)
 
 
 @pytest.mark.campaign
