@@ -68,14 +68,14 @@ def knot_set(seed: int):
     return pts, closed, model, kw
 
 
-def discrete_minimum(pts, closed, model, kw, tangents, seed):
-    """The least discrete minimum from the starts, extrapolated; with the
-    count of starts that reached a minimum."""
+def discrete_minimum(pts, closed, model, kw, tangents, seed, starts=STARTS):
+    """The least discrete minimum from `starts` starts, extrapolated; with
+    the count of starts that reached a minimum."""
     problem = Problem(pts, closed, model, **kw)
     rng = np.random.default_rng(seed)
     best = None
     reached = 0
-    for theta0 in problem.starts(rng, tangents, STARTS):
+    for theta0 in problem.starts(rng, tangents, starts):
         try:
             e, x, _, is_min = minimise(problem, theta0, LINKS[0])
         except InnerFailure:
@@ -98,14 +98,14 @@ def discrete_minimum(pts, closed, model, kw, tangents, seed):
     return (8 * e4 - 6 * e2 + e1) / 3, reached
 
 
-def check(seed: int) -> dict:
+def check(seed: int, starts: int = STARTS) -> dict:
     """One campaign case: the spline's answer against the discrete minimum."""
     pts, closed, model, kw = knot_set(seed)
     t = time.perf_counter()
     sp = ts.spline(pts, closed=closed, energy=model, **kw)
     own = sp.objective if sp.status == "ok" and sp.stable else None
     tangents = np.asarray(sp.tangents) if len(sp.segments) else None
-    e_inf, reached = discrete_minimum(pts, closed, model, kw, tangents, seed)
+    e_inf, reached = discrete_minimum(pts, closed, model, kw, tangents, seed, starts)
     return {
         "seed": seed,
         "knots": len(pts),
@@ -144,9 +144,12 @@ def test_a_long_total_length_is_a_compressed_minimum():
     polygon's. The minimum is a compressed strip (σ = −2.99, the
     discretisation's dE/dℓ = 2.99 on every segment); the search once ended
     at the stationary point the continuation along the length reached,
-    ∫κ² = 30.98, a saddle ("no_stable_minimizer")."""
-    r = check(9)
+    ∫κ² = 30.98, a saddle ("no_stable_minimizer"). The discretisation
+    from the spline's own tangents reaches the same minimum (that from
+    Catmull–Rom's tangents does not converge to one here)."""
+    r = check(9, starts=2)
     assert r["ok"] and r["spline"] is not None and r["discrete"] is not None, r
+    assert abs(r["spline"] - r["discrete"]) < REL * r["discrete"], r
     pts, closed, model, kw = knot_set(9)
     assert ts.spline(pts, closed=closed, energy=model, **kw).sigma < -2.9
 
