@@ -154,6 +154,54 @@ def test_a_long_total_length_is_a_compressed_minimum():
     assert ts.spline(pts, closed=closed, energy=model, **kw).sigma < -2.9
 
 
+def drag(seed: int, moves: int = 20) -> list[tuple[float, bool, bool]]:
+    """Campaign case `seed` (free length skipped: it may have no minimum)
+    with one random knot dragged in a random direction by 10⁻³ of the mean
+    chord a move: per move the energy, stable, switched."""
+    pts, closed, model, kw = knot_set(seed)
+    if model == "free":
+        model, kw = "scale_invariant", {}
+    rng = np.random.default_rng([seed, 7])
+    k = int(rng.integers(len(pts)))
+    step = (
+        1e-3
+        * np.mean(np.hypot(*np.diff(pts, axis=0).T))
+        * np.array([math.cos(a := rng.uniform(0, 2 * math.pi)), math.sin(a)])
+    )
+    sp = ts.spline(pts, closed=closed, energy=model, **kw)
+    out = [(sp.objective, sp.stable is True, False)]
+    p = pts[k].copy()
+    for _ in range(moves):
+        p += step
+        sp = sp.moved(k, p[0], p[1])
+        assert sp.status == "ok", sp.message
+        assert sp.switched == ("ceased to be one" in sp.message), sp.message
+        out.append((sp.objective, sp.stable is True, sp.switched))
+    return out
+
+
+@pytest.mark.campaign
+@pytest.mark.parametrize("seed", range(50) if FULL else range(3))
+def test_a_drag_stays_on_its_minimum_unless_it_says_it_switched(seed):
+    """1,000 moves on 50 splines (make test-full; 60 on 3 in make test):
+    every answer a minimum; on the same minimum the energy is a smooth
+    function of the knot's position, so its second difference along the
+    drag is O(move²) — below a tenth of the first differences (move/chord =
+    10⁻³) plus the energy's rounding — where a jump to another minimum
+    would make it of the order of the energy gap."""
+    path = drag(seed)
+    assert all(stable for _, stable, _ in path), path
+    e = np.array([v for v, _, _ in path])
+    switched = np.array([s for _, _, s in path])
+    d1 = np.diff(e)
+    d2 = np.diff(e, 2)
+    for j in range(len(d2)):
+        if switched[j + 1] or switched[j + 2]:
+            continue
+        bound = 0.1 * max(abs(d1[j]), abs(d1[j + 1])) + 1e-10 * abs(e[j + 1])
+        assert abs(d2[j]) <= bound, (j, e[j : j + 3], d2[j], bound)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sets", type=int, default=2000)
