@@ -29,6 +29,7 @@ import pytest
 import truespline as ts
 from discrete_spline import InnerFailure, Problem, minimise
 from sizes import FULL
+from truespline.report import spiro
 
 MODELS = ("tension", "length", "scale_invariant", "free")
 # Links per segment of the discretisation and its two refinements.
@@ -98,12 +99,29 @@ def discrete_minimum(pts, closed, model, kw, tangents, seed, starts=STARTS):
     return (8 * e4 - 6 * e2 + e1) / 3, reached
 
 
+def spiro_energy(pts, closed, model):
+    """libspiro's curve through the knots (Debian's libspiro1): its energy in
+    the scale-invariant (L·∫κ²) or free-length (∫κ²) sense, None where
+    libspiro does not converge or the model is another."""
+    if model not in ("scale_invariant", "free"):
+        return None
+    try:
+        bend, length = spiro.energy(pts, closed)
+    except RuntimeError:
+        return None
+    return bend * length if model == "scale_invariant" else bend
+
+
 def check(seed: int, starts: int = STARTS) -> dict:
-    """One campaign case: the spline's answer against the discrete minimum."""
+    """One campaign case: the spline's answer against the discrete minimum
+    and, for the scale-invariant and free energies, against libspiro's
+    curve (a curve through the same knots: the least energy is not above
+    it)."""
     pts, closed, model, kw = knot_set(seed)
     t = time.perf_counter()
     sp = ts.spline(pts, closed=closed, energy=model, **kw)
     own = sp.objective if sp.status == "ok" and sp.stable else None
+    by_spiro = spiro_energy(pts, closed, model)
     tangents = np.asarray(sp.tangents) if len(sp.segments) else None
     e_inf, reached = discrete_minimum(pts, closed, model, kw, tangents, seed, starts)
     return {
@@ -118,7 +136,11 @@ def check(seed: int, starts: int = STARTS) -> dict:
         "spline": own,
         "discrete": None if e_inf is None else float(e_inf),
         "starts_at_minimum": reached,
+        "spiro": by_spiro,
         "ok": bool(e_inf is None or (own is not None and own <= e_inf * (1 + REL))),
+        # Not above libspiro's curve, where both exist (a local minimum of
+        # the free length may be above it: only the least one need not be).
+        "below_spiro": bool(by_spiro is None or own is None or model == "free" or own <= by_spiro * (1 + 1e-12)),
         "seconds": round(time.perf_counter() - t, 2),
     }
 
@@ -132,7 +154,7 @@ SEEDS = range(24) if FULL else (0, 2, 7)
 @pytest.mark.parametrize("seed", SEEDS)
 def test_spline_is_the_least_minimum_the_discretisation_finds(seed):
     r = check(seed)
-    assert r["ok"], r
+    assert r["ok"] and r["below_spiro"], r
     if r["model"] != "free":
         # Tension, a total length and the scale-invariant energy have
         # minimisers through knots in general position.
