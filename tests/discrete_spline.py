@@ -116,6 +116,12 @@ class Segments:
                 if step < 1e-3:
                     raise
 
+    def start_from(self, a, b, psi, w):
+        """Start from given polylines (ψ per link, w), then solve."""
+        self.a, self.b = np.array(a, float), np.array(b, float)
+        self.psi, self.w = np.array(psi, float), np.array(w, float)
+        self.lam = np.zeros((len(self.d), 2))
+
     def shift(self, a, b):
         """Warm start for new knot angles: the angles blended linearly."""
         t = (np.arange(self.m) + 0.5) / self.m
@@ -306,12 +312,15 @@ class Problem:
     def _relative(self, theta):
         return theta[self.i0] - self.phi + self.wrap_a, theta[self.i1] - self.phi + self.wrap_b
 
-    def _set_wraps(self, theta):
-        """Knot angles measured from each chord in (−π, π] at the start, then
+    def _set_wraps(self, theta, rel=None):
+        """Knot angles measured from each chord: `rel` = (α, β) per segment
+        at `theta` (a curve's own, loops included), else in (−π, π]; then
         followed continuously (a turn of 2π would be a loop)."""
         ra, rb = theta[self.i0] - self.phi, theta[self.i1] - self.phi
-        self.wrap_a = np.remainder(ra + math.pi, TWO_PI) - math.pi - ra
-        self.wrap_b = np.remainder(rb + math.pi, TWO_PI) - math.pi - rb
+        if rel is None:
+            rel = (np.remainder(ra + math.pi, TWO_PI) - math.pi, np.remainder(rb + math.pi, TWO_PI) - math.pi)
+        self.wrap_a = np.asarray(rel[0]) - ra
+        self.wrap_b = np.asarray(rel[1]) - rb
 
     def _unpack(self, x):
         n = len(self.pts)
@@ -404,10 +413,13 @@ class Problem:
         return out[:count]
 
 
-def minimise(problem, theta0, m, extra0=None, segs=None):
-    """L-BFGS-B from knot angles theta0 with M = m links per segment.
-    Returns (energy, x, segments, is_min)."""
-    problem._set_wraps(theta0)
+def minimise(problem, theta0, m, extra0=None, segs=None, rel=None, polylines=None):
+    """L-BFGS-B from knot angles theta0 (relative to the chords `rel`, see
+    `Problem._set_wraps`) with M = m links per segment, the first polylines
+    `polylines` = (ψ, w) if given (else by continuation from straight
+    ones). Returns (energy, x, segments, is_min); the segments' `a`, `b`
+    are the relative angles reached."""
+    problem._set_wraps(theta0, rel)
     n = len(problem.pts)
     if problem.model == "scale_invariant":
         extra = np.array([extra0 if extra0 is not None else -2 * math.log(problem.d.mean())])
@@ -418,7 +430,9 @@ def minimise(problem, theta0, m, extra0=None, segs=None):
     if segs is None:
         segs = Segments(problem.d, m, fixed_w=problem.model == "length")
         a, b = problem._relative(theta0)
-        if problem.model == "length":
+        if polylines is not None:
+            segs.start_from(a, b, *polylines)
+        elif problem.model == "length":
             segs.start(a, b, 0.0, m / problem.lengths(extra)[0])
         else:
             sigma = math.exp(extra[0]) if problem.model == "scale_invariant" else (problem.sigma or 0.0)

@@ -1,7 +1,9 @@
 """The spline is the least-energy minimum: random knot sets (3–30 knots, open
 and closed, gentle to zigzag, random spacing, every energy) against an
 independent discretised minimisation (tests/discrete_spline.py: polylines
-of M = 400 links per segment, knot angles free, L-BFGS-B from 8 starts, the
+of M = 400 links per segment, knot angles free, L-BFGS-B from 8 starts —
+the first the spline's own curve, so that a minimum with a loop is
+reached too —, the
 least minimum refined at 800 and 1600 links and extrapolated, Richardson
 on a/M + b/M²).
 
@@ -11,7 +13,7 @@ discretisation's error after extrapolation is below 1e-8 relative on the
 cases checked by hand (the six knots of issue 24: 1.5e-10 under tension,
 6e-10 at a total length), so 1e-6 leaves the margin for the L-BFGS-B stop.
 
-`make test` runs three sets, `make test-full` 24; the whole campaign:
+`make test` runs three sets, `make test-full` 16; the whole campaign:
 
     .venv/bin/python tests/test_spline_campaign.py --sets 2000 --out build/spline_campaign.jsonl
 """
@@ -69,30 +71,55 @@ def knot_set(seed: int):
     return pts, closed, model, kw
 
 
-def discrete_minimum(pts, closed, model, kw, tangents, seed, starts=STARTS):
-    """The least discrete minimum from `starts` starts, extrapolated; with
-    the count of starts that reached a minimum."""
+def own_start(sp, problem, m):
+    """The spline's own state as a start of the discretisation: its knot
+    angles, each segment's end angles from its chord as the segment has
+    them (a loop kept), σ (scale-invariant) or the segment lengths (total
+    length, as softmax weights), and as first polylines the segments' own
+    angles at the links' midpoints."""
+    segs = sp.segments
+    rel = (np.array([s.start[2] for s in segs]) - problem.phi, np.array([s.end[2] for s in segs]) - problem.phi)
+    lengths = np.array([s.length for s in segs])
+    mid = (np.arange(m) + 0.5) / m
+    psi = np.array([s.theta(mid * s.length) - s.start[2] for s in segs]) + rel[0][:, None]
+    extra = None
+    if problem.model == "scale_invariant":
+        extra = math.log(sp.sigma)
+    elif problem.model == "length":
+        extra = np.log(np.maximum(lengths - problem.d, 1e-12))
+    return np.asarray(sp.tangents, float), rel, extra, (psi, m / lengths)
+
+
+def discrete_minimum(pts, closed, model, kw, sp, seed, starts=STARTS):
+    """The least discrete minimum from `starts` starts (the first the
+    spline's own state where it has one), extrapolated; with the count of
+    starts that reached a minimum."""
     problem = Problem(pts, closed, model, **kw)
     rng = np.random.default_rng(seed)
+    runs = [(t, None, None, None) for t in problem.starts(rng, None, starts)]
+    if len(sp.segments) == len(problem.d):
+        runs = [own_start(sp, problem, LINKS[0])] + runs[: starts - 1]
     best = None
     reached = 0
-    for theta0 in problem.starts(rng, tangents, starts):
+    for theta0, rel, extra0, polylines in runs:
         try:
-            e, x, _, is_min = minimise(problem, theta0, LINKS[0])
+            e, x, segs, is_min = minimise(problem, theta0, LINKS[0], extra0, rel=rel, polylines=polylines)
         except InnerFailure:
             continue
         if is_min:
             reached += 1
             if best is None or e < best[0]:
-                best = (e, x)
+                best = (e, x, segs)
     if best is None:
         return None, 0
     n = len(pts)
     energies = [best[0]]
+    x, segs = best[1], best[2]
     for m in LINKS[1:]:
-        x = best[1]
         extra = x[n] if model == "scale_invariant" else (x[n:] if model == "length" else None)
-        e, _, _, is_min = minimise(problem, x[:n], m, extra)
+        # From the coarser minimum, each link split in two.
+        finer = (np.repeat(segs.psi, m // segs.m, axis=1), segs.w * (m // segs.m))
+        e, x, segs, is_min = minimise(problem, x[:n], m, extra, rel=(segs.a, segs.b), polylines=finer)
         assert is_min, f"the refinement at M = {m} left the minimum"
         energies.append(e)
     e1, e2, e4 = energies
@@ -122,8 +149,7 @@ def check(seed: int, starts: int = STARTS) -> dict:
     sp = ts.spline(pts, closed=closed, energy=model, **kw)
     own = sp.objective if sp.status == "ok" and sp.stable else None
     by_spiro = spiro_energy(pts, closed, model)
-    tangents = np.asarray(sp.tangents) if len(sp.segments) else None
-    e_inf, reached = discrete_minimum(pts, closed, model, kw, tangents, seed, starts)
+    e_inf, reached = discrete_minimum(pts, closed, model, kw, sp, seed, starts)
     return {
         "seed": seed,
         "knots": len(pts),
@@ -146,8 +172,8 @@ def check(seed: int, starts: int = STARTS) -> dict:
 
 
 # make test: one fast case of tension, scale-invariant and free length
-# (the length cases take 10–300 s); make test-full: the first 24.
-SEEDS = range(24) if FULL else (0, 2, 7)
+# (the length cases take 10–500 s); make test-full: the first 16.
+SEEDS = range(16) if FULL else (0, 2, 7)
 
 
 @pytest.mark.campaign
