@@ -187,6 +187,23 @@ def test_spline_is_the_least_minimum_the_discretisation_finds(seed):
         assert r["discrete"] is not None and r["spline"] is not None, r
 
 
+# Campaign cases where the spline is not yet the least minimum the
+# discretisation finds: 1006 (closed, 25 knots, scale-invariant: the spline's
+# minimum L·∫κ² = 3482.34, the discretisation's 3303.43, libspiro's curve
+# 3311.43). Strict: the test
+# fails once the search finds it. (Case 1001, a total length 1.5 times the
+# polygon through 19 knots, "no_stable_minimizer" where the discretisation
+# finds 9.016, takes 12 minutes and is left to the campaign command.)
+MISSED = (1006,) if FULL else ()
+
+
+@pytest.mark.campaign
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason="the least-energy search misses this minimum")
+@pytest.mark.parametrize("seed", MISSED)
+def test_known_misses_of_the_least_energy_search(seed):
+    assert check(seed)["ok"]
+
+
 def test_a_long_total_length_is_a_compressed_minimum():
     """Campaign case 9: four open knots, a total length 1.29 times the
     polygon's. The minimum is a compressed strip (σ = −2.99, the
