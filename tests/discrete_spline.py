@@ -20,9 +20,9 @@ M/w, by Newton's method on the KKT equations; the Hessian is tridiagonal in
 Schur complement per segment. `Segments.minimum` checks that the point is a
 constrained minimum (inertia of the KKT matrix, by Sylvester's law). The
 knot angles (and the tension of the scale-invariant energy, or the
-segment lengths at a total length) are then minimised by L-BFGS-B from
-several starts (`least_energy`), and the energy is extrapolated to M → ∞
-from M, 2M, 4M links (`richardson`).
+segment lengths at a total length) are then minimised by L-BFGS-B
+(`minimise`, from the starts of `Problem.starts` or a curve's own); the
+campaign extrapolates the energy to M → ∞ from M, 2M, 4M links.
 
 The scale-invariant energy L·∫κ² is minimised as min over σ of
 F(σ)²/(4σ), F(σ) = min (∫κ² + σL): for every curve J + σL ≥ 2√(σLJ), with
@@ -388,10 +388,10 @@ class Problem:
             return bend.sum() * length.sum()
         return bend.sum()
 
-    def starts(self, rng, spline_tangents=None, count=8):
-        """Knot-angle starts: the given ones (if any), Catmull–Rom (the
-        direction from the previous to the next knot), the chords' bisector,
-        the circle through three knots, then random perturbations of those."""
+    def starts(self, rng, count=8):
+        """Knot-angle starts: Catmull–Rom (the direction from the previous
+        to the next knot), the chords' bisector, the circle through three
+        knots, then random perturbations of those."""
         p, n = self.pts, len(self.pts)
         prev = np.roll(p, 1, axis=0)
         nxt = np.roll(p, -1, axis=0)
@@ -406,14 +406,13 @@ class Problem:
         # knot is as far from the bisector as Catmull–Rom, on the other side.
         circle = cr + 2 * (np.remainder(bis - cr + math.pi, TWO_PI) - math.pi)
         rules = [cr, bis, circle]
-        out = [np.asarray(spline_tangents, float)] if spline_tangents is not None else []
-        out += rules
+        out = list(rules)
         while len(out) < count:
             out.append(rules[len(out) % 3] + rng.normal(0, 0.3, n))
         return out[:count]
 
 
-def minimise(problem, theta0, m, extra0=None, segs=None, rel=None, polylines=None):
+def minimise(problem, theta0, m, extra0=None, rel=None, polylines=None):
     """L-BFGS-B from knot angles theta0 (relative to the chords `rel`, see
     `Problem._set_wraps`) with M = m links per segment, the first polylines
     `polylines` = (ψ, w) if given (else by continuation from straight
@@ -427,17 +426,17 @@ def minimise(problem, theta0, m, extra0=None, segs=None, rel=None, polylines=Non
         extra = np.array(extra0) if extra0 is not None else np.zeros(len(problem.d))
     else:
         extra = np.zeros(0)
-    if segs is None:
-        segs = Segments(problem.d, m, fixed_w=problem.model == "length")
-        a, b = problem._relative(theta0)
-        if polylines is not None:
-            segs.start_from(a, b, *polylines)
-        elif problem.model == "length":
-            segs.start(a, b, 0.0, m / problem.lengths(extra)[0])
-        else:
-            sigma = math.exp(extra[0]) if problem.model == "scale_invariant" else (problem.sigma or 0.0)
-            segs.start(a, b, sigma)
+    segs = Segments(problem.d, m, fixed_w=problem.model == "length")
+    a, b = problem._relative(theta0)
+    if polylines is not None:
+        segs.start_from(a, b, *polylines)
+    elif problem.model == "length":
+        segs.start(a, b, 0.0, m / problem.lengths(extra)[0])
+    else:
+        segs.start(a, b, math.exp(extra[0]) if problem.model == "scale_invariant" else (problem.sigma or 0.0))
     x0 = np.r_[theta0, extra]
+    # Knot angles within 1.5 rad of the start: a minimum found must be
+    # inside (a start that runs to the bound has none near it).
     bounds = [((t - 1.5) / X_SCALE, (t + 1.5) / X_SCALE) for t in theta0] + [(None, None)] * len(extra)
 
     def scaled(y):

@@ -96,7 +96,7 @@ def discrete_minimum(pts, closed, model, kw, sp, seed, starts=STARTS):
     starts that reached a minimum."""
     problem = Problem(pts, closed, model, **kw)
     rng = np.random.default_rng(seed)
-    runs = [(t, None, None, None) for t in problem.starts(rng, None, starts)]
+    runs = [(t, None, None, None) for t in problem.starts(rng, starts)]
     if len(sp.segments) == len(problem.d):
         runs = [own_start(sp, problem, LINKS[0])] + runs[: starts - 1]
     best = None
