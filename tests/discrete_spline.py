@@ -116,11 +116,12 @@ class Segments:
                 if step < 1e-3:
                     raise
 
-    def start_from(self, a, b, psi, w):
-        """Start from given polylines (ψ per link, w), then solve."""
+    def start_from(self, a, b, psi, w, lam=None):
+        """Start from given polylines (ψ per link, w) and multipliers (0 if
+        not given), then solve."""
         self.a, self.b = np.array(a, float), np.array(b, float)
         self.psi, self.w = np.array(psi, float), np.array(w, float)
-        self.lam = np.zeros((len(self.d), 2))
+        self.lam = np.zeros((len(self.d), 2)) if lam is None else np.array(lam, float)
 
     def shift(self, a, b):
         """Warm start for new knot angles: the angles blended linearly."""
@@ -415,7 +416,7 @@ class Problem:
 def minimise(problem, theta0, m, extra0=None, rel=None, polylines=None):
     """L-BFGS-B from knot angles theta0 (relative to the chords `rel`, see
     `Problem._set_wraps`) with M = m links per segment, the first polylines
-    `polylines` = (ψ, w) if given (else by continuation from straight
+    `polylines` = (ψ, w) or (ψ, w, λ) if given (else by continuation from straight
     ones). Returns (energy, x, segments, is_min); the segments' `a`, `b`
     are the relative angles reached."""
     problem._set_wraps(theta0, rel)

@@ -117,13 +117,25 @@ def discrete_minimum(pts, closed, model, kw, sp, seed, starts=STARTS):
     x, segs = best[1], best[2]
     for m in LINKS[1:]:
         extra = x[n] if model == "scale_invariant" else (x[n:] if model == "length" else None)
-        # From the coarser minimum, each link split in two.
-        finer = (np.repeat(segs.psi, m // segs.m, axis=1), segs.w * (m // segs.m))
+        # From the coarser minimum: its link angles interpolated at the
+        # finer links' midpoints (the knot angles at the ends), the
+        # multipliers scaled as 1/M (as w·∂Q/∂ψ is), so that Newton starts
+        # next to the refined minimum rather than finding another.
+        finer = (refined(segs, m), segs.w * (m / segs.m), segs.lam * (segs.m / m))
         e, x, segs, is_min = minimise(problem, x[:n], m, extra, rel=(segs.a, segs.b), polylines=finer)
         assert is_min, f"the refinement at M = {m} left the minimum"
         energies.append(e)
     e1, e2, e4 = energies
     return (8 * e4 - 6 * e2 + e1) / 3, reached
+
+
+def refined(segs, m):
+    """The link angles of `segs` at m links per segment: piecewise linear
+    through the knot angles at the ends and the link angles at the links'
+    midpoints."""
+    coarse = np.r_[0.0, (np.arange(segs.m) + 0.5) / segs.m, 1.0]
+    fine = (np.arange(m) + 0.5) / m
+    return np.array([np.interp(fine, coarse, np.r_[a, p, b]) for a, p, b in zip(segs.a, segs.psi, segs.b)])
 
 
 def spiro_energy(pts, closed, model):
@@ -187,21 +199,16 @@ def test_spline_is_the_least_minimum_the_discretisation_finds(seed):
         assert r["discrete"] is not None and r["spline"] is not None, r
 
 
-# Campaign cases where the spline is not yet the least minimum the
-# discretisation finds: 1006 (closed, 25 knots, scale-invariant: the spline's
-# minimum L·∫κ² = 3482.34, the discretisation's 3303.43, libspiro's curve
-# 3311.43). Strict: the test
-# fails once the search finds it. (Case 1001, a total length 1.5 times the
-# polygon through 19 knots, "no_stable_minimizer" where the discretisation
-# finds 9.016, takes 12 minutes and is left to the campaign command.)
-MISSED = (1006,) if FULL else ()
-
-
-@pytest.mark.campaign
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="the least-energy search misses this minimum")
-@pytest.mark.parametrize("seed", MISSED)
-def test_known_misses_of_the_least_energy_search(seed):
-    assert check(seed)["ok"]
+def test_a_taut_start_reaches_the_least_closed_minimum():
+    """Campaign case 1006: 25 closed knots, scale-invariant. The starts at
+    the circles' σ follow the tension minima to L·∫κ² = 3482.34, above
+    libspiro's curve (3311.43); the start from a taut strip (σ = 64 per
+    squared mean chord) follows its minimum down to 3303.43, the
+    discretisation's. (Campaign case 1001, a total length 1.5 times the
+    polygon through 19 knots, is still missed: see docs/spline.md.)"""
+    r = check(1006, starts=2)
+    assert r["ok"] and r["below_spiro"] and r["discrete"] is not None, r
+    assert abs(r["spline"] - r["discrete"]) < REL * r["discrete"], r
 
 
 def test_a_long_total_length_is_a_compressed_minimum():

@@ -332,7 +332,8 @@ struct Found {
 ///    minima along σ to `σ = B/L` (the minimum over σ of `T(σ)²/4σ`,
 ///    `T(σ)` the tension minimum, equals the least `L·B`). Fixed length:
 ///    along σ to `ΣL_i = L` (`L(σ)` falls with σ), continued along the
-///    length beyond σ's reach.
+///    length beyond σ's reach. These two also start from a taut strip
+///    ([`SIGMA_TAUT`]) and follow its minimum down in σ.
 /// 3. Of the minima found, the least energy; the free length without a
 ///    minimum returns the scale-invariant spline, named.
 fn run(
@@ -392,6 +393,13 @@ fn run(
         let mut s = State { theta, u: st.u.clone(), sigma: st.sigma, wrap };
         chord_segments(lay, &mut s);
         starts.push((s, true));
+    }
+    if !matches!(side, Side::Given) {
+        let (theta, wrap) = guess_angles(lay);
+        let mut s = State { theta, u: st.u.clone(), sigma: SIGMA_TAUT, wrap };
+        if guess_segments(lay, &mut s) {
+            starts.push((s, false));
+        }
     }
     let switched = follow;
     for (start, newton_first) in starts {
@@ -537,6 +545,16 @@ fn along_sigma(
     *used += it;
     (good && stability(lay, &best, model, memo) == Some(true)).then_some(best)
 }
+
+/// The σ (unit mean chord) of the last start of the scale-invariant and
+/// fixed-length searches: a taut strip, its curvature within about
+/// `1/√σ` (an eighth of a chord) of the knots, from which [`along_sigma`]
+/// follows the tension minima down in σ. The rules' starts begin at the
+/// circles' σ and may follow another branch: on campaign case 1006 (25
+/// knots, closed) they reach `L·∫κ²` = 3482.34, the taut start 3303.43,
+/// the discretised minimum. (At σ = 256 the descent from the polished
+/// segments fails there: steeper boundary layers, no gain.)
+const SIGMA_TAUT: f64 = 64.0;
 
 /// The least |σ| of [`along_sigma`]'s bracket, and the most.
 const SIGMA_MIN: f64 = 1e-8;
