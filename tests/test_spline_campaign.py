@@ -204,11 +204,29 @@ def test_a_taut_start_reaches_the_least_closed_minimum():
     the circles' σ follow the tension minima to L·∫κ² = 3482.34, above
     libspiro's curve (3311.43); the start from a taut strip (σ = 64 per
     squared mean chord) follows its minimum down to 3303.43, the
-    discretisation's. (Campaign case 1001, a total length 1.5 times the
-    polygon through 19 knots, is still missed: see docs/spline.md.)"""
+    discretisation's."""
     r = check(1006, starts=2)
     assert r["ok"] and r["below_spiro"] and r["discrete"] is not None, r
     assert abs(r["spline"] - r["discrete"]) < REL * r["discrete"], r
+
+
+def test_a_total_length_beyond_the_buckling_puts_the_slack_in_one_segment():
+    """Campaign case 1001: 19 open knots, a total length 1.5 times the
+    polygon's. The tension minima buckle (σ < −5.2 at unit mean chord)
+    before they are long enough, and their continuation along the length
+    ends at a saddle ("no_stable_minimizer" once); the minimum puts the
+    slack into one segment, 20 times its chord. Checked against the
+    discretisation from the spline's own curve in `make test-full` (35 s;
+    measured agreement 1e-11)."""
+    pts, closed, model, kw = knot_set(1001)
+    sp = ts.spline(pts, closed=closed, energy=model, **kw)
+    assert sp.status == "ok" and sp.stable is True, sp.message
+    assert abs(sp.length - kw["total_length"]) < 1e-10 * kw["total_length"]
+    chords = np.hypot(*np.diff(pts, axis=0).T)
+    assert max(s.length for s in sp.segments) / chords[12] > 19
+    if FULL:
+        r = check(1001, starts=1)
+        assert r["ok"] and abs(r["spline"] - r["discrete"]) < REL * r["discrete"], r
 
 
 def test_a_long_total_length_is_a_compressed_minimum():

@@ -47,7 +47,7 @@ const SHIFT_BISECTIONS: usize = 60;
 /// Whole periods of κ searched for a segment's minimiser (BW): a minimiser
 /// never holds a full period (it would have conjugate points), so 2 covers
 /// every candidate with room.
-const SEGMENT_PERIODS: u32 = 2;
+pub(super) const SEGMENT_PERIODS: u32 = 2;
 
 /// One evaluation of the reduced energy: the energy, the moments
 /// `r_k = κ_end − κ0` (half the gradient; 0 at clamped slots) and the slot
@@ -115,7 +115,7 @@ fn segment_minimiser(start: Pose, target: [f64; 3], sigma: f64) -> Option<([f64;
 /// Segment `i` ends `turns` (whole turns) further round: every slot angle
 /// from its end on moves by `turns`, and a closed spline's total turning
 /// with them, so that every other segment keeps its own turning.
-fn rewind(lay: &Layout, st: &mut State, i: usize, turns: f64) {
+pub(super) fn rewind(lay: &Layout, st: &mut State, i: usize, turns: f64) {
     let b = lay.segs[i][3];
     if !(lay.cyclic && b == 0) {
         st.theta[b..].iter_mut().for_each(|t| *t += turns);

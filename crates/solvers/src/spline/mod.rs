@@ -77,8 +77,9 @@ mod stability;
 pub use problem::SplineProblem;
 pub use result::{ArcIndex, Spline, WarmStart};
 
+use crate::fixed_length::solve_length;
 use crate::model::{Model, Status};
-use descent::{chord_segments, descend};
+use descent::{chord_segments, descend, rewind, SEGMENT_PERIODS};
 use guess::{angles_by, circle_sigma, guess_angles, guess_segments, START_RULES};
 use layout::{Layout, Side, State};
 use memo::SegMemo;
@@ -86,6 +87,7 @@ use newton::{continuation, max_abs, newton, residuals};
 use result::Warm;
 use segment::{chord_guess, polish};
 use stability::stability;
+use std::f64::consts::TAU;
 use std::sync::Arc;
 use truespline_core::{wrap_angle, CurveState, Elastica, Pose};
 
@@ -502,11 +504,15 @@ fn along_sigma(
         let Some((s, v)) = next else {
             // Fixed length longer than σ's reach: continue along the length.
             let Side::Length(total) = side else { return None };
-            let mut cont = if ha > 0.0 { a } else { b };
+            let base = if ha > 0.0 { a } else { b };
+            let mut cont = base.clone();
             let from_len: f64 = cont.u.iter().map(|u| u[2]).sum();
             let step = |_: &mut State, p: f64| Side::Length(p);
             let (ok, _) = continuation(lay, &mut cont, from_len, total, step, used, memo);
-            return (ok && stability(lay, &cont, model, memo) == Some(true)).then_some(cont);
+            if ok && stability(lay, &cont, model, memo) == Some(true) {
+                return Some(cont);
+            }
+            return looped(lay, &base, total, model, memo, used);
         };
         if up {
             if v <= 0.0 {
@@ -555,6 +561,60 @@ fn along_sigma(
 /// the discretised minimum. (At σ = 256 the descent from the polished
 /// segments fails there: steeper boundary layers, no gain.)
 const SIGMA_TAUT: f64 = 64.0;
+
+/// The fixed-length minimum where the slack goes into one segment: from
+/// the tension minimum `base` (shorter than `total`), for each segment in
+/// turn, its least-energy stable curve of its own length plus the whole
+/// slack (Kallay's problem, [`solve_length`], a loop where the slack is
+/// large), the others polished at that curve's σ, converged by the global
+/// Newton at the total length; the least energy of the stable results.
+/// (Campaign case 1001: 19 knots, a total length 1.5 times the polygon;
+/// the tension minima buckle below σ = −5.2 at unit mean chord 7.8 short
+/// of it, their continuation along the length ends at a saddle, ∫κ² =
+/// 10.73; the minimum, the discretisation's 9.64, puts the slack in one
+/// segment 20 times its chord.)
+fn looped(
+    lay: &Layout,
+    base: &State,
+    total: f64,
+    model: Model,
+    memo: &mut [SegMemo],
+    used: &mut usize,
+) -> Option<State> {
+    let slack = total - base.u.iter().map(|u| u[2]).sum::<f64>();
+    let mut best: Option<(f64, State)> = None;
+    for i in 0..lay.segs.len() {
+        if budget_spent(lay, *used) {
+            break;
+        }
+        let (start, target) = (base.start(lay, i), base.target(lay, i));
+        let end = Pose::new(target[0], target[1], target[2]);
+        let Ok(found) = solve_length(start, end, base.u[i][2] + slack, SEGMENT_PERIODS) else { continue };
+        let Some(c) = found.solutions.iter().find(|c| c.stable == Some(true)).map(|c| c.solution.curve) else {
+            continue;
+        };
+        let mut st = State { sigma: c.sigma(), ..base.clone() };
+        let turns = ((c.end().theta - target[2]) / TAU).round() * TAU;
+        rewind(lay, &mut st, i, turns);
+        st.u[i] = [c.kappa0(), c.dkappa0(), c.length()];
+        let polished = (0..lay.segs.len()).filter(|&j| j != i).all(|j| {
+            let u = polish(st.start(lay, j), st.target(lay, j), st.sigma, st.u[j]);
+            u.map(|u| st.u[j] = u).is_some()
+        });
+        if !polished {
+            continue;
+        }
+        let (it, good, _) = newton(lay, &mut st, Side::Length(total), MAX_NEWTON, memo);
+        *used += it;
+        if good && stability(lay, &st, model, memo) == Some(true) {
+            let e = objective(lay, &st, model);
+            if best.as_ref().is_none_or(|(b, _)| e < *b) {
+                best = Some((e, st));
+            }
+        }
+    }
+    best.map(|(_, st)| st)
+}
 
 /// The least |σ| of [`along_sigma`]'s bracket, and the most.
 const SIGMA_MIN: f64 = 1e-8;
