@@ -47,7 +47,7 @@ const SHIFT_BISECTIONS: usize = 60;
 /// Whole periods of κ searched for a segment's minimiser (BW): a minimiser
 /// never holds a full period (it would have conjugate points), so 2 covers
 /// every candidate with room.
-pub(super) const SEGMENT_PERIODS: u32 = 2;
+const SEGMENT_PERIODS: u32 = 2;
 
 /// One evaluation of the reduced energy: the energy, the moments
 /// `r_k = κ_end − κ0` (half the gradient; 0 at clamped slots) and the slot

@@ -79,7 +79,7 @@ pub use result::{ArcIndex, Spline, WarmStart};
 
 use crate::fixed_length::solve_length;
 use crate::model::{Model, Status};
-use descent::{chord_segments, descend, rewind, SEGMENT_PERIODS};
+use descent::{chord_segments, descend, rewind};
 use guess::{angles_by, circle_sigma, guess_angles, guess_segments, START_RULES};
 use layout::{Layout, Side, State};
 use memo::SegMemo;
@@ -404,6 +404,8 @@ fn run(
         }
     }
     let switched = follow;
+    // The longest tension minimum that buckled short of a fixed length.
+    let mut buckled: Option<State> = None;
     for (start, newton_first) in starts {
         if budget_spent(lay, used) {
             break;
@@ -420,7 +422,9 @@ fn run(
         }
         let minimum = match side {
             Side::Given => descend_given(lay, start, model, memo, &mut used),
-            Side::ScaleInvariant | Side::Length(_) => along_sigma(lay, start, side, model, memo, &mut used),
+            Side::ScaleInvariant | Side::Length(_) => {
+                along_sigma(lay, start, side, model, memo, &mut used, &mut buckled)
+            }
         };
         if let Some(state) = minimum {
             found.push(Found { state, stable: Some(true), switched, alternative: None });
@@ -429,11 +433,20 @@ fn run(
             }
         }
     }
+    if let (Side::Length(total), Some(base)) = (side, &buckled) {
+        if !found.iter().any(|f| f.stable == Some(true)) {
+            if let Some(state) = looped(lay, base, total, model, memo, &mut used) {
+                found.push(Found { state, stable: Some(true), switched, alternative: None });
+            }
+        }
+    }
     if model == Model::Free && !found.iter().any(|f| f.stable == Some(true)) {
         let mut s = st.clone();
         s.sigma = circle_sigma(lay);
         chord_segments(lay, &mut s);
-        if let Some(state) = along_sigma(lay, s, Side::ScaleInvariant, Model::ScaleInvariant, memo, &mut used) {
+        let scale_invariant =
+            along_sigma(lay, s, Side::ScaleInvariant, Model::ScaleInvariant, memo, &mut used, &mut None);
+        if let Some(state) = scale_invariant {
             let f = Found { state, stable: Some(false), switched: false, alternative: Some(Model::ScaleInvariant) };
             return finish(problem, lay, Some(f), used, res, memo, prev);
         }
@@ -469,7 +482,9 @@ const MAX_SIGMA_STEPS: usize = 60;
 /// length longer than the σ > 0 tension minima reach is a compressed
 /// strip: the bracket goes on through negative σ ([`next_sigma`]), the
 /// descents following the local minima there; where that fails, the least-σ
-/// minimum is continued along the length.
+/// minimum is continued along the length, and where that ends at a saddle
+/// the least-σ minimum is left in `buckled` (the longest of the starts')
+/// for [`looped`].
 fn along_sigma(
     lay: &Layout,
     start: State,
@@ -477,6 +492,7 @@ fn along_sigma(
     model: Model,
     memo: &mut [SegMemo],
     used: &mut usize,
+    buckled: &mut Option<State>,
 ) -> Option<State> {
     let tension = Model::Tension { sigma: 1.0 };
     let h = |s: &State| -> f64 {
@@ -512,7 +528,11 @@ fn along_sigma(
             if ok && stability(lay, &cont, model, memo) == Some(true) {
                 return Some(cont);
             }
-            return looped(lay, &base, total, model, memo, used);
+            let length = |s: &State| s.u.iter().map(|u| u[2]).sum::<f64>();
+            if buckled.as_ref().is_none_or(|b| length(b) < length(&base)) {
+                *buckled = Some(base);
+            }
+            return None;
         };
         if up {
             if v <= 0.0 {
@@ -562,8 +582,9 @@ fn along_sigma(
 /// segments fails there: steeper boundary layers, no gain.)
 const SIGMA_TAUT: f64 = 64.0;
 
-/// The fixed-length minimum where the slack goes into one segment: from
-/// the tension minimum `base` (shorter than `total`), for each segment in
+/// The fixed-length minimum where the slack goes into one segment, tried
+/// where no start reached a minimum: from the tension minimum `base`
+/// (shorter than `total`, [`along_sigma`]'s `buckled`), for each segment in
 /// turn, its least-energy stable curve of its own length plus the whole
 /// slack (Kallay's problem, [`solve_length`], a loop where the slack is
 /// large), the others polished at that curve's σ, converged by the global
@@ -589,7 +610,8 @@ fn looped(
         }
         let (start, target) = (base.start(lay, i), base.target(lay, i));
         let end = Pose::new(target[0], target[1], target[2]);
-        let Ok(found) = solve_length(start, end, base.u[i][2] + slack, SEGMENT_PERIODS) else { continue };
+        // One period of κ holds a loop (and costs a quarter of two).
+        let Ok(found) = solve_length(start, end, base.u[i][2] + slack, 1) else { continue };
         let Some(c) = found.solutions.iter().find(|c| c.stable == Some(true)).map(|c| c.solution.curve) else {
             continue;
         };
