@@ -27,6 +27,11 @@ def walk(n: int, seed: int) -> np.ndarray:
     return np.cumsum(np.c_[np.cos(a), np.sin(a)], axis=0)
 
 
+def polygon(p: np.ndarray) -> float:
+    """The length of the polygon through ``p``."""
+    return float(np.hypot(*np.diff(p, axis=0).T).sum())
+
+
 def many_period_segment() -> ts.Elastica:
     return ts.Elastica(0.0, 0.0, 1.0, 400.0)
 
@@ -59,6 +64,10 @@ CASES: list[tuple[str, Callable[[], object]]] = [
     (
         "spline(30,000-knot random walk)",
         lambda: ts.spline(walk(30_000, 3)).status,
+    ),
+    (
+        "spline(1,000-knot random walk, total length 1.5 times the polygon)",
+        lambda: (lambda p: ts.spline(p, energy="length", total_length=1.5 * polygon(p)).status)(walk(1000, 4)),
     ),
     (
         "trajectory(100001, 0.3, -0.2, cost='length', total_length=1.5)",

@@ -109,7 +109,7 @@ SECTIONS = [
         "Worst cases",
         f"{PY} bench/bench_worst.py",
         "The slowest case of each public call that the robustness campaigns found (DXF polylines of extreme "
-        "curves, overlapping curves' intersections, splines through 10⁴–3·10⁴ random-walk knots, the longest "
+        "curves, overlapping curves' intersections, splines through 10⁴–3·10⁴ random-walk knots and a 10³-knot walk at 1.5 times its length, the longest "
         "trajectories, 64-period fixed-length and tension solves, huge offsets): one run each, the time to the "
         "answer or the refusal and what it was. Goal: every refusal within 2 s, every answer within seconds.",
     ),
