@@ -590,10 +590,11 @@ const SIGMA_TAUT: f64 = 64.0;
 /// large), the others polished at that curve's σ, converged by the global
 /// Newton at the total length; the least energy of the stable results.
 /// (Campaign case 1001: 19 knots, a total length 1.5 times the polygon;
-/// the tension minima buckle below σ = −5.2 at unit mean chord 7.8 short
-/// of it, their continuation along the length ends at a saddle, ∫κ² =
-/// 10.73; the minimum, the discretisation's 9.64, puts the slack in one
-/// segment 20 times its chord.)
+/// the tension minima buckle below σ = −5.2 at unit mean chord, 7.8 short
+/// of it, and their continuation along the length ends at a saddle; the
+/// minimum, ∫κ² = 5.018 as the discretisation from its curve finds, puts
+/// the slack in one segment 20 times its chord.) The budget bounds the
+/// trials through their Newton iterations.
 fn looped(
     lay: &Layout,
     base: &State,
