@@ -199,6 +199,22 @@ def test_spline_is_the_least_minimum_the_discretisation_finds(seed):
         assert r["discrete"] is not None and r["spline"] is not None, r
 
 
+# Campaign cases where the spline is not the least minimum the
+# discretisation finds: 1013 (27 open knots, a total length: the spline's
+# minimum ∫κ² = 50.9675 at σ = 0.675, the discretisation's 50.9008 at
+# σ = 1.665 from the bisector and circle tangents; every start of the
+# search follows the tension minima along σ to the first). Strict: the
+# test fails once the search finds it. 165 s, make test-full only.
+MISSED = (1013,) if FULL else ()
+
+
+@pytest.mark.campaign
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason="the least-energy search misses this minimum")
+@pytest.mark.parametrize("seed", MISSED)
+def test_known_misses_of_the_least_energy_search(seed):
+    assert check(seed)["ok"]
+
+
 def test_a_taut_start_reaches_the_least_closed_minimum():
     """Campaign case 1006: 25 closed knots, scale-invariant. The starts at
     the circles' σ follow the tension minima to L·∫κ² = 3482.34, above
