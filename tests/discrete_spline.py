@@ -440,11 +440,13 @@ def minimise(problem, theta0, m, extra0=None, rel=None, polylines=None):
     # inside (a start that runs to the bound has none near it).
     bounds = [((t - 1.5) / X_SCALE, (t + 1.5) / X_SCALE) for t in theta0] + [(None, None)] * len(extra)
 
-    # The energy in units of its value at the start: L-BFGS-B's ftol is
-    # relative only above 1, and nearly collinear knots have energies of
-    # 1e-4 (campaign case 214 stopped with |g| = 1.4e-7 there).
+    # An energy below 1 in units of its value at the start: L-BFGS-B's
+    # ftol is relative only above 1, and nearly collinear knots have
+    # energies of 1e-4 (campaign case 214 stopped with |g| = 1.4e-7 there).
+    # Above 1 the energy is left as it is (rescaled, case 13's refinement
+    # at 1600 links stopped at |g| = 2e-6).
     unit = abs(problem.objective(x0, segs)[0])
-    unit = unit if 0 < unit < PENALTY else 1.0
+    unit = unit if 0 < unit < 1 else 1.0
 
     def scaled(y):
         f, g = problem.objective(y * X_SCALE, segs)
