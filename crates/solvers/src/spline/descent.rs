@@ -133,7 +133,7 @@ fn point(lay: &Layout, st: &State, ends: &[CurveState], lins: &[SegLin]) -> Poin
             moments[k] = s.inc.map_or(0.0, |i| ends[i].kappa) - s.out.map_or(0.0, |i| st.u[i][0]);
         }
     }
-    let energy = ends.iter().map(|e| e.energy).sum::<f64>() + st.sigma * st.u.iter().map(|u| u[2]).sum::<f64>();
+    let energy = ends.iter().map(|e| e.energy).sum::<f64>() + st.sigma * st.length();
     Point { energy, moments, hessian: assemble(lay, st, lins, Side::Given) }
 }
 

@@ -107,6 +107,10 @@ pub(super) enum Side {
 }
 
 impl State {
+    /// The spline's length `ΣL_i`.
+    pub(super) fn length(&self) -> f64 {
+        self.u.iter().map(|u| u[2]).sum()
+    }
     /// Start pose of segment `i` in its own frame: at the origin, so that
     /// differences of nearby end points are not rounded to the size of the
     /// coordinates (a chord 1e-5 of the others keeps its digits).

@@ -496,7 +496,7 @@ fn along_sigma(
 ) -> Option<State> {
     let tension = Model::Tension { sigma: 1.0 };
     let h = |s: &State| -> f64 {
-        let len: f64 = s.u.iter().map(|u| u[2]).sum();
+        let len = s.length();
         match side {
             Side::Length(total) => total - len,
             _ => s.sigma - s.ends(lay).map_or(f64::NAN, |e| e.iter().map(|e| e.energy).sum::<f64>()) / len,
@@ -522,14 +522,13 @@ fn along_sigma(
             let Side::Length(total) = side else { return None };
             let base = if ha > 0.0 { a } else { b };
             let mut cont = base.clone();
-            let from_len: f64 = cont.u.iter().map(|u| u[2]).sum();
+            let from_len = cont.length();
             let step = |_: &mut State, p: f64| Side::Length(p);
             let (ok, _) = continuation(lay, &mut cont, from_len, total, step, used, memo);
             if ok && stability(lay, &cont, model, memo) == Some(true) {
                 return Some(cont);
             }
-            let length = |s: &State| s.u.iter().map(|u| u[2]).sum::<f64>();
-            if buckled.as_ref().is_none_or(|b| length(b) < length(&base)) {
+            if buckled.as_ref().is_none_or(|b| b.length() < base.length()) {
                 *buckled = Some(base);
             }
             return None;
@@ -603,7 +602,7 @@ fn looped(
     memo: &mut [SegMemo],
     used: &mut usize,
 ) -> Option<State> {
-    let slack = total - base.u.iter().map(|u| u[2]).sum::<f64>();
+    let slack = total - base.length();
     let mut best: Option<(f64, State)> = None;
     for i in 0..lay.segs.len() {
         if budget_spent(lay, *used) {
@@ -685,7 +684,7 @@ fn side_of(problem: &SplineProblem, lay: &Layout) -> Side {
 /// segment cannot be evaluated).
 fn objective(lay: &Layout, st: &State, model: Model) -> f64 {
     let Some(ends) = st.ends(lay) else { return f64::NAN };
-    let (bend, len): (f64, f64) = (ends.iter().map(|e| e.energy).sum(), st.u.iter().map(|u| u[2]).sum());
+    let (bend, len): (f64, f64) = (ends.iter().map(|e| e.energy).sum(), st.length());
     match model {
         Model::Tension { .. } => bend + st.sigma * len,
         Model::ScaleInvariant => bend * len,

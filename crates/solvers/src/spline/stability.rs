@@ -125,7 +125,7 @@ pub(super) fn stability(lay: &Layout, st: &State, model: Model, memo: &mut [SegM
         Model::Tension { .. } | Model::Free => Some(index == 0),
         Model::FixedLength { .. } => {
             let d = dl_dsigma()?;
-            let len: f64 = st.u.iter().map(|u| u[2]).sum();
+            let len = st.length();
             if d.abs() * st.sigma.abs().max(1.0) < DEGENERATE_PIVOT * len {
                 return None;
             }
@@ -135,7 +135,7 @@ pub(super) fn stability(lay: &Layout, st: &State, model: Model, memo: &mut [SegM
             if index > 0 {
                 return Some(false);
             }
-            let len: f64 = st.u.iter().map(|u| u[2]).sum();
+            let len = st.length();
             let crit = 1.0 + 2.0 * st.sigma / len * dl_dsigma()?;
             if crit.abs() < DEGENERATE_PIVOT {
                 return None;
