@@ -189,9 +189,10 @@ def test_tension_spline_is_a_minimum_of_the_reduced_energy():
         assert reduced_energy(pts, th + d, sigma) > e0 + 1e-7
 
 
+@pytest.mark.campaign
 def test_random_knot_sets_end_verified_or_with_a_message():
-    """1,000 random knot sets (3 to 50, open and closed, each energy, 250
-    per energy): every solve
+    """1,000 random knot sets (500 in `make test`; 3 to 50, open and
+    closed, the energies in turn): every solve
     ends with a verified spline or a status and message; the convergence
     rates are printed (run with -s) and must stay above the floor measured
     when this test was written (tension and scale-invariant converge on
@@ -199,7 +200,7 @@ def test_random_knot_sets_end_verified_or_with_a_message():
     need not exist, and a few sets have chords 1e-5 of the others)."""
     rng = np.random.default_rng(2026)
     counts = {e: [0, 0] for e in ENERGIES}
-    for trial in range(1000):
+    for trial in range(size(500, 1000)):
         n = int(rng.integers(3, 51))
         closed = bool(trial % 2)
         pts = random_knots(rng, n, closed)

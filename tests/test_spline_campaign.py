@@ -199,20 +199,24 @@ def test_spline_is_the_least_minimum_the_discretisation_finds(seed):
         assert r["discrete"] is not None and r["spline"] is not None, r
 
 
-# Campaign cases where the spline is not the least minimum the
-# discretisation finds: 1013 (27 open knots, a total length: the spline's
-# minimum ∫κ² = 50.9675 at σ = 0.675, the discretisation's 50.9008 at
-# σ = 1.665 from the bisector and circle tangents; every start of the
-# search follows the tension minima along σ to the first). Strict: the
-# test fails once the search finds it. 165 s, make test-full only.
-MISSED = (1013,) if FULL else ()
-
-
-@pytest.mark.campaign
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="the least-energy search misses this minimum")
-@pytest.mark.parametrize("seed", MISSED)
-def test_known_misses_of_the_least_energy_search(seed):
-    assert check(seed)["ok"]
+def test_a_segment_on_another_branch_reaches_the_least_fixed_length_minimum():
+    """Campaign case 1013: 27 open knots, a total length. Every start of
+    the search along σ ends at ∫κ² = 50.9675 (σ = 0.675); the
+    discretisation reaches 50.9008 (σ = 1.665, extrapolated 50.9010) from
+    five of its eight starts, with the third segment at 1.99 times its
+    chord (1.42 in the other). The spline reaches it from the first
+    minimum with that segment on its longer two-pose curve, by the descent
+    at the fixed length. The discretisation runs in `make test-full`
+    (165 s)."""
+    pts, closed, model, kw = knot_set(1013)
+    sp = ts.spline(pts, closed=closed, energy=model, **kw)
+    assert sp.status == "ok" and sp.stable is True, sp.message
+    assert abs(sp.length - kw["total_length"]) < 1e-10 * kw["total_length"]
+    chords = np.hypot(*np.diff(pts, axis=0).T)
+    assert abs(sp.segments[2].length / chords[2] - 1.989) < 0.01
+    if FULL:
+        r = check(1013)
+        assert r["ok"] and abs(r["spline"] - r["discrete"]) < REL * r["discrete"], r
 
 
 def test_a_taut_start_reaches_the_least_closed_minimum():

@@ -42,7 +42,8 @@
 //! least-energy local minimum found by [`descent`] (a trust-region Newton
 //! on the energy reduced to the knot angles) from the direct result and
 //! from several first tangents, the scale-invariant and fixed-length
-//! energies along the tension minima in σ (see [`run`]).
+//! energies along the tension minima in σ, a fixed length also with one
+//! segment moved to another branch (see [`run`]).
 //!
 //! The problem is solved in the frame where the mean chord is 1 (σ scales
 //! as 1/c², κ as 1/c, κ' as 1/c²), so the solution scales with the data.
@@ -79,6 +80,7 @@ pub use result::{ArcIndex, Spline, WarmStart};
 
 use crate::fixed_length::solve_length;
 use crate::model::{Model, Status};
+use crate::tension::solve_tension;
 use descent::{chord_segments, descend, rewind};
 use guess::{angles_by, circle_sigma, guess_angles, guess_segments, START_RULES};
 use layout::{Layout, Side, State};
@@ -336,7 +338,10 @@ struct Found {
 ///    along σ to `ΣL_i = L` (`L(σ)` falls with σ), continued along the
 ///    length beyond σ's reach. These two also start from a taut strip
 ///    ([`SIGMA_TAUT`]) and follow its minimum down in σ.
-/// 3. Of the minima found, the least energy; the free length without a
+/// 3. Fixed length, cold: from the least minimum found, each segment on
+///    each of its other two-pose curves, then the descent at the length
+///    ([`switched_branches`]).
+/// 4. Of the minima found, the least energy; the free length without a
 ///    minimum returns the scale-invariant spline, named.
 fn run(
     problem: &SplineProblem,
@@ -421,7 +426,7 @@ fn run(
             }
         }
         let minimum = match side {
-            Side::Given => descend_given(lay, start, model, memo, &mut used),
+            Side::Given => descend_at(lay, start, side, model, memo, &mut used),
             Side::ScaleInvariant | Side::Length(_) => {
                 along_sigma(lay, start, side, model, memo, &mut used, &mut buckled)
             }
@@ -440,6 +445,20 @@ fn run(
             }
         }
     }
+    let energy = |s: &State| objective(lay, s, model);
+    let least = |f: &[Found]| {
+        f.iter()
+            .filter(|f| f.stable == Some(true))
+            .min_by(|a, b| energy(&a.state).total_cmp(&energy(&b.state)))
+            .map(|f| f.state.clone())
+    };
+    if let (Side::Length(_), false, Some(base)) = (side, follow, least(&found)) {
+        if lay.segs.len() <= MAX_SWITCH_SEGMENTS {
+            if let Some(state) = switched_branches(lay, &base, side, model, memo, &mut used) {
+                found.push(Found { state, stable: Some(true), switched, alternative: None });
+            }
+        }
+    }
     if model == Model::Free && !found.iter().any(|f| f.stable == Some(true)) {
         let mut s = st.clone();
         s.sigma = circle_sigma(lay);
@@ -451,23 +470,25 @@ fn run(
             return finish(problem, lay, Some(f), used, res, memo, prev);
         }
     }
-    let energy = |s: &State| objective(lay, s, model);
     let best = found.into_iter().min_by(|a, b| {
         (a.stable != Some(true)).cmp(&(b.stable != Some(true))).then(energy(&a.state).total_cmp(&energy(&b.state)))
     });
     finish(problem, lay, best, used, res, memo, prev)
 }
 
-/// A descent at the given σ of `start`: the minimum, converged, if one is reached.
-fn descend_given(
+/// A descent of the reduced energy from `start` ([`descend`]: at its σ,
+/// or at the fixed length of `side`): the minimum, converged, if one is
+/// reached.
+fn descend_at(
     lay: &Layout,
     mut start: State,
+    side: Side,
     model: Model,
     memo: &mut [SegMemo],
     used: &mut usize,
 ) -> Option<State> {
     let verdict = |s: &State, m: &mut [SegMemo]| stability(lay, s, model, m);
-    descend(lay, &mut start, memo, used, verdict).then_some(start)
+    descend(lay, &mut start, side, memo, used, verdict).then_some(start)
 }
 
 /// Most tension minima evaluated along σ by [`along_sigma`].
@@ -503,7 +524,7 @@ fn along_sigma(
         }
     };
     let at = |sigma: f64, from: &State, memo: &mut [SegMemo], used: &mut usize| {
-        let s = descend_given(lay, State { sigma, ..from.clone() }, tension, memo, used)?;
+        let s = descend_at(lay, State { sigma, ..from.clone() }, Side::Given, tension, memo, used)?;
         let v = h(&s);
         v.is_finite().then_some((s, v))
     };
@@ -637,6 +658,58 @@ fn looped(
     }
     best.map(|(_, st)| st)
 }
+
+/// The least-energy minimum reached from the fixed-length minimum `base`
+/// with one segment moved to its least-energy other two-pose tension curve
+/// at `base`'s σ (Brunnett–Wendt, within [`SWITCH_PERIODS`]), by
+/// the descent at the fixed length ([`descend`]: σ follows the length as
+/// the angles move). The searches along σ follow each segment's branch;
+/// a minimum with a segment on another branch can lie beyond a fold of
+/// that branch. (Campaign case 1013: 27 knots, the search along σ ends at
+/// `∫κ²` = 50.9675, σ = 0.675; with the third segment on its longer curve
+/// the descent reaches 50.9010, σ = 1.665, the discretisation's minimum.)
+fn switched_branches(
+    lay: &Layout,
+    base: &State,
+    side: Side,
+    model: Model,
+    memo: &mut [SegMemo],
+    used: &mut usize,
+) -> Option<State> {
+    let mut best: Option<(f64, State)> = None;
+    for i in 0..lay.segs.len() {
+        if budget_spent(lay, *used) {
+            break;
+        }
+        let (start, target) = (base.start(lay, i), base.target(lay, i));
+        let end = Pose::new(target[0], target[1], target[2]);
+        let Ok(found) = solve_tension(start, end, base.sigma.max(0.0), SWITCH_PERIODS) else { continue };
+        let own = base.u[i][2];
+        let Some(c) = found.solutions.iter().map(|s| s.curve).find(|c| (c.length() - own).abs() >= 1e-6 * own) else {
+            continue;
+        };
+        let mut st = base.clone();
+        let turns = ((c.end().theta - target[2]) / TAU).round() * TAU;
+        rewind(lay, &mut st, i, turns);
+        st.u[i] = [c.kappa0(), c.dkappa0(), c.length()];
+        if let Some(m) = descend_at(lay, st, side, model, memo, used) {
+            let e = objective(lay, &m, model);
+            if best.as_ref().is_none_or(|(b, _)| e < *b) {
+                best = Some((e, m));
+            }
+        }
+    }
+    best.map(|(_, st)| st)
+}
+
+/// Periods of κ searched for another curve of a segment by
+/// [`switched_branches`] (one holds the loops a minimiser can have).
+const SWITCH_PERIODS: u32 = 1;
+
+/// [`switched_branches`] runs up to this many segments (the campaign's
+/// 3–30 knots): it costs one descent of the whole spline per segment,
+/// quadratic in the segments (27 knots, case 1013: 0.45 s of 0.65 s).
+const MAX_SWITCH_SEGMENTS: usize = 32;
 
 /// The least |σ| of [`along_sigma`]'s bracket, and the most.
 const SIGMA_MIN: f64 = 1e-8;
