@@ -184,8 +184,9 @@ fn relax_at(
 
 /// Segment `i`'s linearisation where it has no conjugate point (a
 /// minimiser of its own two-pose problem), else `None`; the count from
-/// `memo` while the shape moved less than its reuse margin (the descent's
-/// σ steps at a fixed length move it by 1e-4 and less).
+/// `memo` while the shape moved less than its reuse margin
+/// ([`COUNT_REUSE`](super::memo::COUNT_REUSE): the last steps of σ's root
+/// at a fixed length, and of a descent).
 fn minimiser_lin(lay: &Layout, st: &State, i: usize, with_sigma: bool, memo: &mut SegMemo) -> Option<SegLin> {
     let at = st.inputs(lay, i);
     if let Some(n) = memo.count_at(&at) {

@@ -452,6 +452,11 @@ fn run(
             .min_by(|a, b| energy(&a.state).total_cmp(&energy(&b.state)))
             .map(|f| f.state.clone())
     };
+    // At a fixed length only: under tension and scale-invariant the same
+    // switch reaches lower minima on campaign cases 4, 16, 38, 1002 and
+    // 1006 (and the six knots at σ = 1), each a curve that crosses
+    // itself where the other starts end at one that does not; which of the
+    // two a designer is given is a choice the API does not offer yet.
     if let (Side::Length(_), false, Some(base)) = (side, follow, least(&found)) {
         if lay.segs.len() <= MAX_SWITCH_SEGMENTS {
             if let Some(state) = switched_branches(lay, &base, side, model, memo, &mut used) {
