@@ -642,9 +642,7 @@ fn looped(
             continue;
         };
         let mut st = State { sigma: c.sigma(), ..base.clone() };
-        let turns = ((c.end().theta - target[2]) / TAU).round() * TAU;
-        rewind(lay, &mut st, i, turns);
-        st.u[i] = [c.kappa0(), c.dkappa0(), c.length()];
+        put_segment(lay, &mut st, i, &c);
         let polished = (0..lay.segs.len()).filter(|&j| j != i).all(|j| {
             let u = polish(st.start(lay, j), st.target(lay, j), st.sigma, st.u[j]);
             u.map(|u| st.u[j] = u).is_some()
@@ -662,6 +660,15 @@ fn looped(
         }
     }
     best.map(|(_, st)| st)
+}
+
+/// Segment `i` of `st` replaced by the curve `c` from its start to its
+/// target point and direction: the whole turns by which `c`'s end angle
+/// differs from the target's go to the later angles ([`rewind`]).
+fn put_segment(lay: &Layout, st: &mut State, i: usize, c: &Elastica) {
+    let turns = ((c.end().theta - st.target(lay, i)[2]) / TAU).round() * TAU;
+    rewind(lay, st, i, turns);
+    st.u[i] = [c.kappa0(), c.dkappa0(), c.length()];
 }
 
 /// The least-energy minimum reached from the fixed-length minimum `base`
@@ -694,9 +701,7 @@ fn switched_branches(
             continue;
         };
         let mut st = base.clone();
-        let turns = ((c.end().theta - target[2]) / TAU).round() * TAU;
-        rewind(lay, &mut st, i, turns);
-        st.u[i] = [c.kappa0(), c.dkappa0(), c.length()];
+        put_segment(lay, &mut st, i, &c);
         if let Some(m) = descend_at(lay, st, side, model, memo, used) {
             let e = objective(lay, &m, model);
             if best.as_ref().is_none_or(|(b, _)| e < *b) {
