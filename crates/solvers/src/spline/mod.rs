@@ -446,18 +446,17 @@ fn run(
         }
     }
     let energy = |s: &State| objective(lay, s, model);
-    let least = |f: &[Found]| {
-        f.iter()
-            .filter(|f| f.stable == Some(true))
-            .min_by(|a, b| energy(&a.state).total_cmp(&energy(&b.state)))
-            .map(|f| f.state.clone())
-    };
+    let least = found
+        .iter()
+        .filter(|f| f.stable == Some(true))
+        .min_by(|a, b| energy(&a.state).total_cmp(&energy(&b.state)))
+        .map(|f| f.state.clone());
     // At a fixed length only: under tension and scale-invariant the same
     // switch reaches lower minima on campaign cases 4, 16, 38, 1002 and
     // 1006 (and the six knots at σ = 1), each a curve that crosses
     // itself where the other starts end at one that does not; which of the
     // two a designer is given is a choice the API does not offer yet.
-    if let (Side::Length(_), false, Some(base)) = (side, follow, least(&found)) {
+    if let (Side::Length(_), false, Some(base)) = (side, follow, least) {
         if lay.segs.len() <= MAX_SWITCH_SEGMENTS {
             if let Some(state) = switched_branches(lay, &base, side, model, memo, &mut used) {
                 found.push(Found { state, stable: Some(true), switched, alternative: None });
@@ -629,34 +628,43 @@ fn looped(
     used: &mut usize,
 ) -> Option<State> {
     let slack = total - base.length();
+    least_per_segment(lay, base, model, used, |i, start, end, used| {
+        // One period of κ holds a loop (and costs a quarter of two).
+        let found = solve_length(start, end, base.u[i][2] + slack, 1).ok()?;
+        let c = found.solutions.iter().find(|c| c.stable == Some(true)).map(|c| c.solution.curve)?;
+        let mut st = State { sigma: c.sigma(), ..base.clone() };
+        put_segment(lay, &mut st, i, &c);
+        for j in (0..lay.segs.len()).filter(|&j| j != i) {
+            st.u[j] = polish(st.start(lay, j), st.target(lay, j), st.sigma, st.u[j])?;
+        }
+        let (it, good, _) = newton(lay, &mut st, Side::Length(total), MAX_NEWTON, memo);
+        *used += it;
+        (good && stability(lay, &st, model, memo) == Some(true)).then_some(st)
+    })
+}
+
+/// The least energy of the states `trial(i, start, end, used)` reaches for
+/// each segment `i` (its start pose, and the target end pose of `base`),
+/// the segments tried in turn until the work budget is spent.
+fn least_per_segment(
+    lay: &Layout,
+    base: &State,
+    model: Model,
+    used: &mut usize,
+    mut trial: impl FnMut(usize, Pose, Pose, &mut usize) -> Option<State>,
+) -> Option<State> {
     let mut best: Option<(f64, State)> = None;
     for i in 0..lay.segs.len() {
         if budget_spent(lay, *used) {
             break;
         }
-        let (start, target) = (base.start(lay, i), base.target(lay, i));
-        let end = Pose::new(target[0], target[1], target[2]);
-        // One period of κ holds a loop (and costs a quarter of two).
-        let Ok(found) = solve_length(start, end, base.u[i][2] + slack, 1) else { continue };
-        let Some(c) = found.solutions.iter().find(|c| c.stable == Some(true)).map(|c| c.solution.curve) else {
+        let target = base.target(lay, i);
+        let Some(st) = trial(i, base.start(lay, i), Pose::new(target[0], target[1], target[2]), used) else {
             continue;
         };
-        let mut st = State { sigma: c.sigma(), ..base.clone() };
-        put_segment(lay, &mut st, i, &c);
-        let polished = (0..lay.segs.len()).filter(|&j| j != i).all(|j| {
-            let u = polish(st.start(lay, j), st.target(lay, j), st.sigma, st.u[j]);
-            u.map(|u| st.u[j] = u).is_some()
-        });
-        if !polished {
-            continue;
-        }
-        let (it, good, _) = newton(lay, &mut st, Side::Length(total), MAX_NEWTON, memo);
-        *used += it;
-        if good && stability(lay, &st, model, memo) == Some(true) {
-            let e = objective(lay, &st, model);
-            if best.as_ref().is_none_or(|(b, _)| e < *b) {
-                best = Some((e, st));
-            }
+        let e = objective(lay, &st, model);
+        if best.as_ref().is_none_or(|(b, _)| e < *b) {
+            best = Some((e, st));
         }
     }
     best.map(|(_, st)| st)
@@ -688,28 +696,14 @@ fn switched_branches(
     memo: &mut [SegMemo],
     used: &mut usize,
 ) -> Option<State> {
-    let mut best: Option<(f64, State)> = None;
-    for i in 0..lay.segs.len() {
-        if budget_spent(lay, *used) {
-            break;
-        }
-        let (start, target) = (base.start(lay, i), base.target(lay, i));
-        let end = Pose::new(target[0], target[1], target[2]);
-        let Ok(found) = solve_tension(start, end, base.sigma.max(0.0), SWITCH_PERIODS) else { continue };
+    least_per_segment(lay, base, model, used, |i, start, end, used| {
+        let found = solve_tension(start, end, base.sigma.max(0.0), SWITCH_PERIODS).ok()?;
         let own = base.u[i][2];
-        let Some(c) = found.solutions.iter().map(|s| s.curve).find(|c| (c.length() - own).abs() >= 1e-6 * own) else {
-            continue;
-        };
+        let c = found.solutions.iter().map(|s| s.curve).find(|c| (c.length() - own).abs() >= 1e-6 * own)?;
         let mut st = base.clone();
         put_segment(lay, &mut st, i, &c);
-        if let Some(m) = descend_at(lay, st, side, model, memo, used) {
-            let e = objective(lay, &m, model);
-            if best.as_ref().is_none_or(|(b, _)| e < *b) {
-                best = Some((e, m));
-            }
-        }
-    }
-    best.map(|(_, st)| st)
+        descend_at(lay, st, side, model, memo, used)
+    })
 }
 
 /// Periods of κ searched for another curve of a segment by
